@@ -1,0 +1,37 @@
+#pragma once
+// The simulation box: Lx x Ly in units of the SRD cell size a0.
+// y (the flow direction) is always periodic; x is either bounded by two
+// no-slip walls at x = 0 and x = Lx or periodic (a bulk box).
+#include <cmath>
+
+namespace clogsim {
+
+enum class XBoundary { Walls, Periodic };
+
+struct Box {
+  int lx = 75;   ///< cells across the capillary (x), a0
+  int ly = 450;  ///< cells along the capillary (y, flow direction), a0
+  XBoundary xBoundary = XBoundary::Walls;
+
+  double widthX() const { return lx; }
+  double lengthY() const { return ly; }
+  bool walls() const { return xBoundary == XBoundary::Walls; }
+  double area() const { return static_cast<double>(lx) * ly; }
+
+  /// Wraps a coordinate into [0, L). Handles one or more periods.
+  static double wrap(double u, double L) {
+    if (u >= L) {
+      u -= L;
+      if (u >= L) u -= L * std::floor(u / L);
+    } else if (u < 0.0) {
+      u += L;
+      if (u < 0.0) u -= L * std::floor(u / L);
+      if (u >= L) u = 0.0;  // -tiny + L rounds to L
+    }
+    return u;
+  }
+  /// Minimum-image separation along a periodic axis of length L.
+  static double minimumImage(double d, double L) { return d - L * std::round(d / L); }
+};
+
+}  // namespace clogsim

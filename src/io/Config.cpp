@@ -1,0 +1,279 @@
+#include "io/Config.h"
+
+#include <toml++/toml.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace clogsim {
+namespace {
+
+// ---- strict value parsing ------------------------------------------------------
+
+double parseDouble(const std::string& key, const std::string& text) {
+  double v = 0.0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (!text.empty() && *b == '+') ++b;
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc{} || ptr != e || !std::isfinite(v))
+    throw ConfigError("'" + key + "' must be a number, got '" + text + "'");
+  return v;
+}
+
+std::int64_t parseInteger(const std::string& key, const std::string& text) {
+  const double v = parseDouble(key, text);  // accepts 1e6 as well as 1000000
+  if (v != std::floor(v) || std::fabs(v) > 9.0e15)
+    throw ConfigError("'" + key + "' must be a whole number, got '" + text + "'");
+  return static_cast<std::int64_t>(v);
+}
+
+bool parseBool(const std::string& key, const std::string& text) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  throw ConfigError("'" + key + "' must be true or false, got '" + text + "'");
+}
+
+template <class E>
+E parseChoice(const std::string& key, const std::string& text,
+              const std::vector<std::pair<std::string, E>>& choices) {
+  std::string names;
+  for (const auto& [name, value] : choices) {
+    if (name == text) return value;
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  throw ConfigError("'" + key + "' must be one of " + names + ", got '" + text + "'");
+}
+
+template <class E>
+std::string choiceName(E value, const std::vector<std::pair<std::string, E>>& choices) {
+  for (const auto& [name, v] : choices)
+    if (v == value) return name;
+  return "?";
+}
+
+std::string formatDouble(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back exactly
+  std::string s(buf, res.ptr);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // stays a TOML float
+  return s;
+}
+
+const std::vector<std::pair<std::string, XBoundary>> kXBoundary{{"walls", XBoundary::Walls},
+                                                                 {"periodic", XBoundary::Periodic}};
+const std::vector<std::pair<std::string, Thermostat>> kThermostat{
+    {"mbs", Thermostat::MaxwellBoltzmannScaling}, {"none", Thermostat::None}};
+const std::vector<std::pair<std::string, InitialVelocities>> kInitVel{
+    {"maxwell", InitialVelocities::Maxwell}, {"equal_speed", InitialVelocities::EqualSpeed}};
+const std::vector<std::pair<std::string, ProgressMode>> kProgress{
+    {"auto", ProgressMode::Auto}, {"always", ProgressMode::Always}, {"never", ProgressMode::Never}};
+
+// ---- the key table: the one place that lists every parameter ---------------------
+
+enum class Kind { Number, Integer, Bool, Choice };
+
+struct Key {
+  std::string name;  // section.key
+  Kind kind;
+  std::string unit;
+  std::string help;
+  std::function<void(Config&, const std::string&)> set;
+  std::function<std::string(const Config&)> get;
+};
+
+#define CLOGSIM_NUMBER(NAME, FIELD, UNIT, HELP)                                                 \
+  Key {                                                                                        \
+    NAME, Kind::Number, UNIT, HELP,                                                            \
+        [](Config& c, const std::string& v) { c.FIELD = parseDouble(NAME, v); },               \
+        [](const Config& c) { return formatDouble(c.FIELD); }                                  \
+  }
+#define CLOGSIM_INTEGER(NAME, FIELD, UNIT, HELP)                                                \
+  Key {                                                                                        \
+    NAME, Kind::Integer, UNIT, HELP,                                                           \
+        [](Config& c, const std::string& v) {                                                  \
+          c.FIELD = static_cast<decltype(c.FIELD)>(parseInteger(NAME, v));                     \
+        },                                                                                     \
+        [](const Config& c) { return std::to_string(c.FIELD); }                                \
+  }
+#define CLOGSIM_BOOL(NAME, FIELD, HELP)                                                          \
+  Key {                                                                                        \
+    NAME, Kind::Bool, "", HELP, [](Config& c, const std::string& v) { c.FIELD = parseBool(NAME, v); }, \
+        [](const Config& c) { return std::string(c.FIELD ? "true" : "false"); }               \
+  }
+#define CLOGSIM_CHOICE(NAME, FIELD, TABLE, HELP)                                                 \
+  Key {                                                                                        \
+    NAME, Kind::Choice, "", HELP,                                                              \
+        [](Config& c, const std::string& v) { c.FIELD = parseChoice(NAME, v, TABLE); },        \
+        [](const Config& c) { return "\"" + choiceName(c.FIELD, TABLE) + "\""; }               \
+  }
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> table{
+      CLOGSIM_INTEGER("box.lx", box.lx, "a0", "cells across the capillary (x)"),
+      CLOGSIM_INTEGER("box.ly", box.ly, "a0", "cells along the capillary (y, periodic)"),
+      CLOGSIM_CHOICE("box.x_boundary", box.xBoundary, kXBoundary,
+                     "walls: no-slip walls at x = 0 and x = lx; periodic: bulk box"),
+      CLOGSIM_NUMBER("solvent.density", solvent.density, "1/a0^2", "M, mean SRD particles per cell"),
+      CLOGSIM_NUMBER("solvent.kT", solvent.kT, "kT", "temperature of the solvent (and thermostat)"),
+      CLOGSIM_NUMBER("solvent.mass", solvent.mass, "m", "mass of one SRD particle"),
+      CLOGSIM_NUMBER("solvent.dt", solvent.dt, "t0", "collision interval dt_c"),
+      CLOGSIM_NUMBER("solvent.alpha_deg", solvent.alphaDeg, "deg", "SRD rotation angle, in (0, 180)"),
+      CLOGSIM_NUMBER("solvent.body_force", solvent.bodyForce, "a0/t0^2",
+                     "g, acceleration along +y; pressure gradient dP/dy = rho g"),
+      CLOGSIM_BOOL("solvent.grid_shift", solvent.gridShift, "random grid shift every step"),
+      CLOGSIM_BOOL("solvent.virtual_wall_particles", solvent.virtualWallParticles,
+                   "top up wall-cut cells with virtual particles (no slip)"),
+      CLOGSIM_CHOICE("solvent.thermostat", solvent.thermostat, kThermostat,
+                     "mbs: Maxwell-Boltzmann scaling per cell; none"),
+      CLOGSIM_CHOICE("solvent.initial_velocities", solvent.initialVelocities, kInitVel,
+                     "maxwell: Maxwell-Boltzmann at kT; equal_speed: all at sqrt(2kT/m)"),
+      CLOGSIM_INTEGER("solvent.sort_interval", solvent.sortInterval, "steps",
+                      "re-sort particles by cell every this many steps (0 = never)"),
+      CLOGSIM_INTEGER("run.steps", run.steps, "steps", "SRD collision steps to run"),
+      CLOGSIM_INTEGER("run.seed", run.seed, "", "seed of every random number"),
+      CLOGSIM_INTEGER("run.threads", run.threads, "", "OpenMP threads (0 = OMP_NUM_THREADS or all cores)"),
+      CLOGSIM_INTEGER("run.warmup", run.warmup, "steps", "steps before the velocity profile is averaged"),
+      CLOGSIM_CHOICE("run.progress", run.progress, kProgress,
+                     "progress on stderr: auto (only on a terminal), always, never"),
+      CLOGSIM_INTEGER("output.interval", output.interval, "steps", "steps between time-series rows"),
+      CLOGSIM_INTEGER("output.sample_interval", output.sampleInterval, "steps",
+                      "steps between samples of the velocity profile"),
+      CLOGSIM_INTEGER("output.profile_bins", output.profileBins, "",
+                      "bins across the channel (0 = one per cell column)"),
+  };
+  return table;
+}
+
+#undef CLOGSIM_NUMBER
+#undef CLOGSIM_INTEGER
+#undef CLOGSIM_BOOL
+#undef CLOGSIM_CHOICE
+
+const Key& findKey(const std::string& name) {
+  for (const Key& k : keys())
+    if (k.name == name) return k;
+  const std::string section = name.substr(0, name.find('.'));
+  std::string known;
+  for (const Key& k : keys())
+    if (k.name.rfind(section + ".", 0) == 0) known += (known.empty() ? "" : ", ") + k.name;
+  throw ConfigError("unknown config key '" + name + "'" +
+                    (known.empty() ? std::string(" (sections: box, solvent, run, output)")
+                                   : " (known in [" + section + "]: " + known + ")"));
+}
+
+std::string nodeText(const toml::node& n, const std::string& key) {
+  if (auto v = n.as_string()) return v->get();
+  if (auto v = n.as_integer()) return std::to_string(v->get());
+  if (auto v = n.as_floating_point()) return formatDouble(v->get());
+  if (auto v = n.as_boolean()) return v->get() ? "true" : "false";
+  throw ConfigError("'" + key + "' must be a single value, not a table or array");
+}
+
+}  // namespace
+
+void Config::loadFile(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw ConfigError("config file '" + path + "' does not exist");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "config file '" << path << "' line " << e.source().begin.line << ": " << e.description();
+    throw ConfigError(os.str());
+  }
+  for (const auto& [section, node] : root) {
+    const std::string sec(section.str());
+    const toml::table* t = node.as_table();
+    if (!t) throw ConfigError("config file '" + path + "': '" + sec + "' must be a [section]");
+    for (const auto& [name, value] : *t) {
+      const std::string key = sec + "." + std::string(name.str());
+      try {
+        findKey(key).set(*this, nodeText(value, key));
+      } catch (const ConfigError& e) {
+        throw ConfigError("config file '" + path + "' line " +
+                          std::to_string(value.source().begin.line) + ": " + e.what());
+      }
+    }
+  }
+}
+
+void Config::set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--set expects section.key=value, got '" + assignment + "'");
+  const std::string key = assignment.substr(0, eq);
+  std::string value = assignment.substr(eq + 1);
+  if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+  findKey(key).set(*this, value);
+}
+
+std::size_t Config::solventParticleCount() const {
+  return static_cast<std::size_t>(std::llround(solvent.density * box.area()));
+}
+
+void Config::validate() const {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw ConfigError(what);
+  };
+  require(box.lx >= 2, "box.lx = " + std::to_string(box.lx) + ": the box needs at least 2 cells across");
+  require(box.ly >= 2, "box.ly = " + std::to_string(box.ly) + ": the box needs at least 2 cells along y");
+  require(box.area() <= 4.0e8, "box.lx * box.ly is too large (at most 4e8 cells)");
+  require(solvent.density > 0.0, "solvent.density = " + formatDouble(solvent.density) + ": must be > 0");
+  require(solvent.kT > 0.0, "solvent.kT must be > 0");
+  require(solvent.mass > 0.0, "solvent.mass must be > 0");
+  require(solvent.dt > 0.0, "solvent.dt = " + formatDouble(solvent.dt) + ": the collision interval must be > 0");
+  require(solvent.alphaDeg > 0.0 && solvent.alphaDeg < 180.0,
+          "solvent.alpha_deg = " + formatDouble(solvent.alphaDeg) + ": must lie in (0, 180) degrees");
+  require(solvent.sortInterval >= 0, "solvent.sort_interval must be >= 0");
+  const double n = solvent.density * box.area();
+  require(n >= 1.0, "solvent.density * box area gives no particle at all");
+  require(n < 4.0e9, "too many solvent particles (at most 4e9)");
+  require(run.steps >= 0, "run.steps must be >= 0");
+  require(run.threads >= 0, "run.threads must be >= 0 (0 = automatic)");
+  require(run.warmup >= 0, "run.warmup must be >= 0");
+  require(output.interval >= 1, "output.interval must be >= 1 step");
+  require(output.sampleInterval >= 1, "output.sample_interval must be >= 1 step");
+  require(output.profileBins >= 0 && output.profileBins <= 100000, "output.profile_bins must be in [0, 100000]");
+  // Streaming assumes a particle never crosses the whole channel in one step.
+  const double vmax = 20.0 * std::sqrt(solvent.kT / solvent.mass) + std::fabs(solvent.bodyForce) * solvent.dt;
+  require(vmax * solvent.dt < box.lx,
+          "solvent.dt is too long for the box: a thermal particle would cross it in one step");
+}
+
+std::string Config::toToml() const {
+  std::ostringstream os;
+  std::string section;
+  for (const Key& k : keys()) {
+    const auto dot = k.name.find('.');
+    const std::string sec = k.name.substr(0, dot);
+    if (sec != section) {
+      os << (section.empty() ? "" : "\n") << "[" << sec << "]\n";
+      section = sec;
+    }
+    os << k.name.substr(dot + 1) << " = " << k.get(*this);
+    if (!k.unit.empty()) os << "  # " << k.unit;
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::vector<std::string> Config::describeKeys() {
+  std::vector<std::string> lines;
+  const Config defaults;
+  for (const Key& k : keys()) {
+    std::string line = k.name;
+    line.resize(std::max<std::size_t>(line.size() + 1, 34), ' ');
+    std::string unit = k.unit.empty() ? "" : "[" + k.unit + "]";
+    unit.resize(std::max<std::size_t>(unit.size() + 1, 11), ' ');
+    lines.push_back(line + unit + k.help + " (default " + k.get(defaults) + ")");
+  }
+  return lines;
+}
+
+}  // namespace clogsim

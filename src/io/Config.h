@@ -1,0 +1,59 @@
+#pragma once
+// The whole input of a run, as plain structs with defaults in one place.
+// Read from a TOML file and `--set section.key=value` overrides, validated
+// once (validate()) before anything is written. Every key, its unit and its
+// meaning are listed by `clogsim run --list-keys` (see Config.cpp).
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/Box.h"
+#include "solvent/SolventParams.h"
+
+namespace clogsim {
+
+/// A problem with the input; the message names the key and what to change.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class ProgressMode { Auto, Always, Never };
+
+struct RunParams {
+  std::int64_t steps = 2000;   ///< SRD collision steps to run
+  std::uint64_t seed = 1;      ///< key of all random numbers
+  int threads = 0;             ///< OpenMP threads; 0 = OMP_NUM_THREADS or all cores
+  std::int64_t warmup = 0;     ///< steps before profile averaging starts
+  ProgressMode progress = ProgressMode::Auto;  ///< auto: only when stderr is a terminal
+};
+
+struct OutputParams {
+  std::int64_t interval = 100;       ///< steps between time-series rows
+  std::int64_t sampleInterval = 10;  ///< steps between profile samples
+  int profileBins = 0;               ///< bins across the channel; 0 = one per cell column
+};
+
+struct Config {
+  Box box;
+  SolventParams solvent;
+  RunParams run;
+  OutputParams output;
+
+  /// Parses a TOML file and applies it on top of the current values.
+  void loadFile(const std::string& path);
+  /// Applies one `section.key=value` override.
+  void set(const std::string& assignment);
+  /// Checks every value and their combinations; throws ConfigError.
+  void validate() const;
+  /// The resolved configuration as TOML (written into every run folder).
+  std::string toToml() const;
+
+  std::size_t solventParticleCount() const;
+
+  /// One line per key: "section.key  [unit]  meaning".
+  static std::vector<std::string> describeKeys();
+};
+
+}  // namespace clogsim

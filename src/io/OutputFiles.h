@@ -1,0 +1,29 @@
+#pragma once
+// Small file helpers shared by every writer: atomic whole-file writes, an
+// output directory check done before a run writes anything, and the header
+// every output file carries (code version and revision).
+#include <stdexcept>
+#include <string>
+
+namespace clogsim {
+
+/// A file or directory could not be read or written; the message says which and why.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes `text` to `path` through a temporary file in the same directory and
+/// a rename, so readers see either the old file or the whole new one.
+void writeFileAtomic(const std::string& path, const std::string& text);
+
+/// Creates `dir` if needed and checks that files can be created in it.
+void prepareOutputDirectory(const std::string& dir);
+
+/// "clogsim 0.1.0, revision <git describe>".
+std::string versionString();
+
+/// Lines of "# key: value" comments identifying the program, for file headers.
+std::string provenanceComment(const std::string& prefix = "# ");
+
+}  // namespace clogsim

@@ -1,0 +1,54 @@
+#include "sim/Integrator.h"
+
+#include "core/Random.h"
+#include "solvent/Streaming.h"
+
+namespace clogsim {
+
+Integrator::Integrator(const Config& config)
+    : config_(config), collision_(config.box, config.solvent), sorter_(config.box) {}
+
+GridShift Integrator::gridShift(std::uint64_t step) const {
+  if (!config_.solvent.gridShift) return {};
+  Rng rng(config_.run.seed, RngStream::GridShift, step, 0);
+  return {rng.uniform(), rng.uniform()};
+}
+
+void Integrator::step(State& state) {
+  SolventParticles& p = state.solvent;
+  const Box& box = config_.box;
+  const StreamParams sp{config_.solvent.dt, config_.solvent.bodyForce};
+  const GridShift shift = gridShift(state.step);
+  const std::size_t n = p.size();
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+
+#pragma omp parallel
+  {
+    collision_.clearSums();
+    // 1 + 3a. Stream and bin, one fixed chunk of particles per iteration.
+#pragma omp for schedule(static, 1)
+    for (int k = 0; k < SrdCollision::kChunks; ++k) {
+      std::size_t b, e;
+      SrdCollision::chunkRange(k, n, b, e);
+      for (std::size_t i = b; i < e; ++i) {
+        streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], box, sp);
+        collision_.bin(k, p, i, shift);
+      }
+    }
+    // 3b. One rotation (and thermostat factor) per cell.
+    collision_.computeRotations(config_.run.seed, state.step);
+    // 3c. Rotate every particle.
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < sn; ++i) collision_.rotate(p, static_cast<std::size_t>(i));
+  }
+  ++state.step;
+  const int every = config_.solvent.sortInterval;
+  if (every > 0 && state.step % static_cast<std::uint64_t>(every) == 0) sorter_.sort(p);
+}
+
+double Integrator::bytesPerParticle(std::size_t particles) const {
+  const double perParticle = static_cast<double>(SolventParticles::bytesPerParticle() + sorter_.bytesPerParticle());
+  return perParticle + static_cast<double>(collision_.bytes()) / static_cast<double>(particles);
+}
+
+}  // namespace clogsim

@@ -1,0 +1,37 @@
+#pragma once
+// One SRD time step, as a recipe (SPEC section 3):
+//   1. stream every particle over dt_c with the body force, bouncing back at
+//      the walls;
+//   2. shift the collision grid by a random vector;
+//   3. bin the particles and collide: rotate relative velocities by +-alpha
+//      per cell, virtual particles in wall-cut cells, thermostat;
+//   4. every sort_interval steps, re-order the particles by cell.
+// Streaming and binning are fused into one pass over the particles and the
+// rotation is a second one; see SrdCollision for why the result does not
+// depend on the number of threads.
+#include "sim/State.h"
+#include "solvent/CellSort.h"
+#include "solvent/SrdCollision.h"
+
+namespace clogsim {
+
+class Integrator {
+ public:
+  explicit Integrator(const Config& config);
+
+  /// Advances the state by one collision interval.
+  void step(State& state);
+
+  /// The random grid shift of a given step (zero when switched off).
+  GridShift gridShift(std::uint64_t step) const;
+
+  /// Bytes the integrator holds per solvent particle (its scratch and cells).
+  double bytesPerParticle(std::size_t particles) const;
+
+ private:
+  Config config_;
+  SrdCollision collision_;
+  CellSort sorter_;
+};
+
+}  // namespace clogsim

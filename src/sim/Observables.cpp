@@ -1,0 +1,134 @@
+#include "sim/Observables.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "solvent/SrdCollision.h"
+
+namespace clogsim {
+namespace {
+
+constexpr int kChunks = SrdCollision::kChunks;
+
+// Per-strip sums of one chunk of particles.
+struct StripSums {
+  std::vector<double> n, vx, vy;
+  double v2 = 0;
+  explicit StripSums(int bins) : n(bins, 0.0), vx(bins, 0.0), vy(bins, 0.0) {}
+};
+
+template <class F>
+void forChunks(std::size_t n, F&& f) {
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < kChunks; ++k) {
+    std::size_t b, e;
+    SrdCollision::chunkRange(k, n, b, e);
+    f(k, b, e);
+  }
+}
+
+int stripOf(double x, double width, int bins) {
+  return std::clamp(static_cast<int>(x / width), 0, bins - 1);
+}
+
+}  // namespace
+
+FlowMoments measureFlow(const State& s) {
+  const SolventParticles& p = s.solvent;
+  const int bins = s.config.box.lx;
+  const double width = 1.0;
+  std::vector<StripSums> part(kChunks, StripSums(bins));
+  forChunks(p.size(), [&](int k, std::size_t b, std::size_t e) {
+    StripSums& a = part[k];
+    for (std::size_t i = b; i < e; ++i) {
+      const int j = stripOf(p.x[i], width, bins);
+      a.n[j] += 1.0;
+      a.vx[j] += p.vx[i];
+      a.vy[j] += p.vy[i];
+      a.v2 += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    }
+  });
+  const double m = s.config.solvent.mass;
+  double sx = 0, sy = 0, v2 = 0, flowKinetic = 0;
+  int occupied = 0;
+  for (int j = 0; j < bins; ++j) {
+    double n = 0, vx = 0, vy = 0;
+    for (const StripSums& a : part) {
+      n += a.n[j];
+      vx += a.vx[j];
+      vy += a.vy[j];
+    }
+    sx += vx;
+    sy += vy;
+    if (n > 0) {
+      flowKinetic += (vx * vx + vy * vy) / n;
+      ++occupied;
+    }
+  }
+  for (const StripSums& a : part) v2 += a.v2;
+  const double N = static_cast<double>(p.size());
+  FlowMoments f;
+  f.px = m * sx;
+  f.py = m * sy;
+  f.kinetic = 0.5 * m * v2;
+  f.meanVx = sx / N;
+  f.meanVy = sy / N;
+  f.flux = f.meanVy * s.config.box.lx;
+  f.temperature = m * (v2 - flowKinetic) / (2.0 * (N - occupied));
+  return f;
+}
+
+VelocityProfile::VelocityProfile(const Box& box, int bins)
+    : lx_(box.lx), width_(box.lx / static_cast<double>(bins)), sumVy_(bins, 0.0), sumVx_(bins, 0.0),
+      count_(bins, 0.0) {}
+
+void VelocityProfile::sample(const State& s) {
+  const SolventParticles& p = s.solvent;
+  const int nb = bins();
+  std::vector<StripSums> part(kChunks, StripSums(nb));
+  forChunks(p.size(), [&](int k, std::size_t b, std::size_t e) {
+    StripSums& a = part[k];
+    for (std::size_t i = b; i < e; ++i) {
+      const int j = stripOf(p.x[i], width_, nb);
+      a.n[j] += 1.0;
+      a.vx[j] += p.vx[i];
+      a.vy[j] += p.vy[i];
+    }
+  });
+  for (const StripSums& a : part)
+    for (int j = 0; j < nb; ++j) {
+      count_[j] += a.n[j];
+      sumVx_[j] += a.vx[j];
+      sumVy_[j] += a.vy[j];
+    }
+  ++samples_;
+}
+
+ParabolaFit VelocityProfile::fit(double bodyForce) const {
+  const int nb = bins();
+  Eigen::MatrixXd A(nb, 3);
+  Eigen::VectorXd v(nb);
+  for (int b = 0; b < nb; ++b) {
+    const double x = binCentre(b);
+    A(b, 0) = 1.0;
+    A(b, 1) = x;
+    A(b, 2) = x * x;
+    v(b) = vy(b);
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(v);
+  ParabolaFit f;
+  f.c0 = c(0);
+  f.c1 = c(1);
+  f.c2 = c(2);
+  f.viscosity = f.c2 != 0.0 ? -bodyForce / (2.0 * f.c2) : 0.0;
+  f.centreVelocity = f.at(0.5 * lx_);
+  if (f.centreVelocity != 0.0) {
+    f.slipLow = f.at(0.0) / f.centreVelocity;
+    f.slipHigh = f.at(lx_) / f.centreVelocity;
+  }
+  return f;
+}
+
+}  // namespace clogsim

@@ -1,0 +1,153 @@
+#include "sim/Simulation.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "core/Units.h"
+#include "io/OutputFiles.h"
+#include "sim/Progress.h"
+#include "solvent/SrdTheory.h"
+
+namespace clogsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+double analyticNu(const SolventParams& s) {
+  return srd_theory::kinematicViscosity(s.density, s.kT, s.mass, s.dt, units::degToRad(s.alphaDeg));
+}
+
+// Appends rows to a CSV file and flushes each, so a killed run keeps its rows.
+class CsvAppender {
+ public:
+  CsvAppender(const std::string& path, const std::string& header) : path_(path) {
+    f_ = std::fopen(path.c_str(), "wb");
+    if (!f_) throw IoError("cannot write '" + path + "': " + std::strerror(errno));
+    write(header);
+  }
+  ~CsvAppender() {
+    if (f_) std::fclose(f_);
+  }
+  CsvAppender(const CsvAppender&) = delete;
+  CsvAppender& operator=(const CsvAppender&) = delete;
+  void write(const std::string& text) {
+    if (std::fputs(text.c_str(), f_) < 0 || std::fflush(f_) != 0)
+      throw IoError("cannot write '" + path_ + "': " + std::strerror(errno));
+  }
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+};
+
+std::string row(std::initializer_list<double> values) {
+  std::ostringstream os;
+  os.precision(10);
+  bool first = true;
+  for (double v : values) {
+    os << (first ? "" : ",") << v;
+    first = false;
+  }
+  os << "\n";
+  return os.str();
+}
+
+}  // namespace
+
+double poiseuilleVelocity(double x, double lx, double g, double nu) { return g * x * (lx - x) / (2.0 * nu); }
+
+Simulation::Simulation(const Config& config) : state_(makeInitialState(config)), integrator_(config) {}
+
+void Simulation::advance(std::int64_t steps) {
+  for (std::int64_t i = 0; i < steps; ++i) integrator_.step(state_);
+}
+
+RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
+  const Config& c = state_.config;
+  const fs::path dir(outputDir);
+  writeFileAtomic((dir / "config.toml").string(), provenanceComment() + "\n" + c.toToml());
+
+  CsvAppender series((dir / "timeseries.csv").string(),
+                     provenanceComment() +
+                         "# units: a0 (cell size), t0 = a0 sqrt(m/kT), m (solvent particle mass), kT\n"
+                         "# step: collision steps; time: t0; mean_vx, mean_vy: a0/t0; flux: a0^2/t0 "
+                         "(<v_y> Lx); temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
+                         "step,time,mean_vx,mean_vy,flux,temperature,px,py,kinetic_energy\n");
+  const int bins = c.output.profileBins > 0 ? c.output.profileBins : c.box.lx;
+  VelocityProfile profile(c.box, bins);
+
+  auto writeRow = [&](const FlowMoments& f) {
+    series.write(row({static_cast<double>(state_.step), state_.time(), f.meanVx, f.meanVy, f.flux, f.temperature,
+                      f.px, f.py, f.kinetic}));
+  };
+
+  Progress progress(progressOn, c.run.steps, "step");
+  double tempSum = 0.0;
+  int tempRows = 0;
+  writeRow(measureFlow(state_));
+  for (std::int64_t i = 0; i < c.run.steps; ++i) {
+    integrator_.step(state_);
+    const auto step = static_cast<std::int64_t>(state_.step);
+    if (step > c.run.warmup && step % c.output.sampleInterval == 0) profile.sample(state_);
+    if (step % c.output.interval == 0 || i + 1 == c.run.steps) {
+      const FlowMoments f = measureFlow(state_);
+      writeRow(f);
+      if (step > c.run.warmup) {
+        tempSum += f.temperature;
+        ++tempRows;
+      }
+    }
+    progress.update(i + 1);
+  }
+  progress.finish();
+
+  RunSummary sum;
+  sum.steps = c.run.steps;
+  sum.seconds = progress.elapsed();
+  sum.particleStepsPerSecond =
+      sum.seconds > 0 ? static_cast<double>(c.run.steps) * static_cast<double>(state_.solvent.size()) / sum.seconds : 0;
+  sum.analyticViscosity = analyticNu(c.solvent);
+  sum.meanTemperature = tempRows > 0 ? tempSum / tempRows : 0.0;
+  const double g = c.solvent.bodyForce;
+
+  if (profile.samples() > 0) {
+    sum.fit = profile.fit(g);
+    std::ostringstream os;
+    os << provenanceComment()
+       << "# velocity profile across the channel, averaged over " << profile.samples()
+       << " samples after step " << c.run.warmup << "\n"
+       << "# x: a0 (strip centre); vy, vx, *_fit, *_analytic: a0/t0; density: particles per a0^2\n"
+       << "# vy_analytic: g x (Lx - x) / (2 nu) with the analytic SRD viscosity nu = " << sum.analyticViscosity
+       << "\nx,vy,vx,density,vy_fit,vy_analytic\n";
+    for (int b = 0; b < bins; ++b) {
+      const double x = profile.binCentre(b);
+      const double analytic = c.box.walls() ? poiseuilleVelocity(x, c.box.lx, g, sum.analyticViscosity) : 0.0;
+      os << row({x, profile.vy(b), profile.vx(b), profile.density(b, c.box.ly), sum.fit.at(x), analytic});
+    }
+    writeFileAtomic((dir / "profile.csv").string(), os.str());
+  }
+
+  std::ostringstream os;
+  os.precision(6);
+  os << versionString() << "\n"
+     << "steps: " << sum.steps << "  wall time: " << sum.seconds << " s  ("
+     << sum.particleStepsPerSecond / 1e6 << " M particle-steps/s)\n"
+     << "solvent particles: " << state_.solvent.size() << "\n"
+     << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
+     << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";
+  if (profile.samples() > 0 && c.box.walls() && g != 0.0) {
+    os << "fitted kinematic viscosity:   " << sum.fit.viscosity << " a0^2/t0 ("
+       << 100.0 * (sum.fit.viscosity / sum.analyticViscosity - 1.0) << " % from analytic)\n"
+       << "centre-line velocity: " << sum.fit.centreVelocity << " a0/t0 (analytic "
+       << poiseuilleVelocity(0.5 * c.box.lx, c.box.lx, g, sum.analyticViscosity) << ")\n"
+       << "wall slip (fit at x=0, x=Lx over centre): " << sum.fit.slipLow << ", " << sum.fit.slipHigh << "\n";
+  }
+  writeFileAtomic((dir / "summary.txt").string(), os.str());
+  return sum;
+}
+
+}  // namespace clogsim

@@ -1,0 +1,49 @@
+#include "sim/State.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/Random.h"
+
+namespace clogsim {
+
+State makeInitialState(const Config& config) {
+  State s;
+  s.config = config;
+  const std::size_t n = config.solventParticleCount();
+  SolventParticles& p = s.solvent;
+  p.resize(n);
+  const double sd = std::sqrt(config.solvent.kT / config.solvent.mass);
+  const double lx = config.box.lx, ly = config.box.ly;
+  const std::uint64_t seed = config.run.seed;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto id = static_cast<std::uint32_t>(i);
+    Rng pos(seed, RngStream::InitPosition, 0, id);
+    p.x[i] = std::min(pos.uniform() * lx, std::nextafter(lx, 0.0));
+    p.y[i] = std::min(pos.uniform() * ly, std::nextafter(ly, 0.0));
+    Rng vel(seed, RngStream::InitVelocity, 0, id);
+    if (config.solvent.initialVelocities == InitialVelocities::Maxwell) {
+      p.vx[i] = sd * vel.normal();
+      p.vy[i] = sd * vel.normal();
+    } else {
+      const double phi = 2.0 * std::numbers::pi * vel.uniform();
+      p.vx[i] = std::sqrt(2.0) * sd * std::cos(phi);
+      p.vy[i] = std::sqrt(2.0) * sd * std::sin(phi);
+    }
+  }
+  // Remove the net momentum so the box does not drift (speeds change by O(1/sqrt N)).
+  double mx = 0.0, my = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    mx += p.vx[i];
+    my += p.vy[i];
+  }
+  mx /= static_cast<double>(n);
+  my /= static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.vx[i] -= mx;
+    p.vy[i] -= my;
+  }
+  return s;
+}
+
+}  // namespace clogsim

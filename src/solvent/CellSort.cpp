@@ -1,0 +1,35 @@
+#include "solvent/CellSort.h"
+
+#include <algorithm>
+
+namespace clogsim {
+
+void CellSort::sort(SolventParticles& p) {
+  const std::size_t n = p.size();
+  const std::size_t ncell = static_cast<std::size_t>(box_.lx) * box_.ly;
+  start_.assign(ncell + 1, 0);
+  // Pass 1: home cell of every particle (kept in p.cell) and the counts.
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ix = std::min(static_cast<int>(p.x[i]), box_.lx - 1);
+    const int iy = std::min(static_cast<int>(p.y[i]), box_.ly - 1);
+    const auto c = static_cast<std::uint32_t>(iy * box_.lx + ix);
+    p.cell[i] = c;
+    ++start_[c + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
+  // Pass 2: destination of every particle, stored over its cell index.
+  for (std::size_t i = 0; i < n; ++i) p.cell[i] = start_[p.cell[i]]++;
+  // Pass 3: permute each array through one scratch array.
+  scratch_.resize(n);
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+  for (std::vector<double>* a : {&p.x, &p.y, &p.vx, &p.vy}) {
+    const double* src = a->data();
+    double* dst = scratch_.data();
+    const std::uint32_t* dest = p.cell.data();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < sn; ++i) dst[dest[i]] = src[i];
+    a->swap(scratch_);
+  }
+}
+
+}  // namespace clogsim

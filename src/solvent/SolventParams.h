@@ -1,0 +1,32 @@
+#pragma once
+// Physical parameters of the SRD solvent (SPEC section 3). Units: a0 = m =
+// kT = 1 by default, time in t0 = a0 sqrt(m/kT).
+#include <string>
+
+namespace clogsim {
+
+enum class Thermostat {
+  None,                  ///< energy is conserved by the collision; a body force heats the fluid
+  MaxwellBoltzmannScaling,  ///< Huang et al. 2010: per cell, rescale the relative kinetic energy to a Gamma draw
+};
+
+enum class InitialVelocities {
+  Maxwell,     ///< Maxwell-Boltzmann at kT, zero total momentum
+  EqualSpeed,  ///< every particle at speed sqrt(2 kT/m), random direction (a test of relaxation)
+};
+
+struct SolventParams {
+  double density = 5.0;      ///< M: mean particles per cell, 1/a0^2
+  double kT = 1.0;           ///< thermal energy, kT units
+  double mass = 1.0;         ///< particle mass m
+  double dt = 0.1;           ///< collision interval dt_c, t0
+  double alphaDeg = 90.0;    ///< rotation angle, degrees, in (0, 180)
+  double bodyForce = 0.0;    ///< g: acceleration along +y, a0/t0^2 (dP/dy = rho g)
+  bool gridShift = true;     ///< random grid shift each step
+  bool virtualWallParticles = true;  ///< top up wall-cut cells to M
+  Thermostat thermostat = Thermostat::MaxwellBoltzmannScaling;
+  InitialVelocities initialVelocities = InitialVelocities::Maxwell;
+  int sortInterval = 20;     ///< re-sort particles by cell every this many steps (0 = never)
+};
+
+}  // namespace clogsim

@@ -1,0 +1,82 @@
+#pragma once
+// The SRD collision step (Malevanets-Kapral), on the randomly shifted grid:
+// in every cell with centre-of-mass velocity u, each velocity is rotated
+// relative to u by +alpha or -alpha (sign random per cell and step):
+//   v_i' = u + s R(+-alpha) (v_i - u).
+// s = 1 without thermostat. With the Maxwell-Boltzmann scaling thermostat
+// (Huang et al. 2010) the cell's relative kinetic energy E is rescaled to a
+// draw E' from its canonical distribution, a Gamma of shape d(n-1)/2 with
+// scale kT, so s = sqrt(E'/E); momentum is untouched. In a wall-cut cell the
+// virtual particles take part in u; the real particles' relative energy about
+// that u has n (1 - 1/(n + n_virtual)) d/2 degrees of freedom on average and
+// is drawn accordingly.
+//
+// Determinism: particles are binned in a fixed number of contiguous chunks
+// (kChunks, independent of the thread count), each into its own cell sums,
+// which are then added in chunk order. The floating-point result is the same
+// on any number of threads.
+#include <cstdint>
+#include <vector>
+
+#include "core/Random.h"
+#include "solvent/CellGrid.h"
+#include "solvent/SolventParams.h"
+#include "solvent/SolventParticles.h"
+
+namespace clogsim {
+
+class SrdCollision {
+ public:
+  static constexpr int kChunks = 2;
+
+  SrdCollision(const Box& box, const SolventParams& params);
+
+  const CellGrid& grid() const { return grid_; }
+
+  /// Particle range [begin, end) of chunk k for n particles.
+  static void chunkRange(int k, std::size_t n, std::size_t& begin, std::size_t& end) {
+    begin = n * static_cast<std::size_t>(k) / kChunks;
+    end = n * static_cast<std::size_t>(k + 1) / kChunks;
+  }
+
+  /// Zeroes the cell sums (call inside a parallel region, all threads).
+  void clearSums();
+  /// Adds particle i to the sums of chunk k and records its cell.
+  void bin(int k, SolventParticles& p, std::size_t i, const GridShift& s) {
+    const std::uint32_t c = grid_.cellOf(p.x[i], p.y[i], s);
+    p.cell[i] = c;
+    CellSums& a = sums_[k][c];
+    const double vx = p.vx[i], vy = p.vy[i];
+    a.n += 1.0;
+    a.px += vx;
+    a.py += vy;
+    a.v2 += vx * vx + vy * vy;
+  }
+  /// Turns the sums into one rotation per cell (call inside a parallel region).
+  void computeRotations(std::uint64_t seed, std::uint64_t step);
+  /// Applies the cell rotation to particle i.
+  void rotate(SolventParticles& p, std::size_t i) const {
+    const auto& [ux, uy, rc, rs] = sums_[0][p.cell[i]];  // see CellSums
+    const double dx = p.vx[i] - ux, dy = p.vy[i] - uy;
+    p.vx[i] = ux + rc * dx - rs * dy;
+    p.vy[i] = uy + rs * dx + rc * dy;
+  }
+
+  /// Bytes held per cell.
+  static constexpr std::size_t bytesPerCell() { return kChunks * 4 * sizeof(double); }
+  std::size_t bytes() const { return grid_.cellCount() * bytesPerCell(); }
+
+ private:
+  // Per-chunk sums over the particles of one cell: count, momentum / m, and
+  // sum of v^2. After computeRotations, chunk 0's entry is reused (to keep the
+  // memory per particle low) for the cell's rotation {ux, uy, s cos, +-s sin}.
+  struct CellSums {
+    double n, px, py, v2;
+  };
+  CellGrid grid_;
+  SolventParams params_;
+  double cosA_, sinA_;
+  std::vector<CellSums> sums_[kChunks];
+};
+
+}  // namespace clogsim
