@@ -13,7 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CLOGSIM_NATIVE "Optimise for the building machine (-march=native)" ON)
 option(CLOGSIM_WERROR "Treat warnings as errors" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+add_compile_options(-fno-math-errno -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 false positives inside its own headers: -Wrestrict in std::string
   # (GCC bug 105329) and -Wmaybe-uninitialized in Eigen's AVX-512 kernels.

@@ -4,10 +4,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "app/Bench.h"
+#include "core/Threads.h"
 #include "io/Config.h"
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
@@ -36,7 +38,7 @@ Config resolveConfig(const CommonOptions& o) {
   for (const std::string& s : o.sets) c.set(s);
   if (o.threads >= 0) c.run.threads = o.threads;
   c.validate();
-  if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
+  configureThreads(c.run.threads);
   return c;
 }
 
@@ -45,9 +47,21 @@ std::string defaultOutputDir(const std::string& configFile) {
   return (std::filesystem::path("out") / stem).string();
 }
 
+// libgomp reads its spin-wait budget only at start-up. Its default lets the
+// two threads fall asleep between the three phases of an SRD step and costs
+// about 20 % on 2 cores, so unless the user chose a wait policy we restart
+// once with a longer spin (GOMP_SPINCOUNT: iterations before sleeping).
+void ensureSpinWait(char** argv) {
+  if (std::getenv("GOMP_SPINCOUNT") || std::getenv("OMP_WAIT_POLICY") || std::getenv("CLOGSIM_NO_REEXEC")) return;
+  ::setenv("GOMP_SPINCOUNT", "10000000", 1);
+  ::setenv("CLOGSIM_NO_REEXEC", "1", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  ensureSpinWait(argv);
   CLI::App app{"clogsim: SRD-MD simulation of colloidal asphaltene deposition in capillary flow"};
   app.set_version_flag("-V,--version", versionString());
   app.require_subcommand(1);
@@ -107,10 +121,10 @@ int main(int argc, char** argv) {
         std::printf("%s: %lld steps of %zu particles in %.1f s (%.1f M particle-steps/s)\n", outputDir.c_str(),
                     static_cast<long long>(s.steps), sim.state().solvent.size(), s.seconds,
                     s.particleStepsPerSecond / 1e6);
-        if (config.box.walls() && config.solvent.bodyForce != 0.0 && s.fit.viscosity != 0.0)
-          std::printf("viscosity from the Poiseuille fit: %.4f (analytic %.4f, %+.2f %%), wall slip %.4f / %.4f\n",
-                      s.fit.viscosity, s.analyticViscosity, 100.0 * (s.fit.viscosity / s.analyticViscosity - 1.0),
-                      s.fit.slipLow, s.fit.slipHigh);
+        if (config.box.walls() && config.solvent.bodyForce != 0.0 && s.steady)
+          std::printf("viscosity from the Poiseuille fit: %.4f +- %.4f (analytic %.4f, %+.2f %%), wall slip %.4f / %.4f +- %.4f\n",
+                      s.fit.viscosity, s.viscosityError, s.analyticViscosity,
+                      100.0 * (s.fit.viscosity / s.analyticViscosity - 1.0), s.fit.slipLow, s.fit.slipHigh, s.slipError);
         std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt}\n", outputDir.c_str());
       }
       return 0;

@@ -30,12 +30,25 @@ enum class RngStream : std::uint32_t {
 /// consumer can draw as many numbers as it needs from one (step, id) key.
 class Rng {
  public:
-  Rng(std::uint64_t seed, RngStream stream, std::uint64_t step, std::uint32_t id)
-      : key_{{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}},
-        ctr_{{id, static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
-              static_cast<std::uint32_t>(stream) << 24}} {
+  using Engine = r123::Philox4x32;
+
+  /// `firstBlock` skips that many blocks of the key's sequence (used after
+  /// blocks drawn in batches with block()).
+  Rng(std::uint64_t seed, RngStream stream, std::uint64_t step, std::uint32_t id, std::uint32_t firstBlock = 0)
+      : key_(key(seed)), ctr_(counter(stream, step, id, firstBlock)) {
     refill();
   }
+
+  /// The key and counter of block `sub` of (seed, stream, step, id).
+  static Engine::key_type key(std::uint64_t seed) {
+    return {{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};
+  }
+  static Engine::ctr_type counter(RngStream stream, std::uint64_t step, std::uint32_t id, std::uint32_t sub) {
+    return {{id, static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
+             (static_cast<std::uint32_t>(stream) << 24) | sub}};
+  }
+  /// A uniform in (0, 1) from one 32-bit word.
+  static double unitOpen(std::uint32_t w) { return (static_cast<double>(w) + 0.5) * 0x1.0p-32; }
 
   /// Next raw 32-bit word.
   std::uint32_t u32() {
@@ -63,9 +76,16 @@ class Rng {
   }
   /// Gamma(shape, 1) variate (Marsaglia-Tsang; shape < 1 by boosting).
   double gamma(double shape);
+  /// Gamma(k, 1) for a whole k >= 1: minus the log of a product of k uniforms.
+  /// Much cheaper than gamma() for the small k of SRD cells.
+  double gammaInteger(int k) {
+    if (k > 64) return gamma(k);  // the product could underflow
+    double prod = 1.0;
+    for (int i = 0; i < k; ++i) prod *= unitOpen(u32());
+    return -std::log(prod);
+  }
 
-  /// The raw Philox block for (key, counter): exposed for known-answer tests.
-  using Engine = r123::Philox4x32;
+  /// The raw Philox block for (key, counter); loops over it vectorise.
   static Engine::ctr_type block(Engine::ctr_type ctr, Engine::key_type key) {
     return Engine{}(ctr, key);
   }

@@ -131,6 +131,8 @@ const std::vector<Key>& keys() {
                    "top up wall-cut cells with virtual particles (no slip)"),
       CLOGSIM_CHOICE("solvent.thermostat", solvent.thermostat, kThermostat,
                      "mbs: Maxwell-Boltzmann scaling per cell; none"),
+      CLOGSIM_INTEGER("solvent.thermostat_interval", solvent.thermostatInterval, "steps",
+                      "apply the thermostat every this many collisions"),
       CLOGSIM_CHOICE("solvent.initial_velocities", solvent.initialVelocities, kInitVel,
                      "maxwell: Maxwell-Boltzmann at kT; equal_speed: all at sqrt(2kT/m)"),
       CLOGSIM_INTEGER("solvent.sort_interval", solvent.sortInterval, "steps",
@@ -231,6 +233,7 @@ void Config::validate() const {
   require(solvent.alphaDeg > 0.0 && solvent.alphaDeg < 180.0,
           "solvent.alpha_deg = " + formatDouble(solvent.alphaDeg) + ": must lie in (0, 180) degrees");
   require(solvent.sortInterval >= 0, "solvent.sort_interval must be >= 0");
+  require(solvent.thermostatInterval >= 1, "solvent.thermostat_interval must be >= 1 step");
   const double n = solvent.density * box.area();
   require(n >= 1.0, "solvent.density * box area gives no particle at all");
   require(n < 4.0e9, "too many solvent particles (at most 4e9)");
@@ -241,7 +244,7 @@ void Config::validate() const {
   require(output.sampleInterval >= 1, "output.sample_interval must be >= 1 step");
   require(output.profileBins >= 0 && output.profileBins <= 100000, "output.profile_bins must be in [0, 100000]");
   // Streaming assumes a particle never crosses the whole channel in one step.
-  const double vmax = 20.0 * std::sqrt(solvent.kT / solvent.mass) + std::fabs(solvent.bodyForce) * solvent.dt;
+  const double vmax = 10.0 * std::sqrt(solvent.kT / solvent.mass) + std::fabs(solvent.bodyForce) * solvent.dt;
   require(vmax * solvent.dt < box.lx,
           "solvent.dt is too long for the box: a thermal particle would cross it in one step");
 }

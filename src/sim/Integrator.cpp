@@ -24,7 +24,6 @@ void Integrator::step(State& state) {
 
 #pragma omp parallel
   {
-    collision_.clearSums();
     // 1 + 3a. Stream and bin, one fixed chunk of particles per iteration.
 #pragma omp for schedule(static, 1)
     for (int k = 0; k < SrdCollision::kChunks; ++k) {

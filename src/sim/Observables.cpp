@@ -80,9 +80,9 @@ FlowMoments measureFlow(const State& s) {
   return f;
 }
 
-VelocityProfile::VelocityProfile(const Box& box, int bins)
+VelocityProfile::VelocityProfile(const Box& box, int bins, std::int64_t samplesPerBlock)
     : lx_(box.lx), width_(box.lx / static_cast<double>(bins)), sumVy_(bins, 0.0), sumVx_(bins, 0.0),
-      count_(bins, 0.0) {}
+      count_(bins, 0.0), samplesPerBlock_(samplesPerBlock), blockVy_(bins, 0.0) {}
 
 void VelocityProfile::sample(const State& s) {
   const SolventParticles& p = s.solvent;
@@ -97,38 +97,66 @@ void VelocityProfile::sample(const State& s) {
       a.vy[j] += p.vy[i];
     }
   });
+  std::vector<double> n(nb, 0.0), vy(nb, 0.0);
   for (const StripSums& a : part)
     for (int j = 0; j < nb; ++j) {
-      count_[j] += a.n[j];
+      n[j] += a.n[j];
+      vy[j] += a.vy[j];
       sumVx_[j] += a.vx[j];
-      sumVy_[j] += a.vy[j];
     }
+  for (int j = 0; j < nb; ++j) {
+    count_[j] += n[j];
+    sumVy_[j] += vy[j];
+    blockVy_[j] += n[j] > 0 ? vy[j] / n[j] : 0.0;
+  }
   ++samples_;
+  if (samplesPerBlock_ > 0 && samples_ % samplesPerBlock_ == 0) {
+    for (double& v : blockVy_) v /= static_cast<double>(samplesPerBlock_);
+    blockMeans_.push_back(blockVy_);
+    std::fill(blockVy_.begin(), blockVy_.end(), 0.0);
+  }
 }
 
-ParabolaFit VelocityProfile::fit(double bodyForce) const {
-  const int nb = bins();
+ParabolaFit VelocityProfile::fitMeans(const std::vector<double>& x, const std::vector<double>& v, double lx,
+                                      double g) {
+  const auto nb = static_cast<Eigen::Index>(x.size());
   Eigen::MatrixXd A(nb, 3);
-  Eigen::VectorXd v(nb);
-  for (int b = 0; b < nb; ++b) {
-    const double x = binCentre(b);
-    A(b, 0) = 1.0;
-    A(b, 1) = x;
-    A(b, 2) = x * x;
-    v(b) = vy(b);
+  Eigen::VectorXd b(nb);
+  for (Eigen::Index i = 0; i < nb; ++i) {
+    A(i, 0) = 1.0;
+    A(i, 1) = x[i];
+    A(i, 2) = x[i] * x[i];
+    b(i) = v[i];
   }
-  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(v);
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
   ParabolaFit f;
   f.c0 = c(0);
   f.c1 = c(1);
   f.c2 = c(2);
-  f.viscosity = f.c2 != 0.0 ? -bodyForce / (2.0 * f.c2) : 0.0;
-  f.centreVelocity = f.at(0.5 * lx_);
+  f.viscosity = f.c2 != 0.0 ? -g / (2.0 * f.c2) : 0.0;
+  f.centreVelocity = f.at(0.5 * lx);
   if (f.centreVelocity != 0.0) {
     f.slipLow = f.at(0.0) / f.centreVelocity;
-    f.slipHigh = f.at(lx_) / f.centreVelocity;
+    f.slipHigh = f.at(lx) / f.centreVelocity;
   }
   return f;
+}
+
+ParabolaFit VelocityProfile::fit(double bodyForce) const {
+  std::vector<double> x(bins()), v(bins());
+  for (int b = 0; b < bins(); ++b) {
+    x[b] = binCentre(b);
+    v[b] = vy(b);
+  }
+  return fitMeans(x, v, lx_, bodyForce);
+}
+
+std::vector<ParabolaFit> VelocityProfile::blockFits(double bodyForce) const {
+  std::vector<double> x(bins());
+  for (int b = 0; b < bins(); ++b) x[b] = binCentre(b);
+  std::vector<ParabolaFit> fits;
+  for (const std::vector<double>& v : blockMeans_) fits.push_back(fitMeans(x, v, lx_, bodyForce));
+  return fits;
 }
 
 }  // namespace clogsim

@@ -39,7 +39,9 @@ struct ParabolaFit {
 /// Averages v_y(x), v_x(x) and the density over strips across the channel.
 class VelocityProfile {
  public:
-  VelocityProfile(const Box& box, int bins);
+  /// samplesPerBlock > 0 also keeps the mean profile of every block of that
+  /// many samples, for error estimates (blockFits).
+  VelocityProfile(const Box& box, int bins, std::int64_t samplesPerBlock = 0);
   void sample(const State& s);
   int bins() const { return static_cast<int>(count_.size()); }
   std::int64_t samples() const { return samples_; }
@@ -53,9 +55,18 @@ class VelocityProfile {
   /// Least-squares parabola through the strip means (each strip weighted equally).
   ParabolaFit fit(double bodyForce) const;
 
+  /// Fits of the profile over each complete block of samples: their spread
+  /// estimates the statistical error of fit(), if blocks outlast the flow's
+  /// correlation time.
+  std::vector<ParabolaFit> blockFits(double bodyForce) const;
+
  private:
+  static ParabolaFit fitMeans(const std::vector<double>& x, const std::vector<double>& v, double lx, double g);
   double lx_, width_;
   std::vector<double> sumVy_, sumVx_, count_;
+  std::int64_t samplesPerBlock_;
+  std::vector<double> blockVy_;                // sum of strip means in the current block
+  std::vector<std::vector<double>> blockMeans_;  // strip means of v_y, per complete block
   std::int64_t samples_ = 0;
 };
 

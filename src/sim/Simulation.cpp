@@ -78,7 +78,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
                          "(<v_y> Lx); temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
                          "step,time,mean_vx,mean_vy,flux,temperature,px,py,kinetic_energy\n");
   const int bins = c.output.profileBins > 0 ? c.output.profileBins : c.box.lx;
-  VelocityProfile profile(c.box, bins);
+  // Eight blocks of samples for the error bars of the fit.
+  const std::int64_t sampled = (c.run.steps - std::min(c.run.steps, c.run.warmup)) / c.output.sampleInterval;
+  VelocityProfile profile(c.box, bins, std::max<std::int64_t>(1, sampled / 8));
 
   auto writeRow = [&](const FlowMoments& f) {
     series.write(row({static_cast<double>(state_.step), state_.time(), f.meanVx, f.meanVy, f.flux, f.temperature,
@@ -116,6 +118,21 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
 
   if (profile.samples() > 0) {
     sum.fit = profile.fit(g);
+    const std::vector<ParabolaFit> blocks = profile.blockFits(g);
+    if (blocks.size() >= 2) {
+      auto stderrOf = [&](auto get) {
+        double m = 0, m2 = 0;
+        for (const ParabolaFit& b : blocks) {
+          m += get(b);
+          m2 += get(b) * get(b);
+        }
+        const double nb = static_cast<double>(blocks.size());
+        m /= nb;
+        return std::sqrt(std::max(0.0, m2 / nb - m * m) / (nb - 1.0));
+      };
+      sum.viscosityError = stderrOf([](const ParabolaFit& f) { return f.viscosity; });
+      sum.slipError = stderrOf([](const ParabolaFit& f) { return 0.5 * (f.slipLow + f.slipHigh); });
+    }
     std::ostringstream os;
     os << provenanceComment()
        << "# velocity profile across the channel, averaged over " << profile.samples()
@@ -140,11 +157,22 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
      << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
      << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";
   if (profile.samples() > 0 && c.box.walls() && g != 0.0) {
-    os << "fitted kinematic viscosity:   " << sum.fit.viscosity << " a0^2/t0 ("
+    const double tau = c.box.lx * c.box.lx / (units::pi * units::pi * sum.analyticViscosity);
+    os << "fitted kinematic viscosity:   " << sum.fit.viscosity << " +- " << sum.viscosityError << " a0^2/t0 ("
        << 100.0 * (sum.fit.viscosity / sum.analyticViscosity - 1.0) << " % from analytic)\n"
+       << "  (error: spread of 8 time blocks; the slowest flow mode lives tau = W^2/(pi^2 nu) = " << tau
+       << " t0, and the average spans " << static_cast<double>(c.run.steps - c.run.warmup) * c.solvent.dt / tau
+       << " tau)\n";
+    sum.steady = static_cast<double>(c.run.warmup) * c.solvent.dt >= 3.0 * tau;
+    if (!sum.steady)
+      os << "  WARNING: run.warmup is under 3 tau: the flow was still developing and the fit does not\n"
+            "  measure the viscosity; set run.warmup to at least "
+         << static_cast<std::int64_t>(std::ceil(4.0 * tau / c.solvent.dt)) << " steps.\n";
+    os
        << "centre-line velocity: " << sum.fit.centreVelocity << " a0/t0 (analytic "
        << poiseuilleVelocity(0.5 * c.box.lx, c.box.lx, g, sum.analyticViscosity) << ")\n"
-       << "wall slip (fit at x=0, x=Lx over centre): " << sum.fit.slipLow << ", " << sum.fit.slipHigh << "\n";
+       << "wall slip (fit at x=0, x=Lx over centre): " << sum.fit.slipLow << ", " << sum.fit.slipHigh << " +- "
+       << sum.slipError << "\n";
   }
   writeFileAtomic((dir / "summary.txt").string(), os.str());
   return sum;

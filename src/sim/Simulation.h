@@ -23,6 +23,9 @@ struct RunSummary {
   double seconds = 0.0;
   double particleStepsPerSecond = 0.0;
   ParabolaFit fit;
+  double viscosityError = 0.0;  ///< standard error from time blocks, a0^2/t0
+  double slipError = 0.0;       ///< standard error of the mean wall slip
+  bool steady = false;          ///< warm-up of at least 3 slowest-mode lifetimes: the fit means something
   double analyticViscosity = 0.0;  ///< kinematic, a0^2/t0
   double meanTemperature = 0.0;    ///< over the time-series rows after warm-up
 };

@@ -25,6 +25,11 @@ struct SolventParams {
   bool gridShift = true;     ///< random grid shift each step
   bool virtualWallParticles = true;  ///< top up wall-cut cells to M
   Thermostat thermostat = Thermostat::MaxwellBoltzmannScaling;
+  /// Thermostat every this many collisions. Rescaling every cell at every
+  /// collision randomises relative speeds so often that it shifts the
+  /// viscosity (measured: +2 % at alpha = 90, -4 % at 130); every 10th keeps
+  /// the temperature within 0.1 % under the study's driving.
+  int thermostatInterval = 10;
   InitialVelocities initialVelocities = InitialVelocities::Maxwell;
   int sortInterval = 20;     ///< re-sort particles by cell every this many steps (0 = never)
 };

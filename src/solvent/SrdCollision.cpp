@@ -1,5 +1,6 @@
 #include "solvent/SrdCollision.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Units.h"
@@ -13,57 +14,103 @@ SrdCollision::SrdCollision(const Box& box, const SolventParams& params)
   cosA_ = std::cos(alpha);
   sinA_ = std::sin(alpha);
   for (auto& s : sums_) s.assign(grid_.cellCount(), CellSums{0, 0, 0, 0});
-}
-
-void SrdCollision::clearSums() {
-  const auto n = static_cast<std::ptrdiff_t>(grid_.cellCount());
-  for (auto& s : sums_) {
-    CellSums* d = s.data();
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t c = 0; c < n; ++c) d[c] = CellSums{0, 0, 0, 0};
-  }
+  rotation_.assign(grid_.cellCount(), CellRotation{0, 0, 1, 0});
 }
 
 void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
+  // Cells are done in tiles, in loops over the tile that the compiler
+  // vectorises: the cell totals, the random words (two Philox blocks per
+  // cell: word 0 gives the rotation sign, the other seven the uniforms of the
+  // thermostat), then u and the thermostat factor. Wall-cut cells and cells
+  // with more than kWords particles take a scalar path that continues the
+  // same counter sequence with Rng.
+  constexpr int kTile = 256;
+  constexpr int kWords = 8;
   const auto ncell = static_cast<std::ptrdiff_t>(grid_.cellCount());
   const double m = params_.mass, kT = params_.kT, M = params_.density;
-  const bool thermostat = params_.thermostat == Thermostat::MaxwellBoltzmannScaling;
+  const bool thermostat = params_.thermostat == Thermostat::MaxwellBoltzmannScaling &&
+                          step % static_cast<std::uint64_t>(params_.thermostatInterval) == 0;
   const bool fill = params_.virtualWallParticles && grid_.walls();
+  const auto key = Rng::key(seed);
+  const std::ptrdiff_t tiles = (ncell + kTile - 1) / kTile;
 #pragma omp for schedule(static)
-  for (std::ptrdiff_t c = 0; c < ncell; ++c) {
-    CellSums t = sums_[0][c];
-    for (int k = 1; k < kChunks; ++k) {
-      const CellSums& o = sums_[k][c];
-      t.n += o.n;
-      t.px += o.px;
-      t.py += o.py;
-      t.v2 += o.v2;
+  for (std::ptrdiff_t tile = 0; tile < tiles; ++tile) {
+    const std::ptrdiff_t c0 = tile * kTile;
+    const int len = static_cast<int>(std::min<std::ptrdiff_t>(kTile, ncell - c0));
+    alignas(64) std::uint32_t words[kWords][kTile];
+    alignas(64) double n[kTile], px[kTile], py[kTile], v2[kTile];
+    alignas(64) double vn[kTile], vpx[kTile], vpy[kTile];  // virtual particles: count, momentum
+    for (int j = 0; j < len; ++j) {
+      CellSums t = sums_[0][c0 + j];
+      for (int k = 1; k < kChunks; ++k) {
+        const CellSums& o = sums_[k][c0 + j];
+        t.n += o.n;
+        t.px += o.px;
+        t.py += o.py;
+        t.v2 += o.v2;
+      }
+      for (auto& chunk : sums_) chunk[c0 + j] = CellSums{0, 0, 0, 0};  // ready for the next step
+      n[j] = t.n;
+      px[j] = t.px;
+      py[j] = t.py;
+      v2[j] = t.v2;
+      vn[j] = vpx[j] = vpy[j] = 0.0;
     }
-    CellSums& out = sums_[0][c];
-    if (t.n == 0.0) continue;  // no particle will read this cell
-    Rng rng(seed, RngStream::Collision, step, static_cast<std::uint32_t>(c));
-    const double sign = (rng.u32() & 1u) ? 1.0 : -1.0;
-
-    // Centre-of-mass velocity, with the virtual particles of a wall-cut cell.
-    double mass = t.n * m, Px = t.px * m, Py = t.py * m, nTotal = t.n;
-    if (fill && grid_.isWallColumn(grid_.columnOfCell(static_cast<std::size_t>(c)))) {
-      Rng wallRng(seed, RngStream::WallFill, step, static_cast<std::uint32_t>(c));
-      const VirtualFill v = fillWallCell(t.n, M, m, kT, 0.0, wallRng);
-      mass += v.count * m;
-      Px += v.px;
-      Py += v.py;
-      nTotal += v.count;
+    for (int sub = 0; sub < 2; ++sub) {
+      for (int j = 0; j < len; ++j) {
+        const auto r = Rng::block(
+            Rng::counter(RngStream::Collision, step, static_cast<std::uint32_t>(c0 + j), static_cast<std::uint32_t>(sub)),
+            key);
+        for (int w = 0; w < 4; ++w) words[4 * sub + w][j] = r.v[w];
+      }
     }
-    const double ux = Px / mass, uy = Py / mass;
-
-    double scale = 1.0;
-    if (thermostat) {
-      // Relative kinetic energy of the real particles about u.
-      const double e = 0.5 * m * (t.v2 - 2.0 * (ux * t.px + uy * t.py) + t.n * (ux * ux + uy * uy));
-      const double shape = t.n * (1.0 - 1.0 / nTotal);  // d/2 (n - n/nTotal), d = 2
-      if (shape > 0.0 && e > 0.0) scale = std::sqrt(kT * rng.gamma(shape) / e);
+    if (fill) {  // the two wall-cut columns: 0 and lx (the last)
+      const int ncx = grid_.columns();
+      int column = grid_.columnOfCell(static_cast<std::size_t>(c0));  // one division per tile
+      for (int j = 0; j < len; ++j) {
+        if (column == 0 || column == ncx - 1) {
+          Rng wallRng(seed, RngStream::WallFill, step, static_cast<std::uint32_t>(c0 + j));
+          const VirtualFill v = fillWallCell(n[j], M, m, kT, 0.0, wallRng);
+          vn[j] = v.count;
+          vpx[j] = v.px;
+          vpy[j] = v.py;
+        }
+        if (++column == ncx) column = 0;
+      }
     }
-    out = CellSums{ux, uy, scale * cosA_, sign * scale * sinA_};
+    alignas(64) double ux[kTile], uy[kTile], e[kTile], scale[kTile];
+    for (int j = 0; j < len; ++j) {  // vectorised: no branches
+      // Centre-of-mass velocity, with the virtual particles of a wall-cut cell.
+      const double nTotal = n[j] + vn[j];
+      const double mass = nTotal > 0.0 ? nTotal * m : m;
+      ux[j] = (px[j] * m + vpx[j]) / mass;
+      uy[j] = (py[j] * m + vpy[j]) / mass;
+      // Relative kinetic energy of the real particles about u, and its
+      // canonical draw: Gamma(n - 1) = -log(product of n - 1 uniforms) in a
+      // bulk cell (d/2 (n - 1) degrees of freedom, d = 2).
+      e[j] = 0.5 * m * (v2[j] - 2.0 * (ux[j] * px[j] + uy[j] * py[j]) + n[j] * (ux[j] * ux[j] + uy[j] * uy[j]));
+      const double k = n[j] - 1.0;
+      double prod = 1.0;
+      for (int w = 1; w < kWords; ++w) prod *= (w <= k) ? Rng::unitOpen(words[w][j]) : 1.0;
+      const double ratio = (k >= 1.0 && e[j] > 0.0) ? -std::log(prod) * kT / e[j] : 1.0;
+      scale[j] = std::sqrt(ratio);
+    }
+    if (!thermostat) std::fill(scale, scale + len, 1.0);
+    for (int j = 0; j < len; ++j) {
+      if (thermostat && (vn[j] > 0.0 || n[j] > kWords)) {
+        // Scalar path: a fractional shape d/2 (n - n/nTotal) in a wall-cut
+        // cell, or more particles than words.
+        const double shape = n[j] * (1.0 - 1.0 / (n[j] + vn[j]));
+        scale[j] = 1.0;
+        if (shape > 0.0 && e[j] > 0.0) {
+          Rng rng(seed, RngStream::Collision, step, static_cast<std::uint32_t>(c0 + j), 2);
+          const double g = vn[j] > 0.0 ? rng.gamma(shape) : rng.gammaInteger(static_cast<int>(n[j]) - 1);
+          scale[j] = std::sqrt(kT * g / e[j]);
+        }
+      }
+      const double sign = (words[0][j] & 1u) ? 1.0 : -1.0;
+      rotation_[c0 + j] = CellRotation{ux[j], uy[j], scale[j] * cosA_, sign * scale[j] * sinA_};
+    }
   }
 }
 

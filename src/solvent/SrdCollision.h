@@ -39,8 +39,6 @@ class SrdCollision {
     end = n * static_cast<std::size_t>(k + 1) / kChunks;
   }
 
-  /// Zeroes the cell sums (call inside a parallel region, all threads).
-  void clearSums();
   /// Adds particle i to the sums of chunk k and records its cell.
   void bin(int k, SolventParticles& p, std::size_t i, const GridShift& s) {
     const std::uint32_t c = grid_.cellOf(p.x[i], p.y[i], s);
@@ -52,31 +50,36 @@ class SrdCollision {
     a.py += vy;
     a.v2 += vx * vx + vy * vy;
   }
-  /// Turns the sums into one rotation per cell (call inside a parallel region).
+  /// Turns the sums into one rotation per cell and zeroes the sums (call
+  /// inside a parallel region).
   void computeRotations(std::uint64_t seed, std::uint64_t step);
   /// Applies the cell rotation to particle i.
   void rotate(SolventParticles& p, std::size_t i) const {
-    const auto& [ux, uy, rc, rs] = sums_[0][p.cell[i]];  // see CellSums
-    const double dx = p.vx[i] - ux, dy = p.vy[i] - uy;
-    p.vx[i] = ux + rc * dx - rs * dy;
-    p.vy[i] = uy + rs * dx + rc * dy;
+    const CellRotation& r = rotation_[p.cell[i]];
+    const double dx = p.vx[i] - r.ux, dy = p.vy[i] - r.uy;
+    p.vx[i] = r.ux + r.c * dx - r.s * dy;
+    p.vy[i] = r.uy + r.s * dx + r.c * dy;
   }
 
   /// Bytes held per cell.
-  static constexpr std::size_t bytesPerCell() { return kChunks * 4 * sizeof(double); }
+  static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(CellSums) + sizeof(CellRotation); }
   std::size_t bytes() const { return grid_.cellCount() * bytesPerCell(); }
 
  private:
-  // Per-chunk sums over the particles of one cell: count, momentum / m, and
-  // sum of v^2. After computeRotations, chunk 0's entry is reused (to keep the
-  // memory per particle low) for the cell's rotation {ux, uy, s cos, +-s sin}.
+  // Per-chunk sums over the particles of one cell: count, momentum / m and
+  // sum of v^2.
   struct CellSums {
     double n, px, py, v2;
+  };
+  // v' = u + [c -s; s c] (v - u): rotation by +-alpha times the thermostat factor.
+  struct CellRotation {
+    double ux, uy, c, s;
   };
   CellGrid grid_;
   SolventParams params_;
   double cosA_, sinA_;
   std::vector<CellSums> sums_[kChunks];
+  std::vector<CellRotation> rotation_;
 };
 
 }  // namespace clogsim

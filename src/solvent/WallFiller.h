@@ -4,6 +4,14 @@
 // particles moving with the wall. Only their summed momentum matters for the
 // collision; it is Gaussian with mean (M - n) m u_wall and variance
 // (M - n) m kT per component.
+//
+// Measured consequence (tests/test_physics_solvent.cpp): in the collision-
+// dominated regime of the study (lambda = 0.1 a0) the walls are not exactly
+// no-slip; Poiseuille flow shows a slip length of about 0.2 a0, i.e. a wall
+// velocity of 4b/W of the centre line (1 % in the 75-cell capillary, 2.7 %
+// at W = 30). Virtual particles at rest stand for wall fluid at rest, where
+// the mirror image of a sheared flow would move backwards, so the wall cell
+// transfers less stress than a bulk cell would (a0/6 by that estimate).
 #include <cmath>
 
 #include "core/Random.h"

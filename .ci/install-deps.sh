@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package clogsim needs to build, test and render.
+# Idempotent: does nothing when all of them are already installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake git pkg-config   # toolchain (g++ 12, C++20, OpenMP)
+  libeigen3-dev                          # small dense linear algebra (profile fits)
+  libcli11-dev                           # command line
+  libtomlplusplus-dev                    # TOML config files
+  librandom123-dev                       # counter-based random numbers (Philox)
+  catch2                                 # tests (Catch2 v2)
+  libhdf5-dev                            # checkpoints and trajectories
+  paraview-dev python3-paraview          # VTK 9.2 (ParaView 5.11) and pvpython
+  libosmesa6-dev                         # off-screen OpenGL without X
+  ffmpeg                                 # movies
+  lammps openmpi-bin                     # the reference benchmark (fix srd)
+  xvfb xauth                             # pvbatch screenshots (ParaView is X-only)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  SUDO=sudo
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

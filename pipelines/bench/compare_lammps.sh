@@ -1,0 +1,204 @@
+#!/usr/bin/env bash
+# Compare clogsim's SRD solvent speed with LAMMPS's `fix srd` on the same
+# fluid (75 x 450 cells, 5 particles per cell, dt 0.1, random grid shift),
+# on 1 core and on 2 cores, and print both figures and their ratio.
+#
+# See pipelines/bench/README.md. Run with --help for the options.
+set -euo pipefail
+shopt -s inherit_errexit  # let failures inside $(...) stop the script too
+
+usage() {
+  cat <<'EOF'
+Usage: pipelines/bench/compare_lammps.sh [--steps N] [--repeat R] [--walls]
+
+  --steps N    timed steps per run, for both codes (env NSTEPS, default 1000)
+  --repeat R   run every case R times and keep the fastest (env REPEAT, default 1)
+  --walls      also time clogsim in its production setup (no-slip walls in x,
+               MBS thermostat) as an extra, not like-for-like, row
+  -h, --help   this text
+
+Environment:
+  CLOGSIM            clogsim binary            (default <repo>/build/clogsim)
+  CLOGSIM_LAMMPS_REF folder holding in.pure    (default <repo>/../shared/reference/lammps)
+  LMP                LAMMPS binary             (default lmp)
+  MPIRUN             MPI launcher              (default mpirun)
+  MPIRUN_FLAGS       extra launcher flags, split on spaces (e.g. "--oversubscribe")
+EOF
+}
+
+die() {
+  echo "compare_lammps.sh: error: $*" >&2
+  exit 1
+}
+
+script_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo_root="$(cd "${script_dir}/../.." && pwd)"
+
+nsteps="${NSTEPS:-1000}"
+repeat="${REPEAT:-1}"
+walls=0
+
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --steps) [[ $# -ge 2 ]] || die "--steps needs a value"; nsteps="$2"; shift 2 ;;
+    --steps=*) nsteps="${1#*=}"; shift ;;
+    --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
+    --repeat=*) repeat="${1#*=}"; shift ;;
+    --walls) walls=1; shift ;;
+    -h|--help) usage; exit 0 ;;
+    *) usage >&2; die "unknown argument: $1" ;;
+  esac
+done
+
+[[ "$nsteps" =~ ^[1-9][0-9]*$ ]] || die "--steps / NSTEPS must be a positive integer (got '$nsteps')"
+[[ "$repeat" =~ ^[1-9][0-9]*$ ]] || die "--repeat / REPEAT must be a positive integer (got '$repeat')"
+
+# ---- locate everything, fail early and clearly -------------------------------
+clogsim="${CLOGSIM:-${repo_root}/build/clogsim}"
+ref_dir="${CLOGSIM_LAMMPS_REF:-${repo_root}/../shared/reference/lammps}"
+lmp="${LMP:-lmp}"
+mpirun="${MPIRUN:-mpirun}"
+
+[[ -x "$clogsim" ]] || die "clogsim binary not found or not executable: $clogsim
+  (build it first, or point CLOGSIM at it)"
+[[ -d "$ref_dir" ]] || die "LAMMPS reference folder not found: $ref_dir
+  (set CLOGSIM_LAMMPS_REF to the folder holding in.pure)"
+ref_dir="$(cd "$ref_dir" && pwd)"
+[[ -r "$ref_dir/in.pure" ]] || die "LAMMPS reference input missing: $ref_dir/in.pure"
+command -v "$lmp" >/dev/null 2>&1 || die "LAMMPS binary '$lmp' not found in PATH
+  (Debian/Ubuntu: apt-get install lammps; or set LMP)"
+command -v "$mpirun" >/dev/null 2>&1 || die "MPI launcher '$mpirun' not found in PATH
+  (Debian/Ubuntu: apt-get install openmpi-bin; or set MPIRUN)"
+
+# OpenMPI launcher flags: root needs --allow-run-as-root; a box with fewer
+# than 2 cores needs --oversubscribe to start 2 ranks.
+mpi_flags=()
+if [[ "$(id -u)" -eq 0 ]]; then mpi_flags+=(--allow-run-as-root); fi
+ncores="$(nproc 2>/dev/null || echo 1)"
+if [[ "$ncores" -lt 2 ]]; then mpi_flags+=(--oversubscribe); fi
+if [[ -n "${MPIRUN_FLAGS:-}" ]]; then
+  read -r -a extra_flags <<<"$MPIRUN_FLAGS"
+  mpi_flags+=("${extra_flags[@]}")
+fi
+# Containers often forbid the ptrace-based shared-memory copy; this keeps
+# OpenMPI from printing errors (or failing) there. Harmless elsewhere.
+export OMPI_MCA_btl_vader_single_copy_mechanism="${OMPI_MCA_btl_vader_single_copy_mechanism:-none}"
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+# ---- helpers --------------------------------------------------------------------
+# fail_run WHAT OUTFILE [REASON]: show the tail of a run's output and stop.
+fail_run() {
+  local what="$1" out="$2" reason="${3:-the command failed}"
+  echo "---- last lines printed by $what ----" >&2
+  tail -n 25 "$out" >&2 || true
+  echo "----" >&2
+  die "$what: $reason"
+}
+
+# lammps_once NP -> "<steps/s> <M particle-steps/s> <atoms>" from the last run.
+lammps_once() {
+  local np="$1" out="$work/lammps.np$1.txt"
+  local cmd=("$lmp" -in "$ref_dir/in.pure" -var SORTF 1000 -var NSTEPS "$nsteps" -log none)
+  if [[ "$np" -gt 1 ]]; then cmd=("$mpirun" "${mpi_flags[@]}" -np "$np" "${cmd[@]}"); fi
+  # Run from a scratch folder so nothing is ever written next to the inputs.
+  if ! (cd "$work" && OMP_NUM_THREADS=1 "${cmd[@]}") >"$out" 2>&1; then
+    echo "command: ${cmd[*]}" >&2
+    fail_run "LAMMPS ($np process(es))" "$out"
+  fi
+  # "Loop time of X on P procs for N steps with A atoms" -- keep the last one.
+  local line
+  line="$(grep '^Loop time of' "$out" | tail -n 1 || true)"
+  [[ -n "$line" ]] || fail_run "LAMMPS ($np process(es))" "$out" "no 'Loop time' line in its output"
+  awk -v np="$np" -v want="$nsteps" '{
+      x = $4; p = $6; n = $9; a = $12
+      if (p != np) { printf "LAMMPS ran on %s procs, expected %s (mpirun and lmp built for different MPIs?)\n", p, np > "/dev/stderr"; exit 2 }
+      if (n != want) { printf "LAMMPS timed %s steps, expected %s\n", n, want > "/dev/stderr"; exit 2 }
+      if (x <= 0) { print "LAMMPS loop time is not positive" > "/dev/stderr"; exit 2 }
+      printf "%.1f %.1f %d\n", n / x, n / x * a / 1e6, a
+    }' <<<"$line" || fail_run "LAMMPS ($np process(es))" "$out" "unexpected timing line: $line"
+}
+
+# clogsim_once THREADS MODE -> "<steps/s> <M particle-steps/s> <particles>"
+# MODE: bulk  = periodic box, no thermostat (like in.pure)
+#       walls = the default production setup (walls in x, MBS thermostat)
+clogsim_once() {
+  local threads="$1" mode="$2" out="$work/clogsim.$2.t$1.txt"
+  local cmd=("$clogsim" bench srd --threads "$threads" --steps "$nsteps" --warmup 100)
+  if [[ "$mode" == bulk ]]; then
+    cmd+=(--set box.x_boundary=periodic --set solvent.thermostat=none)
+  fi
+  if ! "${cmd[@]}" >"$out" 2>&1; then
+    echo "command: ${cmd[*]}" >&2
+    fail_run "clogsim ($threads thread(s), $mode)" "$out"
+  fi
+  awk -v want="$threads" '
+      /^SRD steps\/s:/        { sps = $3 }
+      /^particle-steps\/s:/   { mps = $2 }
+      /^threads:/             { thr = $2 }
+      /^bench srd:/           { for (i = 1; i < NF; i++) if ($(i + 1) ~ /^particles/) n = $i }
+      END {
+        if (sps == "" || mps == "") { print "clogsim printed no speed lines" > "/dev/stderr"; exit 2 }
+        if (thr != "" && thr != want) { printf "clogsim used %s threads, expected %s\n", thr, want > "/dev/stderr"; exit 2 }
+        printf "%.1f %.1f %s\n", sps, mps, (n == "" ? "?" : n)
+      }' "$out" || fail_run "clogsim ($threads thread(s), $mode)" "$out" "could not read its speed lines"
+}
+
+# best_of KIND ARGS... -> the fastest of $repeat runs (by particle-steps/s).
+best_of() {
+  local kind="$1"; shift
+  local i result best=""
+  for ((i = 1; i <= repeat; i++)); do
+    result="$("$kind" "$@")" || exit 1
+    if [[ -z "$best" ]] || awk -v a="$result" -v b="$best" 'BEGIN { split(a, x, " "); split(b, y, " "); exit !(x[2] > y[2]) }'; then
+      best="$result"
+    fi
+  done
+  echo "$best"
+}
+
+report() {  # report LABEL "<steps/s> <Mps> <n>"
+  local label="$1" sps mps n
+  read -r sps mps n <<<"$2"
+  printf '  %-38s %8s steps/s  %8s M particle-steps/s  (%s particles)\n' "$label" "$sps" "$mps" "$n"
+}
+
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "n/a" }'; }
+
+# ---- run ------------------------------------------------------------------------
+echo "clogsim vs LAMMPS fix srd: $nsteps timed steps per run, best of $repeat"
+echo "  clogsim: $clogsim"
+echo "  LAMMPS:  $(command -v "$lmp"), input $ref_dir/in.pure (-var SORTF 1000)"
+echo "  mpirun:  $mpirun ${mpi_flags[*]:-} -np 2   ($ncores cores seen)"
+echo "  like-for-like clogsim line: --set box.x_boundary=periodic --set solvent.thermostat=none"
+echo
+
+lmp1="$(best_of lammps_once 1)";       report "LAMMPS fix srd, 1 process" "$lmp1"
+lmp2="$(best_of lammps_once 2)";       report "LAMMPS fix srd, 2 MPI ranks" "$lmp2"
+cs1="$(best_of clogsim_once 1 bulk)";  report "clogsim periodic/no thermostat, 1 thr" "$cs1"
+cs2="$(best_of clogsim_once 2 bulk)";  report "clogsim periodic/no thermostat, 2 thr" "$cs2"
+if [[ "$walls" -eq 1 ]]; then
+  cw1="$(best_of clogsim_once 1 walls)"; report "clogsim walls + MBS, 1 thread" "$cw1"
+  cw2="$(best_of clogsim_once 2 walls)"; report "clogsim walls + MBS, 2 threads" "$cw2"
+fi
+
+mps() { read -r _ m _ <<<"$1"; echo "$m"; }
+count() { read -r _ _ c <<<"$1"; echo "$c"; }
+if [[ "$(count "$lmp1")" != "$(count "$cs1")" ]]; then
+  echo "warning: particle counts differ (LAMMPS $(count "$lmp1"), clogsim $(count "$cs1"))" >&2
+fi
+
+echo
+printf '%-36s %12s %12s\n' "M particle-steps/s" "1 core" "2 cores"
+printf '%-36s %12s %12s\n' "LAMMPS fix srd" "$(mps "$lmp1")" "$(mps "$lmp2")"
+printf '%-36s %12s %12s\n' "clogsim (periodic, no thermostat)" "$(mps "$cs1")" "$(mps "$cs2")"
+if [[ "$walls" -eq 1 ]]; then
+  printf '%-36s %12s %12s\n' "clogsim (walls, MBS thermostat)" "$(mps "$cw1")" "$(mps "$cw2")"
+fi
+printf '%-36s %12s %12s\n' "ratio clogsim/LAMMPS" \
+  "$(ratio "$(mps "$cs1")" "$(mps "$lmp1")")" "$(ratio "$(mps "$cs2")" "$(mps "$lmp2")")"
+if [[ "$walls" -eq 1 ]]; then
+  printf '%-36s %12s %12s\n' "ratio clogsim walls/LAMMPS" \
+    "$(ratio "$(mps "$cw1")" "$(mps "$lmp1")")" "$(ratio "$(mps "$cw2")" "$(mps "$lmp2")")"
+fi

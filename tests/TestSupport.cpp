@@ -1,0 +1,39 @@
+#include "TestSupport.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace clogsim::test {
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+std::string tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("clogsim-test-" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+int runClogsim(const std::string& args, std::string* out, std::string* err) {
+  const std::string d = tempDir("cli-capture");
+  const std::string cmd = std::string(CLOGSIM_BINARY) + " " + args + " >" + d + "/out 2>" + d + "/err </dev/null";
+  const int status = std::system(cmd.c_str());
+  if (out) *out = slurp(fs::path(d) / "out");
+  if (err) *err = slurp(fs::path(d) / "err");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace clogsim::test

@@ -1,0 +1,46 @@
+#pragma once
+// Shared helpers of the test suite: small configs and simple statistics.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "io/Config.h"
+
+namespace clogsim::test {
+
+/// A small validated config: lx x ly cells, M per cell, no output noise.
+inline Config smallConfig(int lx, int ly, XBoundary xb, double M = 5.0) {
+  Config c;
+  c.box.lx = lx;
+  c.box.ly = ly;
+  c.box.xBoundary = xb;
+  c.solvent.density = M;
+  c.run.progress = ProgressMode::Never;
+  c.validate();
+  return c;
+}
+
+/// Kolmogorov-Smirnov test of a sample against N(0, sd^2): returns the p-value
+/// from the asymptotic Kolmogorov distribution (Stephens' small-n correction).
+inline double ksNormalPValue(std::vector<double> v, double sd) {
+  std::sort(v.begin(), v.end());
+  const double n = static_cast<double>(v.size());
+  double d = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double F = 0.5 * std::erfc(-v[i] / (sd * std::sqrt(2.0)));
+    d = std::max({d, F - static_cast<double>(i) / n, static_cast<double>(i + 1) / n - F});
+  }
+  const double lambda = (std::sqrt(n) + 0.12 + 0.11 / std::sqrt(n)) * d;
+  double p = 0.0;
+  for (int k = 1; k <= 100; ++k) p += 2.0 * ((k % 2) ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
+  return std::clamp(p, 0.0, 1.0);
+}
+
+/// Runs the clogsim binary with `args`; returns the exit code and fills stderr/stdout text.
+int runClogsim(const std::string& args, std::string* out = nullptr, std::string* err = nullptr);
+
+/// A fresh empty temporary directory for one test.
+std::string tempDir(const std::string& name);
+
+}  // namespace clogsim::test
