@@ -56,6 +56,12 @@ file(GLOB CLOGSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(clogsim ${CLOGSIM_APP_SOURCES})
 target_link_libraries(clogsim PRIVATE clogsim_core CLI11::CLI11)
 
+# ---- off-screen rendering (VTK; kept out of clogsim_core) -----------------------
+option(CLOGSIM_RENDER "Build the headless VTK renderer in render/" ON)
+if(CLOGSIM_RENDER)
+  add_subdirectory(render)
+endif()
+
 # ---- tests ---------------------------------------------------------------------
 option(CLOGSIM_TESTS "Build the tests" ON)
 if(CLOGSIM_TESTS)

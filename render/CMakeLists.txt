@@ -1,0 +1,51 @@
+# clogsim_render: off-screen VTK rendering (frames, movies, image comparison).
+#
+# Debian packages: paraview-dev, libosmesa6-dev.
+# VTK comes from Debian's ParaView 5.11 (VTK 9.2, paraview-dev), not
+# libvtk9-dev, which conflicts with python3-paraview. It is X-only; the
+# OSMesa workaround in HeadlessGL.cpp makes it render with no X server.
+set(CLOGSIM_VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
+    CACHE PATH "Folder with ParaView's vtk-config.cmake")
+find_package(VTK REQUIRED
+  COMPONENTS CommonCore CommonDataModel FiltersSources ImagingCore IOImage
+             RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  PATHS ${CLOGSIM_VTK_DIR} NO_DEFAULT_PATH)
+message(STATUS "clogsim_render: VTK ${VTK_VERSION} from ${VTK_DIR}")
+
+# VTK's imported targets name GLEW::GLEW and TIFF::TIFF, which only exist
+# when the -dev packages (libglew-dev, libtiff-dev) are installed; paraview-dev
+# does not pull them in. We include neither header, and VTK's shared libraries
+# already record libGLEW.so.2.2 and libtiff.so.6 as their own dependencies, so
+# empty stand-ins are all the link needs.
+foreach(_dep GLEW::GLEW TIFF::TIFF)
+  if(NOT TARGET ${_dep})
+    add_library(${_dep} INTERFACE IMPORTED)
+  endif()
+endforeach()
+
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+
+file(GLOB CLOGSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM CLOGSIM_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/headless_demo.cpp)
+add_library(clogsim_render STATIC ${CLOGSIM_RENDER_SOURCES})
+target_include_directories(clogsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                          SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
+# Order matters: libOSMesa must come before the VTK libraries (which bring the
+# glvnd GL libraries as dependencies) so that plain gl* calls bind to OSMesa.
+target_link_libraries(clogsim_render PUBLIC ${OSMESA_LIBRARY} ${VTK_LIBRARIES} clogsim_core)
+# Every program linking this exports the GLX answers of HeadlessGL.cpp, so
+# that GLEW (a shared library) binds to them rather than to libGLX. GNU ld
+# already does so when it sees libGLEW (through VTK's DT_NEEDED) at link
+# time; the options make it independent of that.
+target_link_options(clogsim_render INTERFACE
+  "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"
+  "LINKER:--export-dynamic-symbol=glXGetCurrentDisplay"
+  "LINKER:--export-dynamic-symbol=glXQueryVersion"
+  "LINKER:--export-dynamic-symbol=glXGetClientString")
+# Registers the object-factory overrides (vtkRenderer -> vtkOpenGLRenderer,
+# text rendering through FreeType, ...) in the sources that include VTK headers.
+vtk_module_autoinit(TARGETS clogsim_render MODULES ${VTK_LIBRARIES})
+
+add_executable(headless_demo headless_demo.cpp)
+target_link_libraries(headless_demo PRIVATE clogsim_render)

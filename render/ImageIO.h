@@ -1,0 +1,26 @@
+#pragma once
+// Frames as images: read back a rendered window, write and read PNG files.
+// Images are vtkImageData of unsigned char RGB, row 0 at the bottom (VTK's
+// convention; PNG files are written top row first as usual).
+#include <vtkImageData.h>  // complete type: returned in a smart pointer
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkRenderWindow;
+
+namespace clogsim::render {
+
+/// The pixels of the last frame rendered in `window` (RGB, a detached copy).
+/// Does not render: call window->Render() first.
+vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
+
+/// Writes `image` to `path` as PNG, atomically (a temporary name, then a
+/// rename), with the program and revision in a "Software" text chunk.
+/// Throws clogsim::IoError.
+void writePng(vtkImageData* image, const std::string& path);
+
+/// Reads a PNG file as RGB (an alpha channel is dropped). Throws clogsim::IoError.
+vtkSmartPointer<vtkImageData> readPng(const std::string& path);
+
+}  // namespace clogsim::render
