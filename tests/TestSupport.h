@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/Config.h"
+#include "solvent/SolventParticles.h"
 
 namespace clogsim::test {
 
@@ -35,6 +36,13 @@ inline double ksNormalPValue(std::vector<double> v, double sd) {
   double p = 0.0;
   for (int k = 1; k <= 100; ++k) p += 2.0 * ((k % 2) ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
   return std::clamp(p, 0.0, 1.0);
+}
+
+/// Total kinetic energy sum m v^2 / 2 with m = 1, summed in particle order.
+inline double kineticEnergy(const SolventParticles& p) {
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+  return e;
 }
 
 /// Runs the clogsim binary with `args`; returns the exit code and fills stderr/stdout text.

@@ -41,11 +41,6 @@ double sum(const std::vector<double>& v) {
   for (double x : v) s += x;
   return s;
 }
-double energy(const SolventParticles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
-  return e;
-}
 
 }  // namespace
 
@@ -59,7 +54,7 @@ TEST_CASE("one collision of a 4-particle cell conserves momentum and energy to 1
       const SolventParticles p = collideOneCell(vx, vy, Thermostat::None, alpha, step);
       CHECK(std::fabs(sum(p.vx) - px) < 1e-12);
       CHECK(std::fabs(sum(p.vy) - py) < 1e-12);
-      CHECK(std::fabs(energy(p) - e0) < 1e-12 * e0);
+      CHECK(std::fabs(test::kineticEnergy(p) - e0) < 1e-12 * e0);
       // Each relative velocity is rotated by +alpha or -alpha, the same sign for all.
       const double ux = px / 4, uy = py / 4, a = alpha * M_PI / 180.0;
       int sign = 0;
@@ -84,7 +79,7 @@ TEST_CASE("the thermostat rescales relative velocities but keeps the cell moment
   CHECK(std::fabs(sum(p.vy) - sum(vy)) < 1e-12);
   double e0 = 0;
   for (std::size_t i = 0; i < vx.size(); ++i) e0 += 0.5 * (vx[i] * vx[i] + vy[i] * vy[i]);
-  CHECK(std::fabs(energy(p) - e0) > 1e-6);  // the energy did change
+  CHECK(std::fabs(test::kineticEnergy(p) - e0) > 1e-6);  // the energy did change
 }
 
 TEST_CASE("cell sums are split into chunks and added in order", "[unit][collision]") {

@@ -12,28 +12,18 @@
 
 using namespace clogsim;
 
-namespace {
-
-double totalKinetic(const SolventParticles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
-  return e;
-}
-
-}  // namespace
-
 TEST_CASE("periodic box without thermostat conserves momentum and energy over 1000 steps", "[physics]") {
   Config c = test::smallConfig(30, 30, XBoundary::Periodic);
   c.solvent.thermostat = Thermostat::None;
   Simulation sim(c);
   for (std::size_t i = 0; i < sim.state().solvent.size(); ++i) sim.state().solvent.vx[i] += 0.2;  // net flow
   const FlowMoments f0 = measureFlow(sim.state());
-  const double e0 = totalKinetic(sim.state().solvent);
+  const double e0 = test::kineticEnergy(sim.state().solvent);
   sim.advance(1000);
   const FlowMoments f1 = measureFlow(sim.state());
   const double p0 = std::hypot(f0.px, f0.py);
   CHECK(std::hypot(f1.px - f0.px, f1.py - f0.py) / p0 < 1e-10);
-  CHECK(std::fabs(totalKinetic(sim.state().solvent) - e0) / e0 < 1e-10);
+  CHECK(std::fabs(test::kineticEnergy(sim.state().solvent) - e0) / e0 < 1e-10);
 }
 
 TEST_CASE("from equal speeds, 200 collisions give a Maxwell-Boltzmann v_x distribution", "[physics]") {
