@@ -12,7 +12,6 @@ namespace clogsim {
 
 int benchSrd(const Config& config, const BenchOptions& options) {
   Simulation sim(config);
-  Integrator probe(config);
   const std::size_t n = sim.state().solvent.size();
   std::printf("%s\n", versionString().c_str());
   std::printf("bench srd: box %d x %d, %s, %zu particles (M = %g), alpha %g deg, thermostat %s, threads %d\n",
@@ -27,7 +26,7 @@ int benchSrd(const Config& config, const BenchOptions& options) {
   std::printf("steps: %lld in %.3f s\n", static_cast<long long>(options.steps), s);
   std::printf("SRD steps/s: %.1f\n", stepsPerSecond);
   std::printf("particle-steps/s: %.1f M\n", stepsPerSecond * static_cast<double>(n) / 1e6);
-  std::printf("bytes per particle: %.1f\n", probe.bytesPerParticle(n));
+  std::printf("bytes per particle: %.1f\n", sim.integrator().bytesPerParticle(n));
   std::printf("threads: %d\n", omp_get_max_threads());
   return 0;
 }

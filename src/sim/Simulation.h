@@ -37,6 +37,8 @@ class Simulation {
   State& state() { return state_; }
   const State& state() const { return state_; }
 
+  const Integrator& integrator() const { return integrator_; }
+
   /// Steps the state without any output (tests, benchmarks).
   void advance(std::int64_t steps);
 
