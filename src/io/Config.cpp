@@ -69,6 +69,8 @@ const std::vector<std::pair<std::string, XBoundary>> kXBoundary{{"walls", XBound
                                                                  {"periodic", XBoundary::Periodic}};
 const std::vector<std::pair<std::string, Thermostat>> kThermostat{
     {"mbs", Thermostat::MaxwellBoltzmannScaling}, {"none", Thermostat::None}};
+const std::vector<std::pair<std::string, WallFill>> kWallFill{{"mirror", WallFill::Mirror},
+                                                              {"rest", WallFill::Rest}};
 const std::vector<std::pair<std::string, InitialVelocities>> kInitVel{
     {"maxwell", InitialVelocities::Maxwell}, {"equal_speed", InitialVelocities::EqualSpeed}};
 const std::vector<std::pair<std::string, ProgressMode>> kProgress{
@@ -129,6 +131,10 @@ const std::vector<Key>& keys() {
       CLOGSIM_BOOL("solvent.grid_shift", solvent.gridShift, "random grid shift every step"),
       CLOGSIM_BOOL("solvent.virtual_wall_particles", solvent.virtualWallParticles,
                    "top up wall-cut cells with virtual particles (no slip)"),
+      CLOGSIM_CHOICE("solvent.wall_fill", solvent.wallFill, kWallFill,
+                     "virtual particles move as the mirror image of the near-wall fluid, or rest"),
+      CLOGSIM_INTEGER("solvent.wall_mirror_rows", solvent.wallMirrorRows, "cells",
+                      "rows on each side averaged for the mirror's reference velocity"),
       CLOGSIM_CHOICE("solvent.thermostat", solvent.thermostat, kThermostat,
                      "mbs: Maxwell-Boltzmann scaling per cell; none"),
       CLOGSIM_INTEGER("solvent.thermostat_interval", solvent.thermostatInterval, "steps",
@@ -233,6 +239,7 @@ void Config::validate() const {
   require(solvent.alphaDeg > 0.0 && solvent.alphaDeg < 180.0,
           "solvent.alpha_deg = " + formatDouble(solvent.alphaDeg) + ": must lie in (0, 180) degrees");
   require(solvent.sortInterval >= 0, "solvent.sort_interval must be >= 0");
+  require(solvent.wallMirrorRows >= 1, "solvent.wall_mirror_rows must be >= 1");
   require(solvent.thermostatInterval >= 1, "solvent.thermostat_interval must be >= 1 step");
   const double n = solvent.density * box.area();
   require(n >= 1.0, "solvent.density * box area gives no particle at all");

@@ -10,6 +10,12 @@ enum class Thermostat {
   MaxwellBoltzmannScaling,  ///< Huang et al. 2010: per cell, rescale the relative kinetic energy to a Gamma draw
 };
 
+/// Mean velocity of the virtual wall particles (see WallFiller.h).
+enum class WallFill {
+  Rest,    ///< the wall's velocity (Lamura et al. 2001)
+  Mirror,  ///< the mirror image of the fluid in front of the wall
+};
+
 enum class InitialVelocities {
   Maxwell,     ///< Maxwell-Boltzmann at kT, zero total momentum
   EqualSpeed,  ///< every particle at speed sqrt(2 kT/m), random direction (a test of relaxation)
@@ -24,6 +30,9 @@ struct SolventParams {
   double bodyForce = 0.0;    ///< g: acceleration along +y, a0/t0^2 (dP/dy = rho g)
   bool gridShift = true;     ///< random grid shift each step
   bool virtualWallParticles = true;  ///< top up wall-cut cells to M
+  WallFill wallFill = WallFill::Mirror;
+  int wallMirrorRows = 4;  ///< rows on each side whose wall cells give the mirror's reference velocity
+                           ///< (fewer in a box under 2 rows + 1 long)
   Thermostat thermostat = Thermostat::MaxwellBoltzmannScaling;
   /// Thermostat every this many collisions. Rescaling every cell at every
   /// collision randomises relative speeds so often that it shifts the

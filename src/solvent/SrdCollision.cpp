@@ -15,6 +15,29 @@ SrdCollision::SrdCollision(const Box& box, const SolventParams& params)
   sinA_ = std::sin(alpha);
   for (auto& s : sums_) s.assign(grid_.cellCount(), CellSums{0, 0, 0, 0});
   rotation_.assign(grid_.cellCount(), CellRotation{0, 0, 1, 0});
+  wallRef_.assign(static_cast<std::size_t>(2 * grid_.rows()), WallReference{});
+}
+
+void SrdCollision::computeWallReferences() {
+  const int rows = grid_.rows(), ncx = grid_.columns();
+  const int w = std::min(params_.wallMirrorRows, (rows - 1) / 2);  // each row at most once
+  for (int side = 0; side < 2; ++side) {
+    const int column = side == 0 ? 0 : ncx - 1;
+    for (int row = 0; row < rows; ++row) {
+      double n = 0, px = 0, py = 0;
+      for (int d = -w; d <= w; ++d) {
+        if (d == 0) continue;  // not the cell itself: no feedback on its own particles
+        const int r = ((row + d) % rows + rows) % rows;
+        const std::size_t c = static_cast<std::size_t>(r) * ncx + column;
+        for (const auto& chunk : sums_) {
+          n += chunk[c].n;
+          px += chunk[c].px;
+          py += chunk[c].py;
+        }
+      }
+      wallRef_[2 * row + side] = n > 0 ? WallReference{px / n, py / n, n} : WallReference{};
+    }
+  }
 }
 
 void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
@@ -33,6 +56,11 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
   const bool fill = params_.virtualWallParticles && grid_.walls();
   const auto key = Rng::key(seed);
   const std::ptrdiff_t tiles = (ncell + kTile - 1) / kTile;
+  const bool mirror = fill && params_.wallFill == WallFill::Mirror;
+  if (mirror) {
+#pragma omp single
+    computeWallReferences();  // before any tile zeroes its sums (implicit barrier)
+  }
 #pragma omp for schedule(static)
   for (std::ptrdiff_t tile = 0; tile < tiles; ++tile) {
     const std::ptrdiff_t c0 = tile * kTile;
@@ -56,7 +84,7 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
       v2[j] = t.v2;
       vn[j] = vpx[j] = vpy[j] = 0.0;
     }
-    for (int sub = 0; sub < 2; ++sub) {
+    for (int sub = 0; sub < (thermostat ? 2 : 1); ++sub) {  // words 1-7 only feed the thermostat
       for (int j = 0; j < len; ++j) {
         const auto r = Rng::block(
             Rng::counter(RngStream::Collision, step, static_cast<std::uint32_t>(c0 + j), static_cast<std::uint32_t>(sub)),
@@ -70,7 +98,9 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
       for (int j = 0; j < len; ++j) {
         if (column == 0 || column == ncx - 1) {
           Rng wallRng(seed, RngStream::WallFill, step, static_cast<std::uint32_t>(c0 + j));
-          const VirtualFill v = fillWallCell(n[j], M, m, kT, 0.0, wallRng);
+          const std::size_t row = static_cast<std::size_t>(c0 + j) / static_cast<std::size_t>(ncx);
+          const WallReference* ref = mirror ? &wallRef_[2 * row + (column == 0 ? 0 : 1)] : nullptr;
+          const VirtualFill v = fillWallCell(n[j], M, m, kT, 0.0, wallRng, ref);
           vn[j] = v.count;
           vpx[j] = v.px;
           vpy[j] = v.py;
@@ -81,21 +111,25 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
     alignas(64) double ux[kTile], uy[kTile], e[kTile], scale[kTile];
     for (int j = 0; j < len; ++j) {  // vectorised: no branches
       // Centre-of-mass velocity, with the virtual particles of a wall-cut cell.
-      const double nTotal = n[j] + vn[j];
-      const double mass = nTotal > 0.0 ? nTotal * m : m;
+      const double mass = n[j] + vn[j] > 0.0 ? (n[j] + vn[j]) * m : m;
       ux[j] = (px[j] * m + vpx[j]) / mass;
       uy[j] = (py[j] * m + vpy[j]) / mass;
-      // Relative kinetic energy of the real particles about u, and its
-      // canonical draw: Gamma(n - 1) = -log(product of n - 1 uniforms) in a
-      // bulk cell (d/2 (n - 1) degrees of freedom, d = 2).
-      e[j] = 0.5 * m * (v2[j] - 2.0 * (ux[j] * px[j] + uy[j] * py[j]) + n[j] * (ux[j] * ux[j] + uy[j] * uy[j]));
-      const double k = n[j] - 1.0;
-      double prod = 1.0;
-      for (int w = 1; w < kWords; ++w) prod *= (w <= k) ? Rng::unitOpen(words[w][j]) : 1.0;
-      const double ratio = (k >= 1.0 && e[j] > 0.0) ? -std::log(prod) * kT / e[j] : 1.0;
-      scale[j] = std::sqrt(ratio);
     }
-    if (!thermostat) std::fill(scale, scale + len, 1.0);
+    if (thermostat) {
+      for (int j = 0; j < len; ++j) {  // vectorised: no branches
+        // Relative kinetic energy of the real particles about u, and its
+        // canonical draw: Gamma(n - 1) = -log(product of n - 1 uniforms) in
+        // a bulk cell (d/2 (n - 1) degrees of freedom, d = 2).
+        e[j] = 0.5 * m * (v2[j] - 2.0 * (ux[j] * px[j] + uy[j] * py[j]) + n[j] * (ux[j] * ux[j] + uy[j] * uy[j]));
+        const double k = n[j] - 1.0;
+        double prod = 1.0;
+        for (int w = 1; w < kWords; ++w) prod *= (w <= k) ? Rng::unitOpen(words[w][j]) : 1.0;
+        const double ratio = (k >= 1.0 && e[j] > 0.0) ? -std::log(prod) * kT / e[j] : 1.0;
+        scale[j] = std::sqrt(ratio);
+      }
+    } else {
+      std::fill(scale, scale + len, 1.0);
+    }
     for (int j = 0; j < len; ++j) {
       if (thermostat && (vn[j] > 0.0 || n[j] > kWords)) {
         // Scalar path: a fractional shape d/2 (n - n/nTotal) in a wall-cut

@@ -22,6 +22,7 @@
 #include "solvent/CellGrid.h"
 #include "solvent/SolventParams.h"
 #include "solvent/SolventParticles.h"
+#include "solvent/WallFiller.h"
 
 namespace clogsim {
 
@@ -80,6 +81,10 @@ class SrdCollision {
   double cosA_, sinA_;
   std::vector<CellSums> sums_[kChunks];
   std::vector<CellRotation> rotation_;
+  // Mirror wall fill: reference fluid of the wall cells of each row, index
+  // 2 * row + side (side 0: x = 0, side 1: x = Lx).
+  void computeWallReferences();
+  std::vector<WallReference> wallRef_;
 };
 
 }  // namespace clogsim

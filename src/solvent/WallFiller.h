@@ -5,13 +5,21 @@
 // collision; it is Gaussian with mean (M - n) m u_wall and variance
 // (M - n) m kT per component.
 //
-// Measured consequence (tests/test_physics_solvent.cpp): in the collision-
-// dominated regime of the study (lambda = 0.1 a0) the walls are not exactly
-// no-slip; Poiseuille flow shows a slip length of about 0.2 a0, i.e. a wall
-// velocity of 4b/W of the centre line (1 % in the 75-cell capillary, 2.7 %
-// at W = 30). Virtual particles at rest stand for wall fluid at rest, where
-// the mirror image of a sheared flow would move backwards, so the wall cell
-// transfers less stress than a bulk cell would (a0/6 by that estimate).
+// Two rules for that mean (solvent.wall_fill):
+//  * rest (the SPEC's): mean (M - n) m u_wall. Measured in Poiseuille flow at
+//    the study's lambda = 0.1 a0 it leaves a slip length of about 0.2 a0
+//    (4 % of the centre line at W = 20, 1 % at W = 75): fluid at rest behind
+//    the wall is not the mirror image of a sheared flow, which moves
+//    backwards there, so a wall-cut cell transfers less stress than a bulk
+//    cell would (a0/6 by that estimate).
+//  * mirror (default): the virtual particles move as the mirror image of the
+//    fluid in front of the wall, mean (M - n) m (2 u_wall - u_near), where
+//    u_near is the mean velocity of the real particles in the wall-cut cells
+//    of the neighbouring rows (own row left out, so it does not feed back on
+//    itself). The thermal noise of u_near is taken off the virtual particles'
+//    own noise so that their momentum keeps the variance (M - n) m kT. The
+//    measured slip is below 0.5 % at W = 20.
+#include <algorithm>
 #include <cmath>
 
 #include "core/Random.h"
@@ -23,14 +31,29 @@ struct VirtualFill {
   double px = 0.0, py = 0.0;  ///< their summed momentum, m a0/t0
 };
 
-/// Draws the virtual particles of one wall-cut cell holding n real particles.
-inline VirtualFill fillWallCell(double n, double M, double m, double kT, double uWallY, Rng& rng) {
+/// The fluid in front of a stretch of wall: mean velocity of `count` real
+/// particles in the wall-cut cells of the neighbouring rows.
+struct WallReference {
+  double ux = 0.0, uy = 0.0;  ///< a0/t0
+  double count = 0.0;
+};
+
+/// Draws the virtual particles of one wall-cut cell holding n real particles;
+/// with `mirror`, they move as the mirror image of that reference fluid.
+inline VirtualFill fillWallCell(double n, double M, double m, double kT, double uWallY, Rng& rng,
+                                const WallReference* mirror = nullptr) {
   VirtualFill f;
   if (n >= M || n <= 0.0) return f;  // full cells need nothing; empty cells have nobody to collide
   f.count = M - n;
-  const double sd = std::sqrt(f.count * m * kT);
-  f.px = sd * rng.normal();
-  f.py = f.count * m * uWallY + sd * rng.normal();
+  double sd = std::sqrt(f.count * m * kT);
+  double mx = 0.0, my = uWallY;  // mean velocity of the virtual particles
+  if (mirror && mirror->count > 0.0) {
+    mx = -mirror->ux;
+    my = 2.0 * uWallY - mirror->uy;
+    sd *= std::sqrt(std::max(0.0, 1.0 - f.count / mirror->count));
+  }
+  f.px = f.count * m * mx + sd * rng.normal();
+  f.py = f.count * m * my + sd * rng.normal();
   return f;
 }
 
