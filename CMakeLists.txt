@@ -46,8 +46,8 @@ file(GLOB_RECURSE CLOGSIM_CORE_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/solvent/*.cpp src/colloids/*.cpp src/sim/*.cpp src/io/*.cpp)
 add_library(clogsim_core STATIC ${CLOGSIM_CORE_SOURCES})
 add_dependencies(clogsim_core clogsim_revision)
-target_include_directories(clogsim_core PUBLIC src ${CMAKE_BINARY_DIR}/generated
-                                        SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+target_include_directories(clogsim_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(clogsim_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(clogsim_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus Eigen3::Eigen)
 target_compile_definitions(clogsim_core PUBLIC CLOGSIM_VERSION="${PROJECT_VERSION}")
 

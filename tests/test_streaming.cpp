@@ -49,7 +49,7 @@ TEST_CASE("a particle crossing a wall is bounced back as the hand calculation sa
   }
 }
 
-TEST_CASE("the grid shift covers [0, 1) in each axis uniformly", "[unit][grid]") {
+TEST_CASE("the grid shift covers 0 to 1 in each axis uniformly", "[unit][grid]") {
   const Config c = test::smallConfig(4, 4, XBoundary::Walls);
   const Integrator in(c);
   const int n = 20000, bins = 10;
