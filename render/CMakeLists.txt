@@ -6,9 +6,17 @@
 # OSMesa workaround in HeadlessGL.cpp makes it render with no X server.
 set(CLOGSIM_VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
     CACHE PATH "Folder with ParaView's vtk-config.cmake")
+# The chart modules (ChartsCore, ViewsContext2D) make VTK's targets name
+# MPI::MPI_C, which only exists after find_package(MPI); nothing here uses
+# MPI, so an empty stand-in does when the MPI development files are missing.
+find_package(MPI QUIET COMPONENTS C)
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
 find_package(VTK REQUIRED
   COMPONENTS CommonCore CommonDataModel FiltersSources ImagingCore IOImage
              RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+             ChartsCore ViewsContext2D RenderingContextOpenGL2
   PATHS ${CLOGSIM_VTK_DIR} NO_DEFAULT_PATH)
 message(STATUS "clogsim_render: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
@@ -27,7 +35,8 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
 file(GLOB CLOGSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM CLOGSIM_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/headless_demo.cpp)
+list(REMOVE_ITEM CLOGSIM_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/headless_demo.cpp
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/potential_plot.cpp)
 add_library(clogsim_render STATIC ${CLOGSIM_RENDER_SOURCES})
 target_include_directories(clogsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                           SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
@@ -49,3 +58,8 @@ vtk_module_autoinit(TARGETS clogsim_render MODULES ${VTK_LIBRARIES})
 
 add_executable(headless_demo headless_demo.cpp)
 target_link_libraries(headless_demo PRIVATE clogsim_render)
+
+# The colloid pair potential as a chart: media/potential.png.
+add_executable(potential_plot potential_plot.cpp)
+target_link_libraries(potential_plot PRIVATE clogsim_render)
+vtk_module_autoinit(TARGETS potential_plot MODULES ${VTK_LIBRARIES})

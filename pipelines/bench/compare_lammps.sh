@@ -26,13 +26,11 @@ Environment:
 EOF
 }
 
-die() {
-  echo "compare_lammps.sh: error: $*" >&2
-  exit 1
-}
-
 script_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo_root="$(cd "${script_dir}/../.." && pwd)"
+script_name=compare_lammps.sh
+# shellcheck source=bench_lib.sh
+source "${script_dir}/bench_lib.sh"
 
 nsteps="${NSTEPS:-1000}"
 repeat="${REPEAT:-1}"
@@ -54,49 +52,9 @@ done
 [[ "$repeat" =~ ^[1-9][0-9]*$ ]] || die "--repeat / REPEAT must be a positive integer (got '$repeat')"
 
 # ---- locate everything, fail early and clearly -------------------------------
-clogsim="${CLOGSIM:-${repo_root}/build/clogsim}"
-ref_dir="${CLOGSIM_LAMMPS_REF:-${repo_root}/../shared/reference/lammps}"
-lmp="${LMP:-lmp}"
-mpirun="${MPIRUN:-mpirun}"
-
-[[ -x "$clogsim" ]] || die "clogsim binary not found or not executable: $clogsim
-  (build it first, or point CLOGSIM at it)"
-[[ -d "$ref_dir" ]] || die "LAMMPS reference folder not found: $ref_dir
-  (set CLOGSIM_LAMMPS_REF to the folder holding in.pure)"
-ref_dir="$(cd "$ref_dir" && pwd)"
-[[ -r "$ref_dir/in.pure" ]] || die "LAMMPS reference input missing: $ref_dir/in.pure"
-command -v "$lmp" >/dev/null 2>&1 || die "LAMMPS binary '$lmp' not found in PATH
-  (Debian/Ubuntu: apt-get install lammps; or set LMP)"
-command -v "$mpirun" >/dev/null 2>&1 || die "MPI launcher '$mpirun' not found in PATH
-  (Debian/Ubuntu: apt-get install openmpi-bin; or set MPIRUN)"
-
-# OpenMPI launcher flags: root needs --allow-run-as-root; a box with fewer
-# than 2 cores needs --oversubscribe to start 2 ranks.
-mpi_flags=()
-if [[ "$(id -u)" -eq 0 ]]; then mpi_flags+=(--allow-run-as-root); fi
-ncores="$(nproc 2>/dev/null || echo 1)"
-if [[ "$ncores" -lt 2 ]]; then mpi_flags+=(--oversubscribe); fi
-if [[ -n "${MPIRUN_FLAGS:-}" ]]; then
-  read -r -a extra_flags <<<"$MPIRUN_FLAGS"
-  mpi_flags+=("${extra_flags[@]}")
-fi
-# Containers often forbid the ptrace-based shared-memory copy; this keeps
-# OpenMPI from printing errors (or failing) there. Harmless elsewhere.
-export OMPI_MCA_btl_vader_single_copy_mechanism="${OMPI_MCA_btl_vader_single_copy_mechanism:-none}"
-
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+bench_setup "$repo_root" in.pure
 
 # ---- helpers --------------------------------------------------------------------
-# fail_run WHAT OUTFILE [REASON]: show the tail of a run's output and stop.
-fail_run() {
-  local what="$1" out="$2" reason="${3:-the command failed}"
-  echo "---- last lines printed by $what ----" >&2
-  tail -n 25 "$out" >&2 || true
-  echo "----" >&2
-  die "$what: $reason"
-}
-
 # lammps_once NP -> "<steps/s> <M particle-steps/s> <atoms>" from the last run.
 lammps_once() {
   local np="$1" out="$work/lammps.np$1.txt"
@@ -107,17 +65,9 @@ lammps_once() {
     echo "command: ${cmd[*]}" >&2
     fail_run "LAMMPS ($np process(es))" "$out"
   fi
-  # "Loop time of X on P procs for N steps with A atoms" -- keep the last one.
-  local line
-  line="$(grep '^Loop time of' "$out" | tail -n 1 || true)"
-  [[ -n "$line" ]] || fail_run "LAMMPS ($np process(es))" "$out" "no 'Loop time' line in its output"
-  awk -v np="$np" -v want="$nsteps" '{
-      x = $4; p = $6; n = $9; a = $12
-      if (p != np) { printf "LAMMPS ran on %s procs, expected %s (mpirun and lmp built for different MPIs?)\n", p, np > "/dev/stderr"; exit 2 }
-      if (n != want) { printf "LAMMPS timed %s steps, expected %s\n", n, want > "/dev/stderr"; exit 2 }
-      if (x <= 0) { print "LAMMPS loop time is not positive" > "/dev/stderr"; exit 2 }
-      printf "%.1f %.1f %d\n", n / x, n / x * a / 1e6, a
-    }' <<<"$line" || fail_run "LAMMPS ($np process(es))" "$out" "unexpected timing line: $line"
+  local rate
+  rate="$(lammps_loop_rate "$np" "$nsteps" "$out")" || exit 1
+  awk '{ printf "%.1f %.1f %d\n", $1, $1 * $2 / 1e6, $2 }' <<<"$rate"
 }
 
 # clogsim_once THREADS MODE -> "<steps/s> <M particle-steps/s> <particles>"
@@ -164,7 +114,6 @@ report() {  # report LABEL "<steps/s> <Mps> <n>"
   printf '  %-38s %8s steps/s  %8s M particle-steps/s  (%s particles)\n' "$label" "$sps" "$mps" "$n"
 }
 
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "n/a" }'; }
 
 # ---- run ------------------------------------------------------------------------
 echo "clogsim vs LAMMPS fix srd: $nsteps timed steps per run, best of $repeat"

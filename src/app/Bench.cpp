@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <vector>
 
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
@@ -29,6 +30,110 @@ int benchSrd(const Config& config, const BenchOptions& options) {
   std::printf("particle-steps/s: %.1f M\n", stepsPerSecond * static_cast<double>(n) / 1e6);
   std::printf("bytes per particle: %.1f\n", probe.bytesPerParticle(n));
   std::printf("threads: %d\n", omp_get_max_threads());
+  return 0;
+}
+
+int benchColloids(Config config, const BenchOptions& options) {
+  if (!config.colloids.enabled()) config.colloids.areaFraction = 0.04;
+  config.validate();
+  Simulation sim(config);
+  const State& st = sim.state();
+  const std::size_t n = st.solvent.size(), nc = st.colloids.size();
+  const int nmd = config.colloids.mdSteps;
+  const char* wall[] = {"sticky", "coated", "repulsive"};
+  std::printf("%s\n", versionString().c_str());
+  std::printf("bench colloids: box %d x %d, %s (%s), %zu solvent + %zu colloids (diameter %g, eps_cc %g), "
+              "%d MD steps per collision, threads %d\n",
+              config.box.lx, config.box.ly, config.box.walls() ? "walls" : "periodic",
+              wall[static_cast<int>(config.colloids.wall)], n, nc, config.colloids.diameter, config.colloids.epsCC,
+              nmd, omp_get_max_threads());
+  sim.advance(options.warmup);
+  const ColloidDynamics* md = sim.integratorColloids();
+  const double near0 = md->meanNear() * static_cast<double>(md->intervals());
+  const std::int64_t i0 = md->intervals();
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.advance(options.steps);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double near = (md->meanNear() * static_cast<double>(md->intervals()) - near0) /
+                      static_cast<double>(md->intervals() - i0);
+  const double collisions = static_cast<double>(options.steps) / s, mdps = collisions * nmd;
+  std::printf("collision steps: %lld in %.3f s (%.1f per s)\n", static_cast<long long>(options.steps), s, collisions);
+  std::printf("MD steps/s: %.1f\n", mdps);
+  std::printf("particle-steps/s: %.1f M (SRD: solvent x collisions/s)\n", collisions * static_cast<double>(n) / 1e6);
+  std::printf("MD particle-steps/s: %.2f M (colloids + %.0f near solvent, x MD steps/s)\n",
+              mdps * (static_cast<double>(nc) + near) / 1e6, near);
+  std::printf("paper-length run of 1e7 MD steps: %.2f h\n", 1e7 / mdps / 3600.0);
+  std::printf("skin margin violations: %lld\n", static_cast<long long>(md->marginViolations()));
+  std::printf("threads: %d\n", omp_get_max_threads());
+  return 0;
+}
+
+int measureVacf(Config config, std::int64_t warmup, std::int64_t steps, std::int64_t lags) {
+  if (!config.colloids.enabled()) config.colloids.count = 1;
+  config.validate();
+  Simulation sim(config);
+  sim.advance(warmup);
+  const Colloids& c = sim.state().colloids;
+  const std::size_t nc = c.size();
+  const auto L = static_cast<std::size_t>(lags);
+  std::vector<double> hist((L + 1) * nc * 2, 0.0), sum(L + 1, 0.0), cnt(L + 1, 0.0);
+  double ke = 0.0;
+  for (std::int64_t t = 0; t < steps; ++t) {
+    const std::size_t slot = static_cast<std::size_t>(t) % (L + 1);
+    for (std::size_t i = 0; i < nc; ++i) {
+      hist[(slot * nc + i) * 2] = c.vx[i];
+      hist[(slot * nc + i) * 2 + 1] = c.vy[i];
+      ke += 0.5 * c.mass[i] * (c.vx[i] * c.vx[i] + c.vy[i] * c.vy[i]);  // kinetic temperature, d = 2
+    }
+    for (std::size_t lag = 0; lag <= L && lag <= static_cast<std::size_t>(t); ++lag) {
+      const std::size_t old = (static_cast<std::size_t>(t) - lag) % (L + 1);
+      for (std::size_t i = 0; i < nc; ++i)
+        sum[lag] += hist[(old * nc + i) * 2] * c.vx[i] + hist[(old * nc + i) * 2 + 1] * c.vy[i];
+      cnt[lag] += static_cast<double>(nc);
+    }
+    sim.advance(1);
+  }
+  const double dt = config.solvent.dt;
+  std::printf("# %s\n# VACF of %zu colloid(s), %lld collision steps after %lld warm-up; time: t0, vacf: a0^2/t0^2\n",
+              versionString().c_str(), nc, static_cast<long long>(steps), static_cast<long long>(warmup));
+  std::printf("time,vacf,D_running\n");
+  double D = 0.0;
+  for (std::size_t lag = 0; lag <= L; ++lag) {
+    const double v = cnt[lag] > 0 ? sum[lag] / cnt[lag] : 0.0;
+    const double prev = lag > 0 && cnt[lag - 1] > 0 ? sum[lag - 1] / cnt[lag - 1] : 0.0;
+    if (lag > 0) D += 0.5 * 0.5 * (v + prev) * dt;  // D = (1/d) integral, d = 2, trapezoid
+    std::printf("%g,%.6g,%.6g\n", static_cast<double>(lag) * dt, v, D);
+  }
+  const double R = 0.5 * config.colloids.diameter;
+  std::printf("# kinetic temperature <M V^2>/2: %.4f kT (equipartition: kT)\n", ke / static_cast<double>(steps * static_cast<std::int64_t>(nc)));
+  std::printf("# D = %.6g a0^2/t0 (integral of the VACF up to %g t0); tau_D = R^2/D = %.4g t0\n", D,
+              static_cast<double>(L) * dt, R * R / D);
+  return 0;
+}
+
+int measurePotential(const Config& config) {
+  const double depths[] = {2.0, 5.0, 10.0, 20.0, 50.0};
+  std::vector<DoubleYukawa> pots;
+  for (double eps : depths) {
+    Config c = config;
+    c.colloids.epsCC = eps;
+    pots.push_back(c.makePairPotential());
+  }
+  const ColloidParams& p = config.colloids;
+  std::printf("# %s\n# double-Yukawa pair potential phi(r), kT, r in a0: sigma = %g, r_m = %g, k_R = %g, k_A = %g, "
+              "cut and shifted at %g\n",
+              versionString().c_str(), p.diameter, p.diameter + p.wellGap, p.kRepulsive, p.kAttractive, p.cutoff);
+  std::printf("# eps_cc, eps_R, eps_A, shift, bond distance (phi = -eps/2):");
+  for (const DoubleYukawa& d : pots)
+    std::printf(" [%g: %.6g, %.6g, %.4g, %.4f]", -d.energy(d.rMin()), d.epsR(), d.epsA(), d.shift(), d.bondDistance());
+  std::printf("\nr");
+  for (double eps : depths) std::printf(",phi_eps%g", eps);
+  std::printf("\n");
+  for (double r = p.diameter - 0.15; r <= p.cutoff + 1e-9; r += 0.005) {
+    std::printf("%.3f", r);
+    for (const DoubleYukawa& d : pots) std::printf(",%.6g", d.energy(r));
+    std::printf("\n");
+  }
   return 0;
 }
 

@@ -91,6 +91,30 @@ int main(int argc, char** argv) {
   benchSrdCmd->add_option("--warmup", benchParams.warmup, "untimed steps before timing")
       ->check(CLI::NonNegativeNumber);
 
+  CLI::App* benchColloidsCmd =
+      bench->add_subcommand("colloids", "SRD-MD with colloids (4 % area fraction unless set): MD steps/s");
+  addConfigOptions(benchColloidsCmd, benchOpts);
+  benchColloidsCmd->add_option("-n,--steps", benchParams.steps, "timed collision steps")->check(CLI::PositiveNumber);
+  benchColloidsCmd->add_option("--warmup", benchParams.warmup, "untimed collision steps before timing")
+      ->check(CLI::NonNegativeNumber);
+
+  // measure
+  CLI::App* measure = app.add_subcommand("measure", "measurements that print a table");
+  measure->require_subcommand(1);
+  CommonOptions measureOpts;
+  std::int64_t vacfWarmup = 2000, vacfSteps = 20000, vacfLags = 300;
+  CLI::App* vacfCmd = measure->add_subcommand(
+      "vacf", "velocity autocorrelation and diffusion coefficient of colloids (one disc unless set)");
+  addConfigOptions(vacfCmd, measureOpts);
+  vacfCmd->add_option("--warmup", vacfWarmup, "collision steps before sampling")->check(CLI::NonNegativeNumber);
+  vacfCmd->add_option("-n,--steps", vacfSteps, "sampled collision steps")->check(CLI::PositiveNumber);
+  vacfCmd->add_option("--lags", vacfLags, "lags of the VACF, in collision steps")->check(CLI::PositiveNumber);
+
+  CommonOptions potentialOpts;
+  CLI::App* potentialCmd = measure->add_subcommand(
+      "potential", "the colloid pair potential for eps_cc = 2, 5, 10, 20, 50 kT as CSV");
+  addConfigOptions(potentialCmd, potentialOpts);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -102,6 +126,9 @@ int main(int argc, char** argv) {
       for (const std::string& line : Config::describeKeys()) std::printf("%s\n", line.c_str());
       return 0;
     }
+    if (*benchColloidsCmd) return benchColloids(resolveConfig(benchOpts), benchParams);
+    if (*potentialCmd) return measurePotential(resolveConfig(potentialOpts));
+    if (*vacfCmd) return measureVacf(resolveConfig(measureOpts), vacfWarmup, vacfSteps, vacfLags);
     if (*benchSrdCmd) {
       return benchSrd(resolveConfig(benchOpts), benchParams);
     }
@@ -111,11 +138,11 @@ int main(int argc, char** argv) {
       if (!overwrite && std::filesystem::exists(std::filesystem::path(outputDir) / "config.toml"))
         throw IoError("output folder '" + outputDir +
                       "' already holds a run; choose another --output or pass --overwrite");
+      Simulation sim(config);  // colloid insertion can still fail: before anything is written
       prepareOutputDirectory(outputDir);
       const bool showProgress =
           !quiet && (config.run.progress == ProgressMode::Always || progressFlag ||
                      (config.run.progress == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
-      Simulation sim(config);
       const RunSummary s = sim.run(outputDir, showProgress);
       if (!quiet) {
         std::printf("%s: %lld steps of %zu particles in %.1f s (%.1f M particle-steps/s)\n", outputDir.c_str(),

@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 namespace clogsim {
@@ -71,6 +72,8 @@ const std::vector<std::pair<std::string, Thermostat>> kThermostat{
     {"mbs", Thermostat::MaxwellBoltzmannScaling}, {"none", Thermostat::None}};
 const std::vector<std::pair<std::string, InitialVelocities>> kInitVel{
     {"maxwell", InitialVelocities::Maxwell}, {"equal_speed", InitialVelocities::EqualSpeed}};
+const std::vector<std::pair<std::string, WallMode>> kWallMode{
+    {"sticky", WallMode::Sticky}, {"coated", WallMode::Coated}, {"repulsive", WallMode::Repulsive}};
 const std::vector<std::pair<std::string, ProgressMode>> kProgress{
     {"auto", ProgressMode::Auto}, {"always", ProgressMode::Always}, {"never", ProgressMode::Never}};
 
@@ -148,6 +151,26 @@ const std::vector<Key>& keys() {
                       "steps between samples of the velocity profile"),
       CLOGSIM_INTEGER("output.profile_bins", output.profileBins, "",
                       "bins across the channel (0 = one per cell column)"),
+      CLOGSIM_NUMBER("colloids.area_fraction", colloids.areaFraction, "",
+                     "disc area / box area (0 and count = 0: no colloids; the study uses 0.04)"),
+      CLOGSIM_INTEGER("colloids.count", colloids.count, "", "exact number of discs (> 0 overrides area_fraction)"),
+      CLOGSIM_NUMBER("colloids.diameter", colloids.diameter, "a0", "sigma_cc, disc diameter"),
+      CLOGSIM_NUMBER("colloids.mass", colloids.mass, "m", "disc mass M (0 = displaced fluid, rho pi sigma^2/4)"),
+      CLOGSIM_NUMBER("colloids.eps_cc", colloids.epsCC, "kT", "depth of the double-Yukawa pair well"),
+      CLOGSIM_NUMBER("colloids.well_gap", colloids.wellGap, "a0", "r_m - sigma: the well minimum beyond contact"),
+      CLOGSIM_NUMBER("colloids.k_repulsive", colloids.kRepulsive, "1/a0", "k_R, screening of the repulsive Yukawa"),
+      CLOGSIM_NUMBER("colloids.k_attractive", colloids.kAttractive, "1/a0",
+                     "k_A, screening of the attractive Yukawa (< k_R)"),
+      CLOGSIM_NUMBER("colloids.cutoff", colloids.cutoff, "a0", "pair cut-off, potential shifted to 0 there"),
+      CLOGSIM_NUMBER("colloids.eps_cs", colloids.epsCS, "kT", "eps_cs of the 48-24 colloid-solvent repulsion"),
+      CLOGSIM_NUMBER("colloids.sigma_cs", colloids.sigmaCS, "a0", "s of the 48-24 colloid-solvent repulsion"),
+      CLOGSIM_INTEGER("colloids.md_steps", colloids.mdSteps, "", "N_MD, MD steps per collision (dt_MD = dt_c/N_MD)"),
+      CLOGSIM_CHOICE("colloids.wall", colloids.wall, kWallMode,
+                     "sticky: immobilised on contact; coated: mirror-image well; repulsive"),
+      CLOGSIM_INTEGER("colloids.coverage_segments", colloids.coverageSegments, "",
+                      "segments along y for the wall coverage"),
+      CLOGSIM_NUMBER("colloids.insert_gap", colloids.insertGap, "a0",
+                     "minimum surface gap at insertion, between discs and to the walls"),
   };
   return table;
 }
@@ -165,7 +188,7 @@ const Key& findKey(const std::string& name) {
   for (const Key& k : keys())
     if (k.name.rfind(section + ".", 0) == 0) known += (known.empty() ? "" : ", ") + k.name;
   throw ConfigError("unknown config key '" + name + "'" +
-                    (known.empty() ? std::string(" (sections: box, solvent, run, output)")
+                    (known.empty() ? std::string(" (sections: box, solvent, run, output, colloids)")
                                    : " (known in [" + section + "]: " + known + ")"));
 }
 
@@ -247,6 +270,65 @@ void Config::validate() const {
   const double vmax = 10.0 * std::sqrt(solvent.kT / solvent.mass) + std::fabs(solvent.bodyForce) * solvent.dt;
   require(vmax * solvent.dt < box.lx,
           "solvent.dt is too long for the box: a thermal particle would cross it in one step");
+  // ---- colloids
+  const ColloidParams& c = colloids;
+  require(c.areaFraction >= 0.0, "colloids.area_fraction must be >= 0");
+  require(c.count >= 0, "colloids.count must be >= 0");
+  if (!c.enabled()) return;
+  require(c.diameter > 0.0, "colloids.diameter must be > 0");
+  require(c.mass >= 0.0, "colloids.mass must be >= 0 (0 = matched to the displaced fluid)");
+  require(c.epsCC > 0.0, "colloids.eps_cc must be > 0 kT");
+  require(c.epsCS > 0.0, "colloids.eps_cs must be > 0 kT");
+  require(c.sigmaCS > 0.0, "colloids.sigma_cs must be > 0");
+  require(c.mdSteps >= 1 && c.mdSteps <= 10000, "colloids.md_steps must be in [1, 10000]");
+  require(c.coverageSegments >= 1 && c.coverageSegments <= box.ly * 10,
+          "colloids.coverage_segments must be in [1, 10 box.ly]");
+  require(c.insertGap >= 0.0, "colloids.insert_gap must be >= 0");
+  const double span = box.walls() ? c.diameter + 2.0 * c.insertGap : c.diameter;
+  require(span < box.lx && c.diameter < box.ly,
+          "colloids.diameter = " + formatDouble(c.diameter) + " does not fit in the channel (box.lx = " +
+              std::to_string(box.lx) + ", box.ly = " + std::to_string(box.ly) +
+              (box.walls() ? ", with colloids.insert_gap to each wall" : "") + ")");
+  require(box.ly >= 3, "colloids need box.ly >= 3");
+  require(c.cutoff > c.diameter + c.wellGap,
+          "colloids.cutoff = " + formatDouble(c.cutoff) + " must lie beyond the well at colloids.diameter + colloids.well_gap");
+  const DoubleYukawa pair = makePairPotential();  // throws if the shape has no minimum
+  (void)pair;
+  // Random sequential insertion jams near 0.547 in 2-D; with the gap, refuse early what cannot work.
+  const double reff = 0.5 * c.diameter + 0.5 * c.insertGap;
+  const double fill = static_cast<double>(colloidCount()) * std::numbers::pi * reff * reff /
+                      ((box.walls() ? box.lx - 2.0 * c.insertGap : box.lx) * static_cast<double>(box.ly));
+  require(fill <= 0.45, (c.count > 0 ? "colloids.count = " + std::to_string(c.count)
+                                      : "colloids.area_fraction = " + formatDouble(c.areaFraction) + " (" +
+                                            std::to_string(colloidCount()) + " discs)") +
+                            " is too high to insert at random without overlap: discs with the "
+                            "insertion gap would cover " + formatDouble(std::round(fill * 1000) / 10) +
+                            " % of the box (at most 45 %)");
+  require(std::fabs(solvent.bodyForce) * solvent.dt * solvent.dt < 1.0,
+          "solvent.body_force is too large for the colloid coupling (g dt_c^2 / 2 must stay below 0.5 a0)");
+}
+
+std::size_t Config::colloidCount() const {
+  if (colloids.count > 0) return static_cast<std::size_t>(colloids.count);
+  const double r = 0.5 * colloids.diameter;
+  return static_cast<std::size_t>(std::llround(colloids.areaFraction * box.area() / (std::numbers::pi * r * r)));
+}
+
+double Config::colloidMass() const {
+  if (colloids.mass > 0.0) return colloids.mass;
+  const double r = 0.5 * colloids.diameter;
+  return solvent.density * solvent.mass * std::numbers::pi * r * r;
+}
+
+DoubleYukawa Config::makePairPotential() const {
+  const ColloidParams& c = colloids;
+  try {
+    return DoubleYukawa(c.diameter, c.diameter + c.wellGap, c.kRepulsive, c.kAttractive, c.cutoff, c.epsCC);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("colloids.k_repulsive = " + formatDouble(c.kRepulsive) + ", colloids.k_attractive = " +
+                      formatDouble(c.kAttractive) + ", colloids.well_gap = " + formatDouble(c.wellGap) + ": " +
+                      e.what());
+  }
 }
 
 std::string Config::toToml() const {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "colloids/ColloidParams.h"
+#include "colloids/DoubleYukawa.h"
 #include "core/Box.h"
 #include "solvent/SolventParams.h"
 
@@ -40,6 +42,7 @@ struct Config {
   SolventParams solvent;
   RunParams run;
   OutputParams output;
+  ColloidParams colloids;
 
   /// Parses a TOML file and applies it on top of the current values.
   void loadFile(const std::string& path);
@@ -51,6 +54,12 @@ struct Config {
   std::string toToml() const;
 
   std::size_t solventParticleCount() const;
+  /// Number of colloids: colloids.count, else area_fraction * area / (pi sigma^2 / 4), rounded.
+  std::size_t colloidCount() const;
+  /// Colloid mass M, m: colloids.mass, else the displaced fluid rho pi sigma^2 / 4.
+  double colloidMass() const;
+  /// The colloid-colloid potential of colloids.* (throws ConfigError if the shape has no minimum).
+  DoubleYukawa makePairPotential() const;
 
   /// One line per key: "section.key  [unit]  meaning".
   static std::vector<std::string> describeKeys();

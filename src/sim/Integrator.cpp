@@ -6,7 +6,9 @@
 namespace clogsim {
 
 Integrator::Integrator(const Config& config)
-    : config_(config), collision_(config.box, config.solvent), sorter_(config.box) {}
+    : config_(config), collision_(config.box, config.solvent), sorter_(config.box) {
+  if (config.colloids.enabled()) dynamics_ = std::make_unique<ColloidDynamics>(config);
+}
 
 GridShift Integrator::gridShift(std::uint64_t step) const {
   if (!config_.solvent.gridShift) return {};
@@ -22,6 +24,9 @@ void Integrator::step(State& state) {
   const std::size_t n = p.size();
   const auto sn = static_cast<std::ptrdiff_t>(n);
 
+  ColloidDynamics* md = dynamics_.get();
+  if (md) md->beginInterval(state.colloids);
+
 #pragma omp parallel
   {
     // 1 + 3a. Stream and bin, one fixed chunk of particles per iteration.
@@ -29,10 +34,36 @@ void Integrator::step(State& state) {
     for (int k = 0; k < SrdCollision::kChunks; ++k) {
       std::size_t b, e;
       SrdCollision::chunkRange(k, n, b, e);
+      if (!md) {
+        for (std::size_t i = b; i < e; ++i) {
+          streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], box, sp);
+          collision_.bin(k, p, i, shift);
+        }
+        continue;
+      }
+      std::vector<std::uint32_t>& near = near_[k];
+      near.clear();
       for (std::size_t i = b; i < e; ++i) {
+        if (md->isNear(p.x[i], p.y[i], p.vx[i], p.vy[i])) {
+          near.push_back(static_cast<std::uint32_t>(i));
+          continue;
+        }
         streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], box, sp);
         collision_.bin(k, p, i, shift);
       }
+    }
+    if (md) {
+      // 1b. MD of the colloids with the near solvent (one thread, fixed order).
+#pragma omp single
+      {
+        nearAll_.clear();
+        for (const auto& v : near_) nearAll_.insert(nearAll_.end(), v.begin(), v.end());
+        const auto nmd = static_cast<std::int64_t>(config_.colloids.mdSteps);
+        md->integrate(state.colloids, p, nearAll_, static_cast<std::int64_t>(state.step) * nmd);
+      }
+#pragma omp for schedule(static, 1)
+      for (int k = 0; k < SrdCollision::kChunks; ++k)
+        for (std::uint32_t i : near_[k]) collision_.bin(k, p, i, shift);
     }
     // 3b. One rotation (and thermostat factor) per cell.
     collision_.computeRotations(config_.run.seed, state.step);

@@ -9,6 +9,15 @@
 // Streaming and binning are fused into one pass over the particles and the
 // rotation is a second one; see SrdCollision for why the result does not
 // depend on the number of threads.
+//
+// With colloids (ColloidDynamics) step 1 splits: solvent particles that may
+// come within reach of a colloid during the interval are set aside while the
+// others stream and are binned; the colloids and the set-aside particles then
+// take N_MD velocity-Verlet steps together, and those particles are binned
+// after them. The collision itself is unchanged (colloids do not take part).
+#include <memory>
+
+#include "colloids/ColloidDynamics.h"
 #include "sim/State.h"
 #include "solvent/CellSort.h"
 #include "solvent/SrdCollision.h"
@@ -28,10 +37,16 @@ class Integrator {
   /// Bytes the integrator holds per solvent particle (its scratch and cells).
   double bytesPerParticle(std::size_t particles) const;
 
+  /// The colloid MD, or null when colloids are off.
+  const ColloidDynamics* colloidDynamics() const { return dynamics_.get(); }
+
  private:
   Config config_;
   SrdCollision collision_;
   CellSort sorter_;
+  std::unique_ptr<ColloidDynamics> dynamics_;
+  std::vector<std::uint32_t> near_[SrdCollision::kChunks];  // near solvent of each chunk
+  std::vector<std::uint32_t> nearAll_;
 };
 
 }  // namespace clogsim

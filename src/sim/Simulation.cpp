@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "colloids/DepositAnalysis.h"
 #include "core/Units.h"
 #include "io/OutputFiles.h"
 #include "sim/Progress.h"
@@ -76,15 +77,40 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
                          "# units: a0 (cell size), t0 = a0 sqrt(m/kT), m (solvent particle mass), kT\n"
                          "# step: collision steps; time: t0; mean_vx, mean_vy: a0/t0; flux: a0^2/t0 "
                          "(<v_y> Lx); temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
-                         "step,time,mean_vx,mean_vy,flux,temperature,px,py,kinetic_energy\n");
+                         "# deposited, free, largest_cluster: colloids; blocked: 1 if a deposit spans the gap\n"
+                         "step,time,mean_vx,mean_vy,flux,temperature,px,py,kinetic_energy,"
+                         "deposited,free,largest_cluster,blocked\n");
+  // Deposit bookkeeping: a row per output interval, and the wall coverage per segment.
+  std::unique_ptr<DepositAnalysis> deposits;
+  std::unique_ptr<CsvAppender> coverage;
+  if (c.colloids.enabled()) {
+    deposits = std::make_unique<DepositAnalysis>(c);
+    if (c.box.walls())
+      coverage = std::make_unique<CsvAppender>(
+          (dir / "coverage.csv").string(),
+          provenanceComment() + "# fraction of each of " + std::to_string(c.colloids.coverageSegments) +
+              " segments along y covered by discs on the wall (wall 0: x = 0, wall 1: x = Lx)\nstep,wall,coverage...\n");
+  }
   const int bins = c.output.profileBins > 0 ? c.output.profileBins : c.box.lx;
   // Eight blocks of samples for the error bars of the fit.
   const std::int64_t sampled = (c.run.steps - std::min(c.run.steps, c.run.warmup)) / c.output.sampleInterval;
   VelocityProfile profile(c.box, bins, std::max<std::int64_t>(1, sampled / 8));
 
   auto writeRow = [&](const FlowMoments& f) {
-    series.write(row({static_cast<double>(state_.step), state_.time(), f.meanVx, f.meanVy, f.flux, f.temperature,
-                      f.px, f.py, f.kinetic}));
+    DepositSummary d;
+    if (deposits) d = deposits->analyse(state_.colloids);
+    std::string line = row({static_cast<double>(state_.step), state_.time(), f.meanVx, f.meanVy, f.flux,
+                            f.temperature, f.px, f.py, f.kinetic, static_cast<double>(d.deposited),
+                            static_cast<double>(d.free), static_cast<double>(d.largestCluster),
+                            d.blocked ? 1.0 : 0.0});
+    series.write(line);
+    if (coverage)
+      for (int w = 0; w < 2; ++w) {
+        std::ostringstream os;
+        os << state_.step << "," << w;
+        for (double v : w == 0 ? d.coverageLow : d.coverageHigh) os << "," << v;
+        coverage->write(os.str() + "\n");
+      }
   };
 
   Progress progress(progressOn, c.run.steps, "step");

@@ -37,6 +37,9 @@ class Simulation {
   State& state() { return state_; }
   const State& state() const { return state_; }
 
+  /// The colloid MD of the integrator (null without colloids).
+  const ColloidDynamics* integratorColloids() const { return integrator_.colloidDynamics(); }
+
   /// Steps the state without any output (tests, benchmarks).
   void advance(std::int64_t steps);
 

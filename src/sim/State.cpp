@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "colloids/ColloidInsertion.h"
+#include "colloids/SolventRepulsion.h"
 #include "core/Random.h"
 
 namespace clogsim {
@@ -42,6 +44,11 @@ State makeInitialState(const Config& config) {
   for (std::size_t i = 0; i < n; ++i) {
     p.vx[i] -= mx;
     p.vy[i] -= my;
+  }
+  if (config.colloids.enabled()) {
+    s.colloids = insertColloids(config);
+    const SolventRepulsion cs(config.colloids.epsCS, config.colloids.sigmaCS);
+    relocateSolvent(config, s.colloids, cs.reach(), p);
   }
   return s;
 }

@@ -1,0 +1,277 @@
+#include "colloids/ColloidDynamics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solvent/Streaming.h"
+
+namespace clogsim {
+
+ColloidDynamics::ColloidDynamics(const Config& config)
+    : box_(config.box),
+      lx_(config.box.lx),
+      ly_(config.box.ly),
+      walls_(config.box.walls()),
+      dtc_(config.solvent.dt),
+      h_(config.solvent.dt / config.colloids.mdSteps),
+      g_(config.solvent.bodyForce),
+      mSolvent_(config.solvent.mass),
+      nmd_(config.colloids.mdSteps),
+      epsCC_(config.colloids.epsCC),
+      pair_(config.makePairPotential()),
+      cs_(config.colloids.epsCS, config.colloids.sigmaCS),
+      wall_(config.colloids.wall, 0.5 * config.colloids.diameter, config.colloids.epsCS, pair_) {
+  const double t = skinCap_ - 0.5 * std::fabs(g_) * dtc_ * dtc_;
+  fastTravel2_ = t > 0.0 ? t * t : 0.0;
+  cellStart_.assign(static_cast<std::size_t>(lx_) * ly_ + 1, 0);
+  const double cut = pair_.cutoff();
+  ccx_ = std::max(1, static_cast<int>(lx_ / cut));
+  ccy_ = std::max(1, static_cast<int>(ly_ / cut));
+  brute_ = ccy_ < 3 || (!walls_ && ccx_ < 3);
+}
+
+void ColloidDynamics::beginInterval(const Colloids& c) {
+  const std::size_t n = c.size();
+  double vmax = 0.0, mmin = 1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    vmax = std::max(vmax, std::hypot(c.vx[i], c.vy[i]));
+    mmin = std::min(mmin, c.mass[i]);
+  }
+  margin_ = n ? std::max(0.05, dtc_ * (vmax + std::sqrt(4.0 * epsCC_ / mmin) + 0.5)) : 0.05;
+  x0_.assign(c.x.begin(), c.x.end());
+  y0_.assign(c.y.begin(), c.y.end());
+  listed_ = &c;
+  // Reach lists: counting pass, then fill (entries in colloid order).
+  const double R = cs_.reach() + margin_ + skinCap_;
+  const std::size_t ncell = static_cast<std::size_t>(lx_) * ly_;
+  std::fill(cellStart_.begin(), cellStart_.end(), 0u);
+  auto forCells = [&](std::size_t i, auto&& f) {
+    const int x0 = static_cast<int>(std::floor(c.x[i] - R)), x1 = static_cast<int>(std::floor(c.x[i] + R));
+    const int y0 = static_cast<int>(std::floor(c.y[i] - R)), y1 = static_cast<int>(std::floor(c.y[i] + R));
+    for (int ix = x0; ix <= x1; ++ix) {
+      int cx = ix;
+      if (walls_) {
+        if (cx < 0 || cx >= lx_) continue;
+      } else {
+        cx = ((cx % lx_) + lx_) % lx_;
+      }
+      // distance from the centre to the cell's x range
+      const double ddx = std::max({0.0, ix - c.x[i], c.x[i] - (ix + 1)});
+      for (int iy = y0; iy <= y1; ++iy) {
+        const double ddy = std::max({0.0, iy - c.y[i], c.y[i] - (iy + 1)});
+        if (ddx * ddx + ddy * ddy > R * R) continue;
+        const int cy = ((iy % ly_) + ly_) % ly_;
+        f(static_cast<std::size_t>(cy) * static_cast<std::size_t>(lx_) + static_cast<std::size_t>(cx));
+      }
+    }
+  };
+  for (std::size_t i = 0; i < n; ++i) forCells(i, [&](std::size_t k) { ++cellStart_[k + 1]; });
+  for (std::size_t k = 0; k < ncell; ++k) cellStart_[k + 1] += cellStart_[k];
+  entries_.resize(cellStart_[ncell]);
+  cellFill_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    forCells(i, [&](std::size_t k) { entries_[cellFill_[k]++] = static_cast<std::uint32_t>(i); });
+}
+
+bool ColloidDynamics::isNearSlow(double x, double y, double speed) const {
+  const double travel = speed * dtc_ + 0.5 * std::fabs(g_) * dtc_ * dtc_;
+  const double reach = cs_.reach() + margin_ + travel;
+  const double r2 = reach * reach;
+  const Colloids& c = *listed_;
+  auto close = [&](std::size_t i) {
+    double dx, dy;
+    separation(x, y, c.x[i], c.y[i], dx, dy);
+    return dx * dx + dy * dy < r2;
+  };
+  if (travel > skinCap_) {
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (close(i)) return true;
+    return false;
+  }
+  const std::size_t k = cellIndex(x, y);
+  for (std::uint32_t e = cellStart_[k]; e < cellStart_[k + 1]; ++e)
+    if (close(entries_[e])) return true;
+  return false;
+}
+
+void ColloidDynamics::colloidPairForces(Colloids& c) {
+  const std::size_t n = c.size();
+  auto pairForce = [&](std::size_t i, std::size_t j) {
+    double dx, dy;
+    separation(c.x[i], c.y[i], c.x[j], c.y[j], dx, dy);
+    const double f = pair_.forceOverR(dx * dx + dy * dy);
+    c.fx[i] += f * dx;
+    c.fy[i] += f * dy;
+  };
+  if (brute_) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (j != i) pairForce(i, j);
+    return;
+  }
+  // Linked cells of side >= the cut-off; every pair is visited from both
+  // ends, each end adding its own force (f_ji = -f_ij exactly).
+  const double wx = static_cast<double>(lx_) / ccx_, wy = static_cast<double>(ly_) / ccy_;
+  head_.assign(static_cast<std::size_t>(ccx_) * ccy_, -1);
+  next_.resize(n);
+  auto cellOf = [&](std::size_t i, int& cx, int& cy) {
+    cx = std::clamp(static_cast<int>(c.x[i] / wx), 0, ccx_ - 1);
+    cy = std::clamp(static_cast<int>(c.y[i] / wy), 0, ccy_ - 1);
+  };
+  for (std::size_t i = n; i-- > 0;) {  // reverse: lists come out in index order
+    int cx, cy;
+    cellOf(i, cx, cy);
+    const std::size_t k = static_cast<std::size_t>(cy) * ccx_ + cx;
+    next_[i] = head_[k];
+    head_[k] = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    int cx, cy;
+    cellOf(i, cx, cy);
+    for (int ddy = -1; ddy <= 1; ++ddy) {
+      const int ny = (cy + ddy + ccy_) % ccy_;
+      for (int ddx = -1; ddx <= 1; ++ddx) {
+        int nx = cx + ddx;
+        if (walls_ || ccx_ < 3) {
+          if (nx < 0 || nx >= ccx_) continue;
+        } else {
+          nx = (nx + ccx_) % ccx_;
+        }
+        for (int j = head_[static_cast<std::size_t>(ny) * ccx_ + nx]; j >= 0; j = next_[j])
+          if (static_cast<std::size_t>(j) != i) pairForce(i, static_cast<std::size_t>(j));
+      }
+    }
+  }
+}
+
+void ColloidDynamics::computeForces(Colloids& c) {
+  const std::size_t n = c.size();
+  std::fill(c.fx.begin(), c.fx.end(), 0.0);
+  std::fill(c.fy.begin(), c.fy.end(), 0.0);
+  colloidPairForces(c);
+  if (walls_) {
+    const double reach = wall_.reach();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double h0 = c.x[i], h1 = lx_ - c.x[i];
+      if (h0 < reach) c.fx[i] += wall_.force(h0);
+      if (h1 < reach) c.fx[i] -= wall_.force(h1);
+    }
+  }
+  const std::size_t ns = sx_.size();
+  const double rc2 = cs_.reach2();
+  for (std::size_t j = 0; j < ns; ++j) {
+    double fx = 0.0, fy = 0.0;
+    const std::size_t k = cellIndex(sx_[j], sy_[j]);
+    for (std::uint32_t e = cellStart_[k]; e < cellStart_[k + 1]; ++e) {
+      const std::uint32_t i = entries_[e];
+      double dx, dy;
+      separation(sx_[j], sy_[j], c.x[i], c.y[i], dx, dy);
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= rc2) continue;
+      const double f = cs_.forceOverR(r2);
+      fx += f * dx;
+      fy += f * dy;
+      c.fx[i] -= f * dx;
+      c.fy[i] -= f * dy;
+    }
+    sfx_[j] = fx;
+    sfy_[j] = fy;
+  }
+}
+
+void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vector<std::uint32_t>& near,
+                                std::int64_t mdStep) {
+  const std::size_t n = c.size(), ns = near.size();
+  sx_.resize(ns);
+  sy_.resize(ns);
+  svx_.resize(ns);
+  svy_.resize(ns);
+  sfx_.resize(ns);
+  sfy_.resize(ns);
+  for (std::size_t j = 0; j < ns; ++j) {
+    const std::uint32_t i = near[j];
+    sx_[j] = p.x[i];
+    sy_[j] = p.y[i];
+    svx_[j] = p.vx[i];
+    svy_[j] = p.vy[i];
+  }
+  const double h = h_, hh = 0.5 * h_, invm = 1.0 / mSolvent_, gy = g_ * hh;
+  const StreamParams drift{h, 0.0};
+  const double lx = lx_, ly = ly_;
+  const bool sticky = walls_ && wall_.mode() == WallMode::Sticky;
+  const double touch = wall_.touchDistance();
+  computeForces(c);
+  for (int s = 0; s < nmd_; ++s) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (c.state[i] != ColloidState::Free) continue;
+      const double a = hh / c.mass[i];
+      c.vx[i] += a * c.fx[i];
+      c.vy[i] += a * c.fy[i];
+      c.x[i] += h * c.vx[i];
+      c.y[i] = Box::wrap(c.y[i] + h * c.vy[i], ly);
+      c.x[i] = walls_ ? std::clamp(c.x[i], 1e-9, lx - 1e-9) : Box::wrap(c.x[i], lx);
+    }
+    for (std::size_t j = 0; j < ns; ++j) {
+      svx_[j] += hh * invm * sfx_[j];
+      svy_[j] += hh * invm * sfy_[j] + gy;
+      streamParticle(sx_[j], sy_[j], svx_[j], svy_[j], box_, drift);
+    }
+    computeForces(c);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (c.state[i] != ColloidState::Free) continue;
+      const double a = hh / c.mass[i];
+      c.vx[i] += a * c.fx[i];
+      c.vy[i] += a * c.fy[i];
+      if (sticky && (c.x[i] < touch || lx - c.x[i] < touch)) {
+        c.state[i] = ColloidState::Wall;
+        c.attachStep[i] = mdStep + s + 1;
+        c.vx[i] = c.vy[i] = 0.0;
+      }
+    }
+    for (std::size_t j = 0; j < ns; ++j) {
+      svx_[j] += hh * invm * sfx_[j];
+      svy_[j] += hh * invm * sfy_[j] + gy;
+    }
+  }
+  for (std::size_t j = 0; j < ns; ++j) {
+    const std::uint32_t i = near[j];
+    p.x[i] = sx_[j];
+    p.y[i] = sy_[j];
+    p.vx[i] = svx_[j];
+    p.vy[i] = svy_[j];
+  }
+  // The margin promised in beginInterval must have held.
+  for (std::size_t i = 0; i < n; ++i) {
+    double dx, dy;
+    separation(c.x[i], c.y[i], x0_[i], y0_[i], dx, dy);
+    if (dx * dx + dy * dy > margin_ * margin_) ++violations_;
+  }
+  ++intervals_;
+  nearSum_ += static_cast<std::int64_t>(ns);
+}
+
+double ColloidDynamics::colloidEnergy(const Colloids& c) const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    for (std::size_t j = i + 1; j < c.size(); ++j) {
+      double dx, dy;
+      separation(c.x[i], c.y[i], c.x[j], c.y[j], dx, dy);
+      e += pair_.energy(std::sqrt(dx * dx + dy * dy));
+    }
+    if (walls_) e += wall_.energy(c.x[i]) + wall_.energy(lx_ - c.x[i]);
+  }
+  return e;
+}
+
+double ColloidDynamics::couplingEnergy(const Colloids& c, const SolventParticles& p) const {
+  double e = 0.0;
+  for (std::size_t j = 0; j < p.size(); ++j)
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      double dx, dy;
+      separation(p.x[j], p.y[j], c.x[i], c.y[i], dx, dy);
+      e += cs_.energy(dx * dx + dy * dy);
+    }
+  return e;
+}
+
+}  // namespace clogsim

@@ -1,0 +1,22 @@
+#pragma once
+// Initial colloids: random sequential insertion without overlap. Candidate
+// centres are drawn uniformly (x at least R + insert_gap from a wall, any y)
+// from one counter-based sequence; a candidate closer than
+// sigma + insert_gap to an accepted disc is rejected. Velocities are
+// Maxwell-Boltzmann at kT/M with the colloids' net momentum removed. Solvent
+// particles inside the reach of the colloid-solvent repulsion are then drawn
+// again, elsewhere, so that the solvent count stays N_f and nobody starts
+// inside a repulsive shell.
+#include "colloids/Colloids.h"
+#include "io/Config.h"
+#include "solvent/SolventParticles.h"
+
+namespace clogsim {
+
+/// Inserts config.colloidCount() discs; throws ConfigError if they do not fit.
+Colloids insertColloids(const Config& config);
+
+/// Re-draws solvent particles that lie within `reach` of a colloid centre.
+void relocateSolvent(const Config& config, const Colloids& colloids, double reach, SolventParticles& p);
+
+}  // namespace clogsim

@@ -1,0 +1,36 @@
+#pragma once
+// Parameters of the MD colloids (SPEC section 3, "Colloids"). Units: a0 = m =
+// kT = 1, time t0 = a0 sqrt(m/kT). Colloids are off unless area_fraction or
+// count is set.
+#include <cstdint>
+
+namespace clogsim {
+
+/// How a colloid interacts with the walls at x = 0 and x = Lx.
+enum class WallMode {
+  Sticky,     ///< touching the wall immobilises it for good (eps_cw = -infinity)
+  Coated,     ///< mirror image of the pair well: phi_cw(x) = phi_cc(2x)
+  Repulsive,  ///< steep 48-24 repulsion only (reference runs)
+};
+
+struct ColloidParams {
+  double areaFraction = 0.0;  ///< disc area / box area, dimensionless; 0 with count = 0: no colloids
+  int count = 0;              ///< exact number of discs (> 0 overrides areaFraction)
+  double diameter = 3.0;      ///< sigma_cc, a0
+  double mass = 0.0;          ///< M, m; 0 = matched to the displaced fluid, rho pi sigma^2 / 4
+  double epsCC = 10.0;        ///< depth of the pair well eps_cc, kT
+  double wellGap = 0.1;       ///< r_m - sigma: position of the minimum beyond contact, a0
+  double kRepulsive = 12.0;   ///< k_R, screening of the repulsive Yukawa, 1/a0
+  double kAttractive = 6.0;   ///< k_A, screening of the attractive Yukawa, 1/a0 (k_A < k_R)
+  double cutoff = 4.5;        ///< pair cut-off (potential shifted to zero there), a0
+  double epsCS = 2.5;         ///< eps_cs of the colloid-solvent 48-24 repulsion, kT
+  double sigmaCS = 1.3;       ///< s of the colloid-solvent repulsion, a0
+  int mdSteps = 10;           ///< N_MD: velocity-Verlet steps per SRD collision (dt_MD = dt_c / N_MD)
+  WallMode wall = WallMode::Sticky;
+  int coverageSegments = 45;  ///< segments along y for the wall coverage
+  double insertGap = 0.5;     ///< minimum surface gap between inserted discs and to the walls, a0
+
+  bool enabled() const { return count > 0 || areaFraction > 0.0; }
+};
+
+}  // namespace clogsim

@@ -1,0 +1,97 @@
+#include "colloids/DepositAnalysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace clogsim {
+
+DepositAnalysis::DepositAnalysis(const Config& config)
+    : box_(config.box), segments_(config.colloids.coverageSegments) {
+  const DoubleYukawa pair = config.makePairPotential();
+  bondDistance_ = pair.bondDistance();
+  touch_ = WallPotential(config.colloids.wall, 0.5 * config.colloids.diameter, config.colloids.epsCS, pair)
+               .touchDistance();
+}
+
+DepositSummary DepositAnalysis::analyse(const Colloids& c) const {
+  const std::size_t n = c.size();
+  DepositSummary s;
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const double b2 = bondDistance_ * bondDistance_;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double dx = c.x[i] - c.x[j];
+      if (!box_.walls()) dx = Box::minimumImage(dx, box_.lx);
+      const double dy = Box::minimumImage(c.y[i] - c.y[j], box_.ly);
+      if (dx * dx + dy * dy >= b2) continue;
+      ++s.bonds;
+      const int a = find(static_cast<int>(i)), b = find(static_cast<int>(j));
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<char> low(n, 0), high(n, 0);
+  std::vector<int> size(n, 0);
+  std::vector<char> rootLow(n, 0), rootHigh(n, 0);
+  s.cluster.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (box_.walls()) {
+      const bool stuck = c.state[i] == ColloidState::Wall;
+      low[i] = (c.x[i] < touch_) || (stuck && c.x[i] < 0.5 * box_.lx);
+      high[i] = (box_.lx - c.x[i] < touch_) || (stuck && c.x[i] >= 0.5 * box_.lx);
+    }
+    const int r = find(static_cast<int>(i));
+    s.cluster[i] = r;
+    ++size[r];
+    rootLow[r] |= low[i];
+    rootHigh[r] |= high[i];
+  }
+  s.state.assign(n, DepositState::Free);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int r = s.cluster[i];
+    if (low[i] || high[i]) {
+      s.state[i] = DepositState::OnWall;
+      ++s.onWall;
+    } else if (rootLow[r] || rootHigh[r]) {
+      s.state[i] = DepositState::InDeposit;
+    }
+    if (s.state[i] != DepositState::Free) ++s.deposited;
+    if (static_cast<std::size_t>(r) == i) {
+      ++s.clusters;
+      s.largestCluster = std::max(s.largestCluster, size[r]);
+      if (rootLow[r] && rootHigh[r]) s.blocked = true;
+    }
+  }
+  s.free = static_cast<int>(n) - s.deposited;
+  // Coverage: shadow of each on-wall disc's diameter on a fine 1-D grid.
+  const int fine = std::max(segments_, static_cast<int>(std::ceil(box_.ly / 0.05)));
+  const double ly = box_.ly, w = ly / fine;
+  for (int side = 0; side < 2; ++side) {
+    std::vector<char> covered(static_cast<std::size_t>(fine), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(side == 0 ? low[i] : high[i])) continue;
+      const double r = c.radius[i];
+      const int b0 = static_cast<int>(std::floor((c.y[i] - r) / w)), b1 = static_cast<int>(std::floor((c.y[i] + r) / w));
+      for (int b = b0; b <= b1; ++b) {
+        const double centre = (b + 0.5) * w;
+        if (std::fabs(centre - c.y[i]) <= r) covered[static_cast<std::size_t>(((b % fine) + fine) % fine)] = 1;
+      }
+    }
+    std::vector<double>& cov = side == 0 ? s.coverageLow : s.coverageHigh;
+    cov.assign(static_cast<std::size_t>(segments_), 0.0);
+    std::vector<double> count(static_cast<std::size_t>(segments_), 0.0);
+    for (int b = 0; b < fine; ++b) {
+      const auto seg = static_cast<std::size_t>(std::min(segments_ - 1, static_cast<int>((b + 0.5) * w / ly * segments_)));
+      cov[seg] += covered[static_cast<std::size_t>(b)];
+      count[seg] += 1.0;
+    }
+    for (std::size_t k = 0; k < cov.size(); ++k) cov[k] = count[k] > 0 ? cov[k] / count[k] : 0.0;
+  }
+  return s;
+}
+
+}  // namespace clogsim

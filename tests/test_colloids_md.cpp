@@ -1,0 +1,296 @@
+// Colloid MD and its coupling to the solvent, against conservation laws and
+// equipartition (SPEC section 3, issue 3 acceptance list).
+#include <omp.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "TestSupport.h"
+#include "colloids/ColloidDynamics.h"
+#include "colloids/ColloidInsertion.h"
+#include "colloids/DepositAnalysis.h"
+#include "sim/Simulation.h"
+
+using namespace clogsim;
+
+namespace {
+
+// Small systems run on one thread: there OpenMP barriers, not work, set the
+// time (badly so on a shared machine). Thread independence has its own test.
+struct OneThread {
+  int before = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(before); }
+};
+
+Config colloidConfig(int lx, int ly, XBoundary xb, int count, double eps = 10.0) {
+  Config c = test::smallConfig(lx, ly, xb);
+  c.colloids.count = count;
+  c.colloids.epsCC = eps;
+  c.validate();
+  return c;
+}
+
+double kinetic(const Colloids& c) {
+  double e = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) e += 0.5 * c.mass[i] * (c.vx[i] * c.vx[i] + c.vy[i] * c.vy[i]);
+  return e;
+}
+
+void totalMomentum(const State& s, double& px, double& py) {
+  px = py = 0.0;
+  const double m = s.config.solvent.mass;
+  for (std::size_t i = 0; i < s.solvent.size(); ++i) {
+    px += m * s.solvent.vx[i];
+    py += m * s.solvent.vy[i];
+  }
+  for (std::size_t i = 0; i < s.colloids.size(); ++i) {
+    px += s.colloids.mass[i] * s.colloids.vx[i];
+    py += s.colloids.mass[i] * s.colloids.vy[i];
+  }
+}
+
+// Smallest colloid-solvent distance and colloid-colloid distance, all pairs.
+void closest(const State& s, double& solvent, double& pair) {
+  const Box& b = s.config.box;
+  auto dist2 = [&](double x1, double y1, double x2, double y2) {
+    double dx = x1 - x2;
+    if (!b.walls()) dx = Box::minimumImage(dx, b.lx);
+    const double dy = Box::minimumImage(y1 - y2, b.ly);
+    return dx * dx + dy * dy;
+  };
+  const Colloids& c = s.colloids;
+  solvent = pair = 1e300;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    for (std::size_t j = 0; j < s.solvent.size(); ++j)
+      solvent = std::min(solvent, dist2(c.x[i], c.y[i], s.solvent.x[j], s.solvent.y[j]));
+    for (std::size_t j = i + 1; j < c.size(); ++j) pair = std::min(pair, dist2(c.x[i], c.y[i], c.x[j], c.y[j]));
+  }
+  solvent = std::sqrt(solvent);
+  pair = std::sqrt(pair);
+}
+
+// Moves colloid i and clears its new shell of solvent.
+void place(State& s, std::size_t i, double x, double y, double vx, double vy) {
+  s.colloids.x[i] = x;
+  s.colloids.y[i] = y;
+  s.colloids.vx[i] = vx;
+  s.colloids.vy[i] = vy;
+  const SolventRepulsion cs(s.config.colloids.epsCS, s.config.colloids.sigmaCS);
+  relocateSolvent(s.config, s.colloids, cs.reach(), s.solvent);
+}
+
+}  // namespace
+
+namespace {
+
+struct EnergyRun {
+  double endDrift;  ///< |E(end) - E(0)| / scale
+  double worst;     ///< max |E(t) - E(0)| / scale
+};
+
+// 10 discs in a periodic 16 x 16 box (area fraction 28 %), eps_cc = 20, no
+// solvent: they meet, bond and unbind. 1e5 MD steps of dt_c / nmd; errors
+// relative to the energy scale E_kin + |E_pot| at the start.
+EnergyRun colloidsAlone(int nmd, int& bondedSamples) {
+  Config c = colloidConfig(16, 16, XBoundary::Periodic, 10, 20.0);
+  c.colloids.mdSteps = nmd;
+  Colloids col = insertColloids(c);
+  ColloidDynamics md(c);
+  SolventParticles none;
+  const std::vector<std::uint32_t> nobody;
+  const double e0 = kinetic(col) + md.colloidEnergy(col);
+  const double scale = kinetic(col) + std::fabs(md.colloidEnergy(col));
+  DepositAnalysis deposits(c);
+  EnergyRun r{0, 0};
+  bondedSamples = 0;
+  const int intervals = 100000 / nmd;
+  for (int step = 0; step < intervals; ++step) {
+    md.beginInterval(col);
+    md.integrate(col, none, nobody, static_cast<std::int64_t>(step) * nmd);
+    r.worst = std::max(r.worst, std::fabs(kinetic(col) + md.colloidEnergy(col) - e0) / scale);
+    if (step % 50 == 0) bondedSamples += deposits.analyse(col).bonds > 0;
+  }
+  r.endDrift = std::fabs(kinetic(col) + md.colloidEnergy(col) - e0) / scale;
+  CHECK(md.marginViolations() == 0);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("colloids alone, eps_cc = 20: energy drift below 1e-4 over 1e5 MD steps", "[colloids][md]") {
+  // Velocity Verlet's error is set by the stiffest motion: two discs falling
+  // into the 20 kT well hit the k_R = 12 core at ~1.5 a0/t0. At the
+  // production dt_MD = 0.01 that gives excursions of ~4 % of the energy
+  // scale (and a net change ~0.4 % after 1e5 steps); they shrink as dt^2,
+  // and at dt_MD = 0.0025 (N_MD = 40) the drift over 1e5 steps is < 1e-4.
+  int b10 = 0, b20 = 0, b40 = 0;
+  const EnergyRun r10 = colloidsAlone(10, b10), r20 = colloidsAlone(20, b20), r40 = colloidsAlone(40, b40);
+  INFO("worst excursion: N_MD 10: " << r10.worst << ", 20: " << r20.worst << ", 40: " << r40.worst
+                                    << "; end drift: " << r10.endDrift << ", " << r20.endDrift << ", "
+                                    << r40.endDrift << "; samples with bonds " << b10 << ", " << b20 << ", " << b40);
+  CHECK(r40.endDrift < 1e-4);
+  CHECK(r40.worst < 1e-2);
+  CHECK(r10.worst < 0.1);
+  CHECK(r10.worst / r20.worst > 2.0);  // second order: the error is the integrator's, not a bug
+  CHECK(r20.worst / r40.worst > 2.0);
+  CHECK(b40 > 0);  // the well was visited
+}
+
+TEST_CASE("colloids + solvent, periodic, no thermostat: momentum conserved to 1e-9 over 1000 steps",
+          "[colloids][md]") {
+  const OneThread one;
+  Config c = colloidConfig(24, 24, XBoundary::Periodic, 6);
+  c.solvent.thermostat = Thermostat::None;
+  Simulation sim(c);
+  State& s = sim.state();
+  for (double& v : s.solvent.vx) v += 0.2;  // a net flow, so that "relative" means something
+  for (double& v : s.colloids.vx) v += 0.2;
+  double px0, py0, px1, py1;
+  totalMomentum(s, px0, py0);
+  sim.advance(1000);
+  totalMomentum(s, px1, py1);
+  const double p0 = std::hypot(px0, py0);
+  INFO("P0 = (" << px0 << ", " << py0 << "), P1 = (" << px1 << ", " << py1 << ")");
+  CHECK(std::hypot(px1 - px0, py1 - py0) / p0 < 1e-9);
+  // The colloids did exchange momentum with the solvent.
+  double pc = 0;
+  for (std::size_t i = 0; i < s.colloids.size(); ++i) pc += s.colloids.mass[i] * s.colloids.vx[i];
+  CHECK(std::fabs(pc - 0.2 * 6 * c.colloidMass()) > 1e-3);
+}
+
+TEST_CASE("default system, 1e4 MD steps: no solvent inside 1.2 of a centre, no overlapping colloids",
+          "[colloids][md]") {
+  Config c;  // the full default capillary, 4 % colloids, sticky walls, a weak flow
+  c.colloids.areaFraction = 0.04;
+  c.solvent.bodyForce = 1e-4;
+  c.run.progress = ProgressMode::Never;
+  c.validate();
+  Simulation sim(c);
+  REQUIRE(sim.state().colloids.size() == 191);
+  sim.advance(1000);
+  double solvent, pair;
+  closest(sim.state(), solvent, pair);
+  INFO("closest solvent " << solvent << ", closest pair " << pair << ", near solvent per step "
+                          << sim.integratorColloids()->meanNear());
+  CHECK(solvent > 1.2);
+  CHECK(pair > 0.9 * c.colloids.diameter);
+  CHECK(sim.integratorColloids()->marginViolations() == 0);
+}
+
+TEST_CASE("one colloid in a periodic solvent: its kinetic temperature <M V^2>/2 is kT within 5 %",
+          "[colloids][md]") {
+  const OneThread one;
+  Config c = colloidConfig(20, 20, XBoundary::Periodic, 1);
+  Simulation sim(c);
+  sim.advance(500);
+  const State& s = sim.state();
+  // Equipartition: <M V_x^2> = <M V_y^2> = kT, i.e. <M V^2/2> = kT/2 per
+  // degree of freedom; the sum is the kinetic temperature <M V^2>/d, d = 2.
+  double sum = 0.0;
+  const int samples = 30000;
+  for (int t = 0; t < samples; ++t) {
+    sim.advance(1);
+    sum += 0.5 * s.colloids.mass[0] * (s.colloids.vx[0] * s.colloids.vx[0] + s.colloids.vy[0] * s.colloids.vy[0]);
+  }
+  // Total momentum is conserved (zero): the disc's share of kT is 1 - M / M_total.
+  const double mtot = static_cast<double>(s.solvent.size()) * c.solvent.mass + c.colloidMass();
+  const double expected = c.solvent.kT * (1.0 - c.colloidMass() / mtot);
+  INFO("<M V^2>/2 = " << sum / samples << " kT (expected " << expected << ")");
+  CHECK(std::fabs(sum / samples / expected - 1.0) < 0.05);
+}
+
+TEST_CASE("two discs at contact with eps_cc = 50 stay bonded for 1e5 MD steps", "[colloids][md]") {
+  const OneThread one;
+  Config c = colloidConfig(20, 20, XBoundary::Periodic, 2, 50.0);
+  Simulation sim(c);
+  State& s = sim.state();
+  place(s, 0, 8.45, 10.0, 0.0, 0.0);
+  place(s, 1, 11.55, 10.0, 0.0, 0.0);
+  const double bond = c.makePairPotential().bondDistance();
+  double widest = 0.0;
+  for (int t = 0; t < 10000; ++t) {
+    sim.advance(1);
+    widest = std::max(widest, std::hypot(Box::minimumImage(s.colloids.x[0] - s.colloids.x[1], c.box.lx),
+                                         Box::minimumImage(s.colloids.y[0] - s.colloids.y[1], c.box.ly)));
+  }
+  INFO("widest separation " << widest << ", bond distance " << bond);
+  CHECK(widest < bond);
+}
+
+TEST_CASE("a sticky wall immobilises a colloid that reaches it, for good", "[colloids][md]") {
+  const OneThread one;
+  Config c = colloidConfig(20, 20, XBoundary::Walls, 2);
+  Simulation sim(c);
+  State& s = sim.state();
+  place(s, 0, 2.2, 10.0, -1.0, 0.0);  // heading for the wall at x = 0; the solvent film slows it
+  place(s, 1, 10.0, 3.0, 0.0, 0.0);
+  for (int t = 0; t < 3000 && s.colloids.state[0] == ColloidState::Free; t += 10) sim.advance(10);
+  REQUIRE(s.colloids.state[0] == ColloidState::Wall);
+  const double x = s.colloids.x[0], y = s.colloids.y[0];
+  const std::int64_t when = s.colloids.attachStep[0];
+  CHECK(when > 0);
+  CHECK(s.colloids.vx[0] == 0.0);
+  CHECK(x < 1.6);
+  sim.advance(200);
+  CHECK(s.colloids.x[0] == x);
+  CHECK(s.colloids.y[0] == y);
+  CHECK(s.colloids.attachStep[0] == when);
+  const DepositSummary d = DepositAnalysis(c).analyse(s.colloids);
+  CHECK(d.state[0] == DepositState::OnWall);
+  CHECK(d.deposited >= 1);
+}
+
+TEST_CASE("deposit bookkeeping: bonds, clusters, deposits, coverage and blockage", "[colloids][deposits]") {
+  Config c = colloidConfig(12, 60, XBoundary::Walls, 1);
+  c.box.lx = 12;
+  c.colloids.wall = WallMode::Repulsive;
+  c.colloids.coverageSegments = 6;  // segments of 10 a0
+  Colloids col;
+  // A chain across the gap at y = 15: touches both walls (touch distance 2^(1/24) 1.5 = 1.544).
+  for (double x : {1.5, 4.6, 7.7}) col.add(x, 15.0, 35.0, 1.5);
+  col.add(10.5, 15.0, 35.0, 1.5);  // 2.8 from its neighbour (bonded), 1.5 from the wall at 12
+  col.add(6.0, 40.0, 35.0, 1.5);   // a free disc
+  col.add(1.5, 55.0, 35.0, 1.5);   // alone on the low wall
+  const DepositSummary d = DepositAnalysis(c).analyse(col);
+  CHECK(d.bonds == 3);
+  CHECK(d.clusters == 3);
+  CHECK(d.largestCluster == 4);
+  CHECK(d.blocked);
+  CHECK(d.onWall == 3);
+  CHECK(d.deposited == 5);
+  CHECK(d.free == 1);
+  CHECK(d.state[1] == DepositState::InDeposit);
+  CHECK(d.state[4] == DepositState::Free);
+  // Low wall: discs at y = 15 and 55 each shadow 3 a0 of a 10 a0 segment.
+  REQUIRE(d.coverageLow.size() == 6);
+  CHECK(d.coverageLow[1] == Approx(0.3).margin(0.01));
+  CHECK(d.coverageLow[5] == Approx(0.3).margin(0.01));
+  CHECK(d.coverageLow[0] == 0.0);
+  CHECK(d.coverageHigh[1] == Approx(0.3).margin(0.01));
+  col.x[3] = 9.0;  // off the high wall: no longer blocked
+  CHECK_FALSE(DepositAnalysis(c).analyse(col).blocked);
+}
+
+TEST_CASE("colloids: same seed on 1 and 2 threads gives a bitwise identical state after 100 steps",
+          "[colloids][threads]") {
+  Config c = colloidConfig(30, 40, XBoundary::Walls, 8);
+  c.solvent.bodyForce = 0.001;
+  c.solvent.sortInterval = 7;
+  auto runWith = [&](int threads) {
+    omp_set_num_threads(threads);
+    Simulation sim(c);
+    sim.advance(100);
+    return sim.state();
+  };
+  const State a = runWith(1), b = runWith(2);
+  omp_set_num_threads(omp_get_num_procs());
+  CHECK(a.solvent.x == b.solvent.x);
+  CHECK(a.solvent.y == b.solvent.y);
+  CHECK(a.solvent.vx == b.solvent.vx);
+  CHECK(a.solvent.vy == b.solvent.vy);
+  CHECK(a.colloids.x == b.colloids.x);
+  CHECK(a.colloids.y == b.colloids.y);
+  CHECK(a.colloids.vx == b.colloids.vx);
+  CHECK(a.colloids.vy == b.colloids.vy);
+}
