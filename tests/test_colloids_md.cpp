@@ -161,6 +161,7 @@ TEST_CASE("colloids + solvent, periodic, no thermostat: momentum conserved to 1e
 
 TEST_CASE("default system, 1e4 MD steps: no solvent inside 1.2 of a centre, no overlapping colloids",
           "[colloids][md]") {
+  const OneThread one;  // 1000 steps take ~5 s on one core; a busy second core only slows it down
   Config c;  // the full default capillary, 4 % colloids, sticky walls, a weak flow
   c.colloids.areaFraction = 0.04;
   c.solvent.bodyForce = 1e-4;
