@@ -60,6 +60,9 @@ target_link_libraries(clogsim PRIVATE clogsim_core CLI11::CLI11)
 option(CLOGSIM_RENDER "Build the headless VTK renderer in render/" ON)
 if(CLOGSIM_RENDER)
   add_subdirectory(render)
+  # The program links the renderer (plot, movie, bench render); the core does not.
+  target_link_libraries(clogsim PRIVATE clogsim_render)
+  target_compile_definitions(clogsim PRIVATE CLOGSIM_HAVE_RENDER)
 endif()
 
 # ---- tests ---------------------------------------------------------------------

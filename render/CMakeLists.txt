@@ -9,6 +9,7 @@ set(CLOGSIM_VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
 find_package(VTK REQUIRED
   COMPONENTS CommonCore CommonDataModel FiltersSources ImagingCore IOImage
              RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+             ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 IOOggTheora
   PATHS ${CLOGSIM_VTK_DIR} NO_DEFAULT_PATH)
 message(STATUS "clogsim_render: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
@@ -16,8 +17,10 @@ message(STATUS "clogsim_render: VTK ${VTK_VERSION} from ${VTK_DIR}")
 # when the -dev packages (libglew-dev, libtiff-dev) are installed; paraview-dev
 # does not pull them in. We include neither header, and VTK's shared libraries
 # already record libGLEW.so.2.2 and libtiff.so.6 as their own dependencies, so
-# empty stand-ins are all the link needs.
-foreach(_dep GLEW::GLEW TIFF::TIFF)
+# empty stand-ins are all the link needs. The same holds for MPI::MPI_C,
+# named by VTK::mpi, which the chart modules pull in (ParaView's VTK is built
+# with MPI; libvtkParallelMPI records libmpi itself).
+foreach(_dep GLEW::GLEW TIFF::TIFF MPI::MPI_C)
   if(NOT TARGET ${_dep})
     add_library(${_dep} INTERFACE IMPORTED)
   endif()
@@ -33,7 +36,7 @@ target_include_directories(clogsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                           SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 # Order matters: libOSMesa must come before the VTK libraries (which bring the
 # glvnd GL libraries as dependencies) so that plain gl* calls bind to OSMesa.
-target_link_libraries(clogsim_render PUBLIC ${OSMESA_LIBRARY} ${VTK_LIBRARIES} clogsim_core)
+target_link_libraries(clogsim_render PUBLIC ${OSMESA_LIBRARY} ${VTK_LIBRARIES} clogsim_core PRIVATE CLI11::CLI11)
 # Every program linking this exports the GLX answers of HeadlessGL.cpp, so
 # that GLEW (a shared library) binds to them rather than to libGLX. GNU ld
 # already does so when it sees libGLEW (through VTK's DT_NEEDED) at link

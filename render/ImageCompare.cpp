@@ -4,6 +4,7 @@
 #include <vtkImageDifference.h>
 #include <vtkNew.h>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -42,6 +43,30 @@ ImageComparison compareImages(vtkImageData* image, vtkImageData* baseline, int c
   result.error = difference->GetThresholdedError();
   result.rawError = difference->GetError();
   return result;
+}
+
+vtkSmartPointer<vtkImageData> differenceImage(vtkImageData* image, vtkImageData* baseline, int channelTolerance) {
+  int a[3], b[3];
+  image->GetDimensions(a);
+  baseline->GetDimensions(b);
+  if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) return nullptr;
+  vtkNew<vtkImageDifference> difference;
+  difference->SetInputData(image);
+  difference->SetImageData(baseline);
+  difference->SetThreshold(channelTolerance);
+  difference->AllowShiftOn();
+  difference->AveragingOn();
+  difference->Update();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(difference->GetOutput());
+  // vtkImageDifference leaves a 2-pixel border and may return a smaller
+  // extent; the output's own dimensions are what we brighten.
+  if (out->GetScalarType() == VTK_UNSIGNED_CHAR) {
+    auto* p = static_cast<unsigned char*>(out->GetScalarPointer());
+    const vtkIdType n = out->GetNumberOfPoints() * out->GetNumberOfScalarComponents();
+    for (vtkIdType i = 0; i < n; ++i) p[i] = static_cast<unsigned char>(std::min(255, 4 * p[i]));
+  }
+  return out;
 }
 
 ImageComparison comparePngFiles(const std::string& image, const std::string& baseline, int channelTolerance) {

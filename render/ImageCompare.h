@@ -17,9 +17,10 @@
 // drivers. vtkImageDifference's own default is 105 per channel; we default to
 // 16 because our frames always come from the same software rasteriser
 // (llvmpipe) and a colour-map change smaller than 105 should be caught.
-#include <string>
+#include <vtkImageData.h>  // complete type: returned in a smart pointer
+#include <vtkSmartPointer.h>
 
-class vtkImageData;
+#include <string>
 
 namespace clogsim::render {
 
@@ -40,6 +41,12 @@ inline constexpr int kDefaultChannelTolerance = 16;
 /// Compares two RGB unsigned-char images (of different sizes: never within any error).
 ImageComparison compareImages(vtkImageData* image, vtkImageData* baseline,
                               int channelTolerance = kDefaultChannelTolerance);
+
+/// A picture of where two same-sized images differ: each channel's
+/// difference beyond the tolerance (after the same shift search), brightened
+/// four times so that small errors show. Null when the sizes differ.
+vtkSmartPointer<vtkImageData> differenceImage(vtkImageData* image, vtkImageData* baseline,
+                                              int channelTolerance = kDefaultChannelTolerance);
 
 /// The same for two PNG files (alpha is ignored). Throws clogsim::IoError if one cannot be read.
 ImageComparison comparePngFiles(const std::string& image, const std::string& baseline,

@@ -7,6 +7,7 @@ endif()
 add_executable(clogsim_tests ${CLOGSIM_TEST_SOURCES})
 target_link_libraries(clogsim_tests PRIVATE clogsim_core Catch2::Catch2 $<TARGET_NAME_IF_EXISTS:clogsim_render>)
 target_compile_definitions(clogsim_tests PRIVATE
-  CLOGSIM_BINARY="$<TARGET_FILE:clogsim>" CLOGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  CLOGSIM_BINARY="$<TARGET_FILE:clogsim>" CLOGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  CLOGSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(clogsim_tests clogsim)
 catch_discover_tests(clogsim_tests)

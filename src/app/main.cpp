@@ -13,6 +13,9 @@
 #include "io/Config.h"
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
+#ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
+#include "RenderCommands.h"
+#endif
 
 namespace {
 
@@ -91,6 +94,10 @@ int main(int argc, char** argv) {
   benchSrdCmd->add_option("--warmup", benchParams.warmup, "untimed steps before timing")
       ->check(CLI::NonNegativeNumber);
 
+#ifdef CLOGSIM_HAVE_RENDER
+  render::RenderCommands renderCommands(app, *bench);
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -98,6 +105,9 @@ int main(int argc, char** argv) {
   }
 
   try {
+#ifdef CLOGSIM_HAVE_RENDER
+    if (renderCommands.chosen()) return renderCommands.run();
+#endif
     if (*keys) {
       for (const std::string& line : Config::describeKeys()) std::printf("%s\n", line.c_str());
       return 0;

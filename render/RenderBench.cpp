@@ -1,0 +1,99 @@
+#include "RenderBench.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+#include <string>
+
+#include "FlowView.h"
+#include "HeadlessGL.h"
+#include "LinePlot.h"
+#include "RunPlots.h"
+
+namespace clogsim::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Mean frames per second of `frame(i)` over n calls, after one untimed call.
+double framesPerSecond(int n, const std::function<void(int)>& frame) {
+  frame(-1);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) frame(i);
+  return n / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+FlowField capillaryField(int step) {
+  FlowField f;
+  f.nx = 450;
+  f.ny = 75;
+  f.values.resize(static_cast<std::size_t>(f.nx) * f.ny);
+  for (int j = 0; j < f.ny; ++j) {
+    const double s = (j + 0.5) / f.ny;
+    for (int i = 0; i < f.nx; ++i) {
+      const double wobble = 0.02 * std::sin(0.05 * i + 0.3 * step + 0.2 * j);
+      f.values[static_cast<std::size_t>(i) + static_cast<std::size_t>(f.nx) * j] = 0.8 * s * (1 - s) + wobble;
+    }
+  }
+  return f;
+}
+
+CsvTable profileTable() {
+  std::ostringstream csv;
+  csv << "# x: a0; vy, vx, *_fit, *_analytic: a0/t0; density: particles per a0^2\n"
+         "x,vy,vx,density,vy_fit,vy_analytic\n";
+  for (int i = 0; i < 75; ++i) {
+    const double x = i + 0.5, p = x * (75 - x) / (75.0 * 75.0) * 0.8;
+    csv << x << ',' << p * (1 + 0.01 * std::sin(i)) << ",0,5," << p * 1.01 << ',' << p << '\n';
+  }
+  return CsvTable::parse(csv.str(), "synthetic profile");
+}
+
+CsvTable seriesTable() {
+  std::ostringstream csv;
+  csv << "# time: t0; mean_vx, mean_vy: a0/t0\nstep,time,mean_vx,mean_vy\n";
+  for (int i = 0; i < 120; ++i) csv << i * 500 << ',' << i * 50 << ",0," << 0.13 * (1 - std::exp(-i / 30.0)) << '\n';
+  return CsvTable::parse(csv.str(), "synthetic time series");
+}
+
+}  // namespace
+
+int benchRender(const RenderBenchOptions& o) {
+  OffscreenContext context(o.width, o.height);
+  std::printf("render benchmark: %dx%d, %d frames per view, %s (%s)\n", o.width, o.height, o.frames,
+              context.glRenderer().c_str(), context.glVersion().c_str());
+
+  {
+    FlowView view(context);
+    vtkSmartPointer<vtkImageData> last;
+    const double fps = framesPerSecond(o.frames, [&](int i) {
+      last = view.render(capillaryField(i), "t = " + std::to_string(i) + " t0   k/k0 = 1.00");
+    });
+    std::printf("  flow view (450 x 75 cells, kept window)  %7.1f frames/s  (render + read back)\n", fps);
+    vtkNew<vtkPNGWriter> png;
+    png->WriteToMemoryOn();
+    png->SetInputData(last);
+    const double pngFps = framesPerSecond(o.frames, [&](int) {
+      png->Modified();
+      png->Write();
+    });
+    std::printf("  PNG encoding of a flow frame               %7.1f frames/s\n", pngFps);
+  }
+  const CsvTable profile = profileTable();
+  const double profileFps = framesPerSecond(o.frames, [&](int) { renderPlot(context, profilePlot(profile)); });
+  std::printf("  profile plot (new window per frame)        %7.1f frames/s\n", profileFps);
+  const CsvTable series = seriesTable();
+  SeriesPlotOptions so;
+  so.y = {"mean_vy"};
+  const double seriesFps = framesPerSecond(o.frames, [&](int) { renderPlot(context, seriesPlot(series, so)); });
+  std::printf("  time-series plot (new window per frame)    %7.1f frames/s\n", seriesFps);
+  return 0;
+}
+
+}  // namespace clogsim::render

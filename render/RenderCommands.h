@@ -1,0 +1,34 @@
+#pragma once
+// The rendering subcommands of clogsim, kept here so src/app/main.cpp only
+// registers them and clogsim_core stays free of VTK:
+//   clogsim plot profile RUN_DIR [-o profile.png]
+//   clogsim plot series RUN_DIR|FILE.csv --y COL [--y COL ...] [--x time] [--overlay FILE --overlay-y COL]
+//   clogsim movie DIR [-o movie.mp4] [--fps 10] [--ffmpeg PATH]
+//   clogsim bench render [--frames 20]
+#include <memory>
+
+namespace CLI {
+class App;
+}
+
+namespace clogsim::render {
+
+class RenderCommands {
+ public:
+  /// Adds `plot` and `movie` to `app` and `render` to `bench`.
+  RenderCommands(CLI::App& app, CLI::App& bench);
+  ~RenderCommands();
+  RenderCommands(const RenderCommands&) = delete;
+  RenderCommands& operator=(const RenderCommands&) = delete;
+
+  /// Whether the parsed command line chose one of them.
+  bool chosen() const;
+  /// Runs the chosen one; returns the exit code, throws on errors (IoError, ...).
+  int run();
+
+ private:
+  struct Options;
+  std::unique_ptr<Options> o_;
+};
+
+}  // namespace clogsim::render
