@@ -122,6 +122,8 @@ FlowView::FlowView(OffscreenContext& context, const FlowViewOptions& options)
   bar_->SetWidth(0.11);
   bar_->SetHeight(0.78);
   bar_->UnconstrainedFontSizeOn();
+  // Keeps the title clear of the top label, which VTK centres on the bar's end.
+  bar_->SetVerticalTitleSeparation(static_cast<int>(12 * scale));
   for (vtkTextProperty* p : {bar_->GetTitleTextProperty(), bar_->GetLabelTextProperty()}) {
     p->SetColor(0.95, 0.95, 0.95);
     p->SetFontFamilyToArial();

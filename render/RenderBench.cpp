@@ -12,9 +12,11 @@
 #include <string>
 
 #include "FlowView.h"
+#include "ImageIO.h"
 #include "HeadlessGL.h"
 #include "LinePlot.h"
 #include "RunPlots.h"
+#include "io/OutputFiles.h"
 
 namespace clogsim::render {
 namespace {
@@ -37,8 +39,8 @@ FlowField capillaryField(int step) {
   for (int j = 0; j < f.ny; ++j) {
     const double s = (j + 0.5) / f.ny;
     for (int i = 0; i < f.nx; ++i) {
-      const double wobble = 0.02 * std::sin(0.05 * i + 0.3 * step + 0.2 * j);
-      f.values[static_cast<std::size_t>(i) + static_cast<std::size_t>(f.nx) * j] = 0.8 * s * (1 - s) + wobble;
+      const double wobble = 0.1 * std::sin(0.05 * i + 0.3 * step + 0.2 * j);
+      f.values[static_cast<std::size_t>(i) + static_cast<std::size_t>(f.nx) * j] = 0.8 * s * (1 - s) * (1 + wobble);
     }
   }
   return f;
@@ -62,9 +64,14 @@ CsvTable seriesTable() {
   return CsvTable::parse(csv.str(), "synthetic time series");
 }
 
+void save(const RenderBenchOptions& o, vtkImageData* image, const std::string& name) {
+  if (!o.saveDir.empty()) writePng(image, o.saveDir + "/" + name);
+}
+
 }  // namespace
 
 int benchRender(const RenderBenchOptions& o) {
+  if (!o.saveDir.empty()) prepareOutputDirectory(o.saveDir);
   OffscreenContext context(o.width, o.height);
   std::printf("render benchmark: %dx%d, %d frames per view, %s (%s)\n", o.width, o.height, o.frames,
               context.glRenderer().c_str(), context.glVersion().c_str());
@@ -84,14 +91,20 @@ int benchRender(const RenderBenchOptions& o) {
       png->Write();
     });
     std::printf("  PNG encoding of a flow frame               %7.1f frames/s\n", pngFps);
+    save(o, last, "bench_flow.png");
   }
   const CsvTable profile = profileTable();
-  const double profileFps = framesPerSecond(o.frames, [&](int) { renderPlot(context, profilePlot(profile)); });
+  vtkSmartPointer<vtkImageData> last;
+  const double profileFps =
+      framesPerSecond(o.frames, [&](int) { last = renderPlot(context, profilePlot(profile)); });
+  save(o, last, "bench_profile.png");
   std::printf("  profile plot (new window per frame)        %7.1f frames/s\n", profileFps);
   const CsvTable series = seriesTable();
   SeriesPlotOptions so;
   so.y = {"mean_vy"};
-  const double seriesFps = framesPerSecond(o.frames, [&](int) { renderPlot(context, seriesPlot(series, so)); });
+  const double seriesFps =
+      framesPerSecond(o.frames, [&](int) { last = renderPlot(context, seriesPlot(series, so)); });
+  save(o, last, "bench_series.png");
   std::printf("  time-series plot (new window per frame)    %7.1f frames/s\n", seriesFps);
   return 0;
 }

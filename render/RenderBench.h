@@ -2,12 +2,15 @@
 // `clogsim bench render`: frames per second of every view at a given size,
 // on synthetic data shaped like the default job (a 450 x 75-cell capillary,
 // a 76-point profile, a 120-row time series).
+#include <string>
+
 namespace clogsim::render {
 
 struct RenderBenchOptions {
   int frames = 20;  ///< timed frames per view, after one untimed (shader compilation)
   int width = 1280;
   int height = 720;
+  std::string saveDir;  ///< if set, the last frame of each view is written there as PNG, to look at
 };
 
 /// Prints one line per view to stdout; returns the process exit code.

@@ -97,6 +97,7 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
   o.bench = bench.add_subcommand("render", "frames per second of each view (flow, profile and series plots)");
   o.bench->add_option("-n,--frames", o.benchOptions.frames, "timed frames per view")->check(CLI::PositiveNumber);
   addSizeOptions(o.bench, o.benchOptions.width, o.benchOptions.height);
+  o.bench->add_option("--save", o.benchOptions.saveDir, "folder to write each view's last frame to, as PNG");
 }
 
 RenderCommands::~RenderCommands() = default;
