@@ -203,7 +203,7 @@ vtkSmartPointer<vtkImageData> FlowView::render(const FlowField& field, const std
   if (!(hi > lo)) hi = lo + 1.0;  // a uniform field still needs a range
   table_->SetTableRange(lo, hi);
 
-  const std::string title = field.unit.empty() ? field.quantity : field.quantity + "\n[" + field.unit + "]";
+  const std::string title = field.unit.empty() ? field.quantity : field.quantity + "\n(" + field.unit + ")";
   bar_->SetTitle(title.c_str());
   text_->SetInput(annotation.c_str());
   window_->Render();

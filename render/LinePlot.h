@@ -30,7 +30,7 @@ struct PlotSeries {
 
 struct PlotSpec {
   std::string title;
-  std::string xTitle;  ///< with the unit, e.g. "time [t0]"
+  std::string xTitle;  ///< with the unit, e.g. "time (t0)"
   std::string yTitle;
   std::vector<PlotSeries> series;
   /// Where the legend goes; pick a corner the curves leave empty.

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -76,6 +77,12 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
   o.plotSeries->add_option("-y,--y", o.series.y, "column to plot (repeatable)")->required();
   o.plotSeries->add_option("-x,--x", o.series.x, "column on the horizontal axis")->capture_default_str();
   o.plotSeries->add_option("--title", o.series.title, "plot title");
+  const std::map<std::string, PlotSpec::Legend> corners{{"top-right", PlotSpec::Legend::TopRight},
+                                                          {"bottom-right", PlotSpec::Legend::BottomRight},
+                                                          {"top-left", PlotSpec::Legend::TopLeft},
+                                                          {"bottom-left", PlotSpec::Legend::BottomLeft}};
+  o.plotSeries->add_option("--legend", o.series.legend, "legend corner: top-right, bottom-right, top-left, bottom-left")
+      ->transform(CLI::CheckedTransformer(corners, CLI::ignore_case));
   o.plotSeries->add_option("--overlay", o.overlay, "another CSV (an experiment's log) to overlay as points")
       ->check(CLI::ExistingFile);
   o.plotSeries->add_option("--overlay-x", o.overlayX, "its column on the horizontal axis")->capture_default_str();

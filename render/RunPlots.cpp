@@ -48,16 +48,17 @@ std::string unitOf(const CsvTable& table, const std::string& column) {
 
 std::string axisTitle(const CsvTable& table, const std::string& column) {
   const std::string unit = unitOf(table, column);
-  return unit.empty() ? column : column + " [" + unit + "]";
+  // Parentheses, not brackets: VTK's embedded Arial draws '[' as '(' anyway.
+  return unit.empty() ? column : column + " (" + unit + ")";
 }
 
 PlotSpec profilePlot(const CsvTable& profile) {
   const std::vector<double>& x = profile.column("x");
   PlotSpec spec;
   spec.title = "Velocity profile across the capillary";
-  spec.xTitle = "x, across the channel [" + (unitOf(profile, "x").empty() ? "a0" : unitOf(profile, "x")) + "]";
+  spec.xTitle = "x, across the channel (" + (unitOf(profile, "x").empty() ? "a0" : unitOf(profile, "x")) + ")";
   const std::string vUnit = unitOf(profile, "vy");
-  spec.yTitle = "v_y, along the channel [" + (vUnit.empty() ? "a0/t0" : vUnit) + "]";
+  spec.yTitle = "v_y, along the channel (" + (vUnit.empty() ? "a0/t0" : vUnit) + ")";
   spec.legend = PlotSpec::Legend::BottomCentre;  // under the parabola's peak
   spec.add("analytic Poiseuille", x, profile.column("vy_analytic"), PlotSeries::Style::Line);
   spec.add("parabola fitted", x, profile.column("vy_fit"), PlotSeries::Style::DashedLine);
@@ -77,13 +78,13 @@ PlotSpec seriesPlot(const CsvTable& table, const SeriesPlotOptions& options) {
   }
   spec.title = options.title.empty() ? names + " against " + options.x : options.title;
   spec.xTitle = axisTitle(table, options.x);
-  spec.legend = PlotSpec::Legend::BottomRight;  // series that rise and level off leave it empty
+  spec.legend = options.legend;
   // One unit on the axis when all columns share it; otherwise the names say it.
   const std::string unit = unitOf(table, options.y.front());
   bool shared = true;
   for (const std::string& y : options.y) shared = shared && unitOf(table, y) == unit;
   spec.yTitle = options.y.size() == 1 ? axisTitle(table, options.y.front())
-                                      : (shared && !unit.empty() ? "[" + unit + "]" : names);
+                                      : (shared && !unit.empty() ? names + " (" + unit + ")" : names);
   return spec;
 }
 

@@ -19,7 +19,7 @@ namespace clogsim::render {
 /// ('*_fit' matches any column ending in _fit), or "" when none is given.
 std::string unitOf(const CsvTable& table, const std::string& column);
 
-/// "name [unit]", or the bare name when the unit is unknown.
+/// "name (unit)", or the bare name when the unit is unknown.
 std::string axisTitle(const CsvTable& table, const std::string& column);
 
 /// Velocity profile from a profile.csv table (columns x, vy, vy_fit, vy_analytic).
@@ -29,6 +29,7 @@ struct SeriesPlotOptions {
   std::string x = "time";          ///< column on the horizontal axis
   std::vector<std::string> y;      ///< columns on the vertical axis (at least one)
   std::string title;               ///< default: "<y...> against <x>"
+  PlotSpec::Legend legend = PlotSpec::Legend::BottomRight;  ///< suits series that rise and level off
 };
 
 /// Columns of a timeseries.csv-like table against one of its columns.

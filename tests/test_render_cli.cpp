@@ -145,7 +145,7 @@ TEST_CASE("clogsim plot draws a run's profile and series, bad input is one line"
   CHECK(dims[0] == 1280);
   CHECK(dims[1] == 720);
   REQUIRE(test::runClogsim("plot series " + (dir / "run").string() + " --y mean_vy --y mean_vx --overlay " + kData +
-                               "experiment_small.csv --width 800 --height 450 -o " + (dir / "s.png").string(),
+                               "experiment_small.csv --legend top-left --width 800 --height 450 -o " + (dir / "s.png").string(),
                            &out, &err) == 0);
   CHECK(fs::exists(dir / "s.png"));
 
@@ -158,6 +158,7 @@ TEST_CASE("clogsim plot draws a run's profile and series, bad input is one line"
   CHECK(lines(err) == 1);
   CHECK(err.find("profile.csv': no such file") != std::string::npos);
   CHECK(test::runClogsim("plot series " + (dir / "run").string(), nullptr, &err) != 0);  // --y is required
+  CHECK(test::runClogsim("plot series " + (dir / "run").string() + " --y mean_vy --legend middle", nullptr, &err) != 0);
   CHECK(test::runClogsim("plot histogram " + (dir / "run").string(), nullptr, &err) != 0);
 
   for (const char* sub : {"plot", "plot profile", "plot series", "movie", "bench render"}) {

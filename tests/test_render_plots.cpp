@@ -34,15 +34,15 @@ TEST_CASE("plot specs take their units from the CSV comments", "[render][plot]")
   CHECK(unitOf(series, "time") == "t0");
   CHECK(unitOf(series, "mean_vy") == "a0/t0");
   CHECK(unitOf(series, "step") == "collision steps");
-  CHECK(axisTitle(series, "temperature") == "temperature [kT]");
+  CHECK(axisTitle(series, "temperature") == "temperature (kT)");
   const CsvTable profile = CsvTable::read(kData + "profile_small.csv");
   CHECK(unitOf(profile, "x") == "a0");
   CHECK(unitOf(profile, "vy_fit") == "a0/t0");
 
   const PlotSpec p = profilePlot(profile);
   REQUIRE(p.series.size() == 3);
-  CHECK(p.xTitle.find("[a0]") != std::string::npos);
-  CHECK(p.yTitle.find("[a0/t0]") != std::string::npos);
+  CHECK(p.xTitle.find("(a0)") != std::string::npos);
+  CHECK(p.yTitle.find("(a0/t0)") != std::string::npos);
   const PlotSpec s = seriesWithOverlay();
   REQUIRE(s.series.size() == 2);
   CHECK(s.series[1].label == "experiment");
