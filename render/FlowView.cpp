@@ -141,6 +141,16 @@ FlowView::FlowView(OffscreenContext& context, const FlowViewOptions& options)
   text_->GetTextProperty()->SetFontSize(static_cast<int>(28 * scale));
   text_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
   renderer_->AddViewProp(text_);
+
+  // Which way the fluid goes is not visible in a speed map; say it.
+  flowLabel_ = vtkSmartPointer<vtkTextActor>::New();
+  flowLabel_->SetInput("flow  -->");
+  flowLabel_->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  flowLabel_->GetTextProperty()->SetFontFamilyToArial();
+  flowLabel_->GetTextProperty()->SetFontSize(static_cast<int>(22 * scale));
+  flowLabel_->GetTextProperty()->SetColor(0.8, 0.8, 0.8);
+  flowLabel_->GetTextProperty()->SetVerticalJustificationToTop();
+  renderer_->AddViewProp(flowLabel_);
 }
 
 FlowView::~FlowView() = default;
@@ -155,6 +165,7 @@ void FlowView::frameCamera(const FlowField& field) {
   walls_[1]->SetOrigin(0.0, width, 0.0);
   walls_[1]->SetPoint1(length, width, 0.0);
   walls_[1]->SetPoint2(0.0, width + t, 0.0);
+  flowLabel_->GetPositionCoordinate()->SetValue(0.0, -1.5 * t, 0.0);
 
   // The capillary and its walls fill 82 % of the width (the right-hand strip
   // holds the scalar bar) and at most 70 % of the height (the top holds the

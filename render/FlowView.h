@@ -73,6 +73,7 @@ class FlowView {
   vtkSmartPointer<vtkLookupTable> table_;
   vtkSmartPointer<vtkScalarBarActor> bar_;
   vtkSmartPointer<vtkTextActor> text_;
+  vtkSmartPointer<vtkTextActor> flowLabel_;  ///< "flow ->" under the lower wall
   std::vector<vtkSmartPointer<vtkPlaneSource>> walls_;
   int shownNx_ = -1, shownNy_ = -1;
   double shownCell_ = -1.0;

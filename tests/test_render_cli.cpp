@@ -161,6 +161,12 @@ TEST_CASE("clogsim plot draws a run's profile and series, bad input is one line"
   CHECK(test::runClogsim("plot series " + (dir / "run").string() + " --y mean_vy --legend middle", nullptr, &err) != 0);
   CHECK(test::runClogsim("plot histogram " + (dir / "run").string(), nullptr, &err) != 0);
 
+  // The benchmark runs every view (tiny and short here; figures are not checked).
+  REQUIRE(test::runClogsim("bench render -n 1 --width 320 --height 180", &out, &err) == 0);
+  CHECK(out.find("flow view") != std::string::npos);
+  CHECK(out.find("profile plot") != std::string::npos);
+  CHECK(out.find("time-series plot") != std::string::npos);
+
   for (const char* sub : {"plot", "plot profile", "plot series", "movie", "bench render"}) {
     INFO(sub);
     CHECK(test::runClogsim(std::string(sub) + " --help", &out) == 0);
