@@ -41,6 +41,12 @@ TEST_CASE("plot specs take their units from the CSV comments", "[render][plot]")
 
   const PlotSpec p = profilePlot(profile);
   REQUIRE(p.series.size() == 3);
+  // The parabolas are drawn on a fine grid through the same values.
+  REQUIRE(p.series[0].x.size() == 200);
+  CHECK(p.series[0].x.front() == 0.5);
+  CHECK(p.series[0].x.back() == Approx(11.5));
+  CHECK(p.series[0].y.front() == Approx(profile.column("vy_analytic").front()).epsilon(1e-4));
+  CHECK(p.series[2].x.size() == 12);  // the measurement as it is
   CHECK(p.xTitle.find("(a0)") != std::string::npos);
   CHECK(p.yTitle.find("(a0/t0)") != std::string::npos);
   const PlotSpec s = seriesWithOverlay();
