@@ -13,6 +13,9 @@
 #include "io/Config.h"
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
+#ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
+#include "RenderCommands.h"
+#endif
 
 namespace {
 
@@ -115,6 +118,10 @@ int main(int argc, char** argv) {
       "potential", "the colloid pair potential for eps_cc = 2, 5, 10, 20, 50 kT as CSV");
   addConfigOptions(potentialCmd, potentialOpts);
 
+#ifdef CLOGSIM_HAVE_RENDER
+  render::RenderCommands renderCommands(app, *bench);
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -122,6 +129,9 @@ int main(int argc, char** argv) {
   }
 
   try {
+#ifdef CLOGSIM_HAVE_RENDER
+    if (renderCommands.chosen()) return renderCommands.run();
+#endif
     if (*keys) {
       for (const std::string& line : Config::describeKeys()) std::printf("%s\n", line.c_str());
       return 0;
