@@ -51,10 +51,20 @@ target_include_directories(clogsim_core PUBLIC src ${CMAKE_BINARY_DIR}/generated
 target_link_libraries(clogsim_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus Eigen3::Eigen)
 target_compile_definitions(clogsim_core PUBLIC CLOGSIM_VERSION="${PROJECT_VERSION}")
 
+# ---- HDF5 checkpoints (C API; Debian libhdf5-dev, serial) ------------------------
+enable_language(C)  # FindHDF5 compiles a C probe
+find_package(HDF5 REQUIRED COMPONENTS C)
+target_include_directories(clogsim_core SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(clogsim_core PRIVATE ${HDF5_C_LIBRARIES})
+target_compile_definitions(clogsim_core PRIVATE ${HDF5_DEFINITIONS})
+
+# ---- VTK output for ParaView (src/vtkio; kept out of clogsim_core) --------------
+add_subdirectory(src/vtkio)
+
 # ---- the command-line program -------------------------------------------------
 file(GLOB CLOGSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(clogsim ${CLOGSIM_APP_SOURCES})
-target_link_libraries(clogsim PRIVATE clogsim_core CLI11::CLI11)
+target_link_libraries(clogsim PRIVATE clogsim_core clogsim_vtkio CLI11::CLI11)
 
 # ---- off-screen rendering (VTK; kept out of clogsim_core) -----------------------
 option(CLOGSIM_RENDER "Build the headless VTK renderer in render/" ON)

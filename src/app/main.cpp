@@ -7,12 +7,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "app/Bench.h"
 #include "core/Threads.h"
+#include "io/Checkpoint.h"
 #include "io/Config.h"
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
+#include "vtkio/VtkFieldWriter.h"
 
 namespace {
 
@@ -58,6 +62,51 @@ void ensureSpinWait(char** argv) {
   ::execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
 }
 
+// ---- restart (issue 6) ----
+// Keys a restart may change: how long, how fast, how chatty, how often to checkpoint.
+// Anything else would make the continuation a different run.
+bool restartMayChange(const std::string& key) {
+  return key == "run.steps" || key == "run.threads" || key == "run.progress" || key == "output.checkpoint_interval";
+}
+
+// "section.key = value" lines of a config, without unit comments.
+std::vector<std::pair<std::string, std::string>> configLines(const Config& c) {
+  std::vector<std::pair<std::string, std::string>> v;
+  std::istringstream in(c.toToml());
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const auto eq = line.find(" = ");
+    const auto hash = line.find("  #");
+    v.emplace_back(section + "." + line.substr(0, eq), line.substr(eq + 3, hash == std::string::npos ? hash : hash - eq - 3));
+  }
+  return v;
+}
+
+// The config of a continuation: the checkpoint's, then the command line on
+// top; the command line may only change restartMayChange() keys.
+Config restartConfig(const CheckpointData& d, const std::string& ckpt, const CommonOptions& o) {
+  Config saved;
+  saved.loadText(d.configToml, ckpt);
+  Config c = saved;
+  if (!o.configFile.empty()) c.loadFile(o.configFile);
+  for (const std::string& s : o.sets) c.set(s);
+  if (o.threads >= 0) c.run.threads = o.threads;
+  c.validate();
+  const auto a = configLines(saved), b = configLines(c);
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    if (a[i].second != b[i].second && !restartMayChange(a[i].first))
+      throw ConfigError("the command line sets " + b[i].first + " = " + b[i].second + " but checkpoint '" + ckpt +
+                        "' was run with " + a[i].second + "; a restart may change only run.steps, run.threads, "
+                        "run.progress and output.checkpoint_interval");
+  configureThreads(c.run.threads);
+  return c;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -76,6 +125,10 @@ int main(int argc, char** argv) {
   run->add_flag("--overwrite", overwrite, "replace the files of an earlier run in the output folder");
   run->add_flag("--progress", progressFlag, "print progress even when stderr is not a terminal");
   run->add_flag("-q,--quiet", quiet, "no progress and no summary");
+  std::string restartArg;
+  run->add_option("--restart", restartArg,
+                  "continue the run in this folder from its newest checkpoint (or from this checkpoint file); "
+                  "--set may change run.steps, run.threads, run.progress, output.checkpoint_interval");
 
   // keys
   CLI::App* keys = app.add_subcommand("keys", "list every config key with its unit and default");
@@ -106,17 +159,44 @@ int main(int argc, char** argv) {
       return benchSrd(resolveConfig(benchOpts), benchParams);
     }
     if (*run) {
-      const Config config = resolveConfig(runOpts);
-      if (outputDir.empty()) outputDir = defaultOutputDir(runOpts.configFile);
-      if (!overwrite && std::filesystem::exists(std::filesystem::path(outputDir) / "config.toml"))
-        throw IoError("output folder '" + outputDir +
-                      "' already holds a run; choose another --output or pass --overwrite");
-      prepareOutputDirectory(outputDir);
+      // ---- restart (issue 6): everything is checked before anything is written ----
+      std::unique_ptr<Simulation> simPtr;
+      Config config;
+      if (!restartArg.empty()) {
+        const std::string ckpt = Checkpoint::find(restartArg);
+        const std::string runDir = std::filesystem::is_regular_file(restartArg)
+                                       ? std::filesystem::path(ckpt).parent_path().parent_path().string()
+                                       : restartArg;
+        if (!outputDir.empty() && std::filesystem::weakly_canonical(outputDir) != std::filesystem::weakly_canonical(runDir))
+          throw ConfigError("--restart continues in the run's own folder '" + runDir + "'; drop --output");
+        outputDir = runDir;
+        CheckpointData data = Checkpoint::read(ckpt);
+        config = restartConfig(data, ckpt, runOpts);
+        simPtr = std::make_unique<Simulation>(config, std::move(data));
+      } else {
+        config = resolveConfig(runOpts);
+        if (outputDir.empty()) outputDir = defaultOutputDir(runOpts.configFile);
+        if (!overwrite && std::filesystem::exists(std::filesystem::path(outputDir) / "config.toml"))
+          throw IoError("output folder '" + outputDir +
+                        "' already holds a run; choose another --output or pass --overwrite");
+        prepareOutputDirectory(outputDir);
+        // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
+        for (const char* old : {"checkpoints", "fields", "fields.pvd"})
+          std::filesystem::remove_all(std::filesystem::path(outputDir) / old);
+        simPtr = std::make_unique<Simulation>(config);
+      }
+      Simulation& sim = *simPtr;
+      if (config.output.vtkInterval > 0) sim.addHook(std::make_unique<VtkFieldWriter>(config));
       const bool showProgress =
           !quiet && (config.run.progress == ProgressMode::Always || progressFlag ||
                      (config.run.progress == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
-      Simulation sim(config);
       const RunSummary s = sim.run(outputDir, showProgress);
+      if (s.stoppedBySignal) {
+        std::fprintf(stderr, "clogsim: stopped by signal %d at step %llu; checkpoint %s; continue with: clogsim run --restart %s\n",
+                     s.stoppedBySignal, static_cast<unsigned long long>(sim.state().step), s.lastCheckpoint.c_str(),
+                     outputDir.c_str());
+        return 128 + s.stoppedBySignal;
+      }
       if (!quiet) {
         std::printf("%s: %lld steps of %zu particles in %.1f s (%.1f M particle-steps/s)\n", outputDir.c_str(),
                     static_cast<long long>(s.steps), sim.state().solvent.size(), s.seconds,
@@ -125,7 +205,8 @@ int main(int argc, char** argv) {
           std::printf("viscosity from the Poiseuille fit: %.4f +- %.4f (analytic %.4f, %+.2f %%), wall slip %.4f / %.4f +- %.4f\n",
                       s.fit.viscosity, s.viscosityError, s.analyticViscosity,
                       100.0 * (s.fit.viscosity / s.analyticViscosity - 1.0), s.fit.slipLow, s.fit.slipHigh, s.slipError);
-        std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt}\n", outputDir.c_str());
+        std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt,checkpoints/%s}\n", outputDir.c_str(),
+                    config.output.vtkInterval > 0 ? ",fields.pvd,fields/" : "");
       }
       return 0;
     }

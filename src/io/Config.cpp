@@ -145,9 +145,16 @@ const std::vector<Key>& keys() {
                      "progress on stderr: auto (only on a terminal), always, never"),
       CLOGSIM_INTEGER("output.interval", output.interval, "steps", "steps between time-series rows"),
       CLOGSIM_INTEGER("output.sample_interval", output.sampleInterval, "steps",
-                      "steps between samples of the velocity profile"),
+                      "steps between samples of the velocity profile and of the averaged VTK fields"),
       CLOGSIM_INTEGER("output.profile_bins", output.profileBins, "",
                       "bins across the channel (0 = one per cell column)"),
+      // ---- VTK fields and HDF5 checkpoints (issue 6) ----
+      CLOGSIM_INTEGER("output.vtk_interval", output.vtkInterval, "steps",
+                      "steps between solvent-field .vti files, averaged over the interval (0 = off)"),
+      CLOGSIM_INTEGER("output.checkpoint_interval", output.checkpointInterval, "steps",
+                      "steps between HDF5 checkpoints, the last two kept (0 = only at the end and on a signal)"),
+      CLOGSIM_NUMBER("output.seconds_per_time", output.secondsPerTime, "s/t0",
+                     "physical seconds per time unit t0, for PhysicalTime in VTK files (0 = not calibrated)"),
   };
   return table;
 }
@@ -177,6 +184,24 @@ std::string nodeText(const toml::node& n, const std::string& key) {
   throw ConfigError("'" + key + "' must be a single value, not a table or array");
 }
 
+// Applies every key of a parsed TOML table to c (the file and the checkpoint text share this).
+void applyTable(Config& c, const toml::table& root, const std::string& path) {
+  for (const auto& [section, node] : root) {
+    const std::string sec(section.str());
+    const toml::table* t = node.as_table();
+    if (!t) throw ConfigError("config file '" + path + "': '" + sec + "' must be a [section]");
+    for (const auto& [name, value] : *t) {
+      const std::string key = sec + "." + std::string(name.str());
+      try {
+        findKey(key).set(c, nodeText(value, key));
+      } catch (const ConfigError& e) {
+        throw ConfigError("config file '" + path + "' line " +
+                          std::to_string(value.source().begin.line) + ": " + e.what());
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void Config::loadFile(const std::string& path) {
@@ -189,20 +214,19 @@ void Config::loadFile(const std::string& path) {
     os << "config file '" << path << "' line " << e.source().begin.line << ": " << e.description();
     throw ConfigError(os.str());
   }
-  for (const auto& [section, node] : root) {
-    const std::string sec(section.str());
-    const toml::table* t = node.as_table();
-    if (!t) throw ConfigError("config file '" + path + "': '" + sec + "' must be a [section]");
-    for (const auto& [name, value] : *t) {
-      const std::string key = sec + "." + std::string(name.str());
-      try {
-        findKey(key).set(*this, nodeText(value, key));
-      } catch (const ConfigError& e) {
-        throw ConfigError("config file '" + path + "' line " +
-                          std::to_string(value.source().begin.line) + ": " + e.what());
-      }
-    }
+  applyTable(*this, root, path);
+}
+
+void Config::loadText(const std::string& text, const std::string& origin) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "config file '" << origin << "' line " << e.source().begin.line << ": " << e.description();
+    throw ConfigError(os.str());
   }
+  applyTable(*this, root, origin);
 }
 
 void Config::set(const std::string& assignment) {
@@ -243,6 +267,14 @@ void Config::validate() const {
   require(output.interval >= 1, "output.interval must be >= 1 step");
   require(output.sampleInterval >= 1, "output.sample_interval must be >= 1 step");
   require(output.profileBins >= 0 && output.profileBins <= 100000, "output.profile_bins must be in [0, 100000]");
+  // ---- VTK fields and HDF5 checkpoints (issue 6) ----
+  require(output.vtkInterval >= 0, "output.vtk_interval must be >= 0 (0 = off)");
+  require(output.vtkInterval == 0 || output.vtkInterval % output.sampleInterval == 0,
+          "output.vtk_interval = " + std::to_string(output.vtkInterval) +
+              " must be a multiple of output.sample_interval = " + std::to_string(output.sampleInterval) +
+              " (every field file averages whole samples)");
+  require(output.checkpointInterval >= 0, "output.checkpoint_interval must be >= 0 (0 = only at the end)");
+  require(output.secondsPerTime >= 0.0, "output.seconds_per_time must be >= 0 (0 = not calibrated)");
   // Streaming assumes a particle never crosses the whole channel in one step.
   const double vmax = 10.0 * std::sqrt(solvent.kT / solvent.mass) + std::fabs(solvent.bodyForce) * solvent.dt;
   require(vmax * solvent.dt < box.lx,

@@ -33,6 +33,10 @@ struct OutputParams {
   std::int64_t interval = 100;       ///< steps between time-series rows
   std::int64_t sampleInterval = 10;  ///< steps between profile samples
   int profileBins = 0;               ///< bins across the channel; 0 = one per cell column
+  // ---- VTK fields and HDF5 checkpoints (issue 6) ----
+  std::int64_t vtkInterval = 1000;         ///< steps between averaged-field .vti files; 0 = off
+  std::int64_t checkpointInterval = 10000; ///< steps between HDF5 checkpoints; 0 = only at the end / on a signal
+  double secondsPerTime = 0.0;             ///< s per t0, for the physical time in VTK files; 0 = not calibrated
 };
 
 struct Config {
@@ -43,6 +47,8 @@ struct Config {
 
   /// Parses a TOML file and applies it on top of the current values.
   void loadFile(const std::string& path);
+  /// Parses TOML text (e.g. the config stored in a checkpoint); `origin` names it in errors.
+  void loadText(const std::string& text, const std::string& origin);
   /// Applies one `section.key=value` override.
   void set(const std::string& assignment);
   /// Checks every value and their combinations; throws ConfigError.

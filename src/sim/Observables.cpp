@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "solvent/SrdCollision.h"
 
@@ -157,6 +158,38 @@ std::vector<ParabolaFit> VelocityProfile::blockFits(double bodyForce) const {
   std::vector<ParabolaFit> fits;
   for (const std::vector<double>& v : blockMeans_) fits.push_back(fitMeans(x, v, lx_, bodyForce));
   return fits;
+}
+
+void VelocityProfile::save(NamedArrays& out, const std::string& prefix) const {
+  out[prefix + "sum_vy"] = sumVy_;
+  out[prefix + "sum_vx"] = sumVx_;
+  out[prefix + "count"] = count_;
+  out[prefix + "block_vy"] = blockVy_;
+  std::vector<double> blocks;
+  for (const std::vector<double>& b : blockMeans_) blocks.insert(blocks.end(), b.begin(), b.end());
+  out[prefix + "block_means"] = blocks;  // one strip profile after the other
+  out[prefix + "samples"] = {static_cast<double>(samples_)};
+}
+
+void VelocityProfile::restore(const NamedArrays& in, const std::string& prefix) {
+  auto get = [&](const std::string& name, std::size_t size) -> const std::vector<double>& {
+    const auto it = in.find(prefix + name);
+    if (it == in.end() || (size > 0 && it->second.size() != size))
+      throw std::runtime_error("checkpoint lacks the profile sums '" + prefix + name + "' of this channel");
+    return it->second;
+  };
+  const std::size_t nb = count_.size();
+  sumVy_ = get("sum_vy", nb);
+  sumVx_ = get("sum_vx", nb);
+  count_ = get("count", nb);
+  blockVy_ = get("block_vy", nb);
+  const std::vector<double>& blocks = get("block_means", 0);
+  if (blocks.size() % nb != 0) throw std::runtime_error("checkpoint: profile block sums do not fit this channel");
+  blockMeans_.clear();
+  for (std::size_t b = 0; b < blocks.size(); b += nb)
+    blockMeans_.emplace_back(blocks.begin() + static_cast<std::ptrdiff_t>(b),
+                             blocks.begin() + static_cast<std::ptrdiff_t>(b + nb));
+  samples_ = static_cast<std::int64_t>(get("samples", 1)[0]);
 }
 
 }  // namespace clogsim

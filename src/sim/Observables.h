@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/OutputHook.h"
 #include "sim/State.h"
 
 namespace clogsim {
@@ -59,6 +60,11 @@ class VelocityProfile {
   /// estimates the statistical error of fit(), if blocks outlast the flow's
   /// correlation time.
   std::vector<ParabolaFit> blockFits(double bodyForce) const;
+
+  /// Partial sums for a checkpoint (restart continues the average exactly).
+  void save(NamedArrays& out, const std::string& prefix) const;
+  /// Restores save(); throws std::runtime_error if the arrays do not fit.
+  void restore(const NamedArrays& in, const std::string& prefix);
 
  private:
   static ParabolaFit fitMeans(const std::vector<double>& x, const std::vector<double>& v, double lx, double g);

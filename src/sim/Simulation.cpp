@@ -1,6 +1,8 @@
 #include "sim/Simulation.h"
 
 #include <cerrno>
+#include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +12,7 @@
 #include "core/Units.h"
 #include "io/OutputFiles.h"
 #include "sim/Progress.h"
+#include "sim/StopSignal.h"
 #include "solvent/SrdTheory.h"
 
 namespace clogsim {
@@ -28,6 +31,24 @@ class CsvAppender {
     f_ = std::fopen(path.c_str(), "wb");
     if (!f_) throw IoError("cannot write '" + path + "': " + std::strerror(errno));
     write(header);
+  }
+  /// Continues an existing file after a restart at `step`: rows of later
+  /// steps (written before a kill, after the checkpoint) are dropped first.
+  CsvAppender(const std::string& path, std::uint64_t step) : path_(path) {
+    std::FILE* in = std::fopen(path.c_str(), "rb");
+    if (!in) throw IoError("restart: cannot read '" + path + "': " + std::strerror(errno));
+    std::string kept, line;
+    for (int ch; (ch = std::fgetc(in)) != EOF;) {
+      line += static_cast<char>(ch);
+      if (ch != '\n') continue;
+      const bool data = !line.empty() && line[0] >= '0' && line[0] <= '9';
+      if (!data || std::strtoull(line.c_str(), nullptr, 10) <= step) kept += line;
+      line.clear();
+    }
+    std::fclose(in);
+    writeFileAtomic(path, kept);
+    f_ = std::fopen(path.c_str(), "ab");
+    if (!f_) throw IoError("cannot write '" + path + "': " + std::strerror(errno));
   }
   ~CsvAppender() {
     if (f_) std::fclose(f_);
@@ -62,40 +83,101 @@ double poiseuilleVelocity(double x, double lx, double g, double nu) { return g *
 
 Simulation::Simulation(const Config& config) : state_(makeInitialState(config)), integrator_(config) {}
 
+Simulation::Simulation(const Config& config, CheckpointData restored) : integrator_(config) {
+  if (restored.solvent.size() != config.solventParticleCount())
+    throw IoError("checkpoint holds " + std::to_string(restored.solvent.size()) + " solvent particles, its config " +
+                  std::to_string(config.solventParticleCount()));
+  state_.config = config;
+  state_.solvent = std::move(restored.solvent);
+  state_.step = restored.step;
+  restoredAccumulators_ = std::move(restored.accumulators);
+  restarted_ = true;
+}
+
+void Simulation::addHook(std::unique_ptr<OutputHook> hook) { hooks_.push_back(std::move(hook)); }
+
 void Simulation::advance(std::int64_t steps) {
   for (std::int64_t i = 0; i < steps; ++i) integrator_.step(state_);
 }
 
 RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
+  using Clock = std::chrono::steady_clock;
   const Config& c = state_.config;
   const fs::path dir(outputDir);
-  writeFileAtomic((dir / "config.toml").string(), provenanceComment() + "\n" + c.toToml());
-
-  CsvAppender series((dir / "timeseries.csv").string(),
-                     provenanceComment() +
-                         "# units: a0 (cell size), t0 = a0 sqrt(m/kT), m (solvent particle mass), kT\n"
-                         "# step: collision steps; time: t0; mean_vx, mean_vy: a0/t0; flux: a0^2/t0 "
-                         "(<v_y> Lx); temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
-                         "step,time,mean_vx,mean_vy,flux,temperature,px,py,kinetic_energy\n");
+  const std::uint64_t startStep = state_.step;
+  const auto total = static_cast<std::uint64_t>(c.run.steps);
+  if (restarted_ && startStep >= total)
+    throw ConfigError("the checkpoint is at step " + std::to_string(startStep) + " and run.steps = " +
+                      std::to_string(total) + ": nothing to continue; raise it with --set run.steps=N");
   const int bins = c.output.profileBins > 0 ? c.output.profileBins : c.box.lx;
   // Eight blocks of samples for the error bars of the fit.
   const std::int64_t sampled = (c.run.steps - std::min(c.run.steps, c.run.warmup)) / c.output.sampleInterval;
   VelocityProfile profile(c.box, bins, std::max<std::int64_t>(1, sampled / 8));
 
+  double tempSum = 0.0;
+  int tempRows = 0;
+  // ---- restart: partial sums of the averages, and the hooks (issue 6) ----
+  if (restarted_) {
+    try {
+      profile.restore(restoredAccumulators_, "profile.");
+      const auto it = restoredAccumulators_.find("summary.temperature");
+      if (it == restoredAccumulators_.end() || it->second.size() != 2)
+        throw std::runtime_error("checkpoint lacks 'summary.temperature'");
+      tempSum = it->second[0];
+      tempRows = static_cast<int>(it->second[1]);
+    } catch (const std::runtime_error& e) {
+      throw IoError(std::string("restart: ") + e.what());
+    }
+  }
+  for (auto& h : hooks_) {
+    h->begin(state_, outputDir, restarted_);
+    if (restarted_) h->restore(restoredAccumulators_);
+  }
+  auto accumulators = [&] {
+    NamedArrays a;
+    profile.save(a, "profile.");
+    a["summary.temperature"] = {tempSum, static_cast<double>(tempRows)};
+    for (const auto& h : hooks_) h->save(a);
+    return a;
+  };
+  // Written only now: a restart that fails above leaves the folder as it was.
+  const std::string seriesPath = (dir / "timeseries.csv").string();
+  std::unique_ptr<CsvAppender> seriesFile =
+      restarted_ ? std::make_unique<CsvAppender>(seriesPath, startStep)
+                 : std::make_unique<CsvAppender>(
+                       seriesPath,
+                       provenanceComment() +
+                           "# units: a0 (cell size), t0 = a0 sqrt(m/kT), m (solvent particle mass), kT\n"
+                           "# step: collision steps; time: t0; mean_vx, mean_vy: a0/t0; flux: a0^2/t0 "
+                           "(<v_y> Lx); temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
+                           "step,time,mean_vx,mean_vy,flux,temperature,px,py,kinetic_energy\n");
+  CsvAppender& series = *seriesFile;
+  writeFileAtomic((dir / "config.toml").string(), provenanceComment() + "\n" + c.toToml());
   auto writeRow = [&](const FlowMoments& f) {
     series.write(row({static_cast<double>(state_.step), state_.time(), f.meanVx, f.meanVy, f.flux, f.temperature,
                       f.px, f.py, f.kinetic}));
   };
+  RunSummary sum;
+  fs::create_directories(Checkpoint::folder(outputDir));
+  auto checkpoint = [&] {
+    const auto t0 = Clock::now();
+    sum.lastCheckpoint = Checkpoint::pathFor(outputDir, state_.step);
+    Checkpoint::write(sum.lastCheckpoint, state_, accumulators());
+    Checkpoint::prune(outputDir);
+    sum.checkpointSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  StopSignal::install();
 
-  Progress progress(progressOn, c.run.steps, "step");
-  double tempSum = 0.0;
-  int tempRows = 0;
-  writeRow(measureFlow(state_));
-  for (std::int64_t i = 0; i < c.run.steps; ++i) {
+  Progress progress(progressOn, static_cast<std::int64_t>(total - startStep), "step");
+  auto outputStart = Clock::now();
+  auto outputDone = [&] { sum.outputSeconds += std::chrono::duration<double>(Clock::now() - outputStart).count(); };
+  if (!restarted_) writeRow(measureFlow(state_));
+  while (state_.step < total) {
     integrator_.step(state_);
+    outputStart = Clock::now();
     const auto step = static_cast<std::int64_t>(state_.step);
     if (step > c.run.warmup && step % c.output.sampleInterval == 0) profile.sample(state_);
-    if (step % c.output.interval == 0 || i + 1 == c.run.steps) {
+    if (step % c.output.interval == 0 || state_.step == total) {
       const FlowMoments f = measureFlow(state_);
       writeRow(f);
       if (step > c.run.warmup) {
@@ -103,15 +185,28 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
         ++tempRows;
       }
     }
-    progress.update(i + 1);
+    for (auto& h : hooks_) h->afterStep(state_);
+    const std::int64_t every = c.output.checkpointInterval;
+    if (every > 0 && step % every == 0 && state_.step != total) checkpoint();
+    outputDone();
+    progress.update(static_cast<std::int64_t>(state_.step - startStep));
+    if (const int sig = StopSignal::received()) {
+      sum.stoppedBySignal = sig;
+      break;
+    }
   }
+  // The last checkpoint: a finished run can be extended (--restart with a larger run.steps).
+  outputStart = Clock::now();
+  checkpoint();
+  outputDone();
   progress.finish();
+  const auto stepsDone = static_cast<std::int64_t>(state_.step - startStep);
 
-  RunSummary sum;
-  sum.steps = c.run.steps;
+  sum.steps = stepsDone;
   sum.seconds = progress.elapsed();
   sum.particleStepsPerSecond =
-      sum.seconds > 0 ? static_cast<double>(c.run.steps) * static_cast<double>(state_.solvent.size()) / sum.seconds : 0;
+      sum.seconds > 0 ? static_cast<double>(stepsDone) * static_cast<double>(state_.solvent.size()) / sum.seconds : 0;
+  if (sum.stoppedBySignal) return sum;  // profile and summary are written by the run that finishes
   sum.analyticViscosity = analyticNu(c.solvent);
   sum.meanTemperature = tempRows > 0 ? tempSum / tempRows : 0.0;
   const double g = c.solvent.bodyForce;
@@ -154,6 +249,8 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
      << "steps: " << sum.steps << "  wall time: " << sum.seconds << " s  ("
      << sum.particleStepsPerSecond / 1e6 << " M particle-steps/s)\n"
      << "solvent particles: " << state_.solvent.size() << "\n"
+     << "output: " << sum.outputSeconds << " s (" << 100.0 * sum.outputSeconds / std::max(sum.seconds, 1e-9)
+     << " % of the wall time; checkpoints " << sum.checkpointSeconds << " s)\n"
      << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
      << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";
   if (profile.samples() > 0 && c.box.walls() && g != 0.0) {

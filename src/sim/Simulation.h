@@ -9,8 +9,21 @@
 //   profile.csv     v_y(x) averaged after run.warmup, with the fitted and the
 //                   analytic Poiseuille parabola
 //   summary.txt     fitted viscosity and slip against the analytic numbers
+//   checkpoints/    HDF5 checkpoints (io/Checkpoint.h): every
+//                   output.checkpoint_interval steps, at the end, and on
+//                   SIGINT/SIGTERM; the newest two are kept
+// plus whatever the output hooks write (fields/ and fields.pvd, VTK).
+//
+// A restarted run (built from a checkpoint) continues in its folder: the time
+// series is trimmed to the checkpoint's step and appended to, the hooks
+// continue their series and averages, and the state evolves exactly as it
+// would have without the stop.
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "io/Checkpoint.h"
+#include "sim/OutputHook.h"
 
 #include "sim/Integrator.h"
 #include "sim/Observables.h"
@@ -28,11 +41,23 @@ struct RunSummary {
   bool steady = false;          ///< warm-up of at least 3 slowest-mode lifetimes: the fit means something
   double analyticViscosity = 0.0;  ///< kinematic, a0^2/t0
   double meanTemperature = 0.0;    ///< over the time-series rows after warm-up
+  // ---- restart and output cost (issue 6) ----
+  int stoppedBySignal = 0;      ///< SIGINT/SIGTERM number if the run stopped early, else 0
+  std::string lastCheckpoint;   ///< path of the checkpoint written last
+  double outputSeconds = 0.0;   ///< wall time spent in output (rows, hooks, checkpoints), s
+  double checkpointSeconds = 0.0;  ///< of which checkpoints, s
 };
 
 class Simulation {
  public:
   explicit Simulation(const Config& config);
+  /// Continues the run of a checkpoint. `config` is the validated config of
+  /// the continuation; the caller has checked it agrees with the checkpoint's.
+  Simulation(const Config& config, CheckpointData restored);
+
+  /// Adds a periodic output, called after every step of run().
+  void addHook(std::unique_ptr<OutputHook> hook);
+  bool restarted() const { return restarted_; }
 
   State& state() { return state_; }
   const State& state() const { return state_; }
@@ -47,6 +72,9 @@ class Simulation {
  private:
   State state_;
   Integrator integrator_;
+  std::vector<std::unique_ptr<OutputHook>> hooks_;
+  bool restarted_ = false;
+  NamedArrays restoredAccumulators_;  ///< partial sums of the checkpoint, handed out in run()
 };
 
 /// Analytic Poiseuille profile of a 2-D slit of width lx: v(x) = g x (lx - x) / (2 nu).

@@ -1,0 +1,248 @@
+#include "io/Checkpoint.h"
+
+#include <fcntl.h>
+#include <hdf5.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "io/OutputFiles.h"
+
+namespace clogsim {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kFormatName = "clogsim checkpoint";
+
+// Owns one HDF5 identifier and closes it with the matching H5?close.
+class Hid {
+ public:
+  Hid(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Hid() {
+    if (id_ >= 0) close_(id_);
+  }
+  Hid(const Hid&) = delete;
+  Hid& operator=(const Hid&) = delete;
+  operator hid_t() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+// The library prints its error stack to stderr by default; we report one line instead.
+void silenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw IoError("checkpoint '" + path + "': " + what);
+}
+
+void writeStringAttr(hid_t obj, const char* name, const std::string& value, const std::string& path) {
+  Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, std::max<std::size_t>(1, value.size()));
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hid attr(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  std::string buf = value.empty() ? std::string(1, '\0') : value;
+  if (!attr.ok() || H5Awrite(attr, type, buf.data()) < 0)
+    fail(path, std::string("cannot write attribute ") + name);
+}
+
+template <class T>
+void writeScalarAttr(hid_t obj, const char* name, hid_t memType, T value, const std::string& path) {
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hid attr(H5Acreate2(obj, name, memType, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.ok() || H5Awrite(attr, memType, &value) < 0)
+    fail(path, std::string("cannot write attribute ") + name);
+}
+
+bool hasAttr(hid_t obj, const char* name) { return H5Aexists(obj, name) > 0; }
+
+std::string readStringAttr(hid_t obj, const char* name, const std::string& path) {
+  if (!hasAttr(obj, name)) fail(path, std::string("no '") + name + "' attribute: not a clogsim checkpoint");
+  Hid attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  Hid ftype(attr.ok() ? H5Aget_type(attr) : -1, H5Tclose);
+  if (!ftype.ok() || H5Tget_class(ftype) != H5T_STRING || H5Tis_variable_str(ftype) > 0)
+    fail(path, std::string("attribute '") + name + "' is not a fixed-length string");
+  const std::size_t n = H5Tget_size(ftype);
+  Hid mtype(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mtype, n);
+  H5Tset_strpad(mtype, H5T_STR_NULLPAD);
+  std::string buf(n, '\0');
+  if (H5Aread(attr, mtype, buf.data()) < 0) fail(path, std::string("cannot read attribute ") + name);
+  buf.resize(std::strlen(buf.c_str()));
+  return buf;
+}
+
+template <class T>
+T readScalarAttr(hid_t obj, const char* name, hid_t memType, const std::string& path) {
+  if (!hasAttr(obj, name)) fail(path, std::string("no '") + name + "' attribute: not a clogsim checkpoint");
+  Hid attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  T v{};
+  if (!attr.ok() || H5Aread(attr, memType, &v) < 0) fail(path, std::string("cannot read attribute ") + name);
+  return v;
+}
+
+void writeArray(hid_t group, const std::string& name, const std::vector<double>& v, const std::string& path) {
+  const hsize_t n = v.size();
+  Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Hid ds(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+         H5Dclose);
+  if (!ds.ok() || (n > 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0))
+    fail(path, "cannot write dataset " + name);
+}
+
+std::vector<double> readArray(hid_t group, const std::string& name, const std::string& path) {
+  if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) fail(path, "no dataset '" + name + "'");
+  Hid ds(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
+  Hid space(ds.ok() ? H5Dget_space(ds) : -1, H5Sclose);
+  if (!space.ok() || H5Sget_simple_extent_ndims(space) != 1)
+    fail(path, "dataset '" + name + "' is not a 1-D array");
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space, &n, nullptr);
+  std::vector<double> v(n);
+  if (n > 0 && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail(path, "cannot read dataset '" + name + "' (truncated or damaged file?)");
+  return v;
+}
+
+void fsyncPath(const std::string& p, bool directory) {
+  const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void Checkpoint::write(const std::string& path, const State& s, const NamedArrays& accumulators) {
+  silenceHdf5();
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  try {
+    {
+      Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+      if (!file.ok()) fail(path, "cannot create '" + tmp + "'");
+      writeStringAttr(file, "format", kFormatName, path);
+      writeScalarAttr<int>(file, "format_version", H5T_NATIVE_INT, kFormatVersion, path);
+      writeScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, s.step, path);
+      writeScalarAttr<double>(file, "time", H5T_NATIVE_DOUBLE, s.time(), path);
+      writeStringAttr(file, "program", versionString(), path);
+      writeStringAttr(file, "config", s.config.toToml(), path);
+      {
+        Hid g(H5Gcreate2(file, "solvent", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!g.ok()) fail(path, "cannot create group /solvent");
+        writeArray(g, "x", s.solvent.x, path);
+        writeArray(g, "y", s.solvent.y, path);
+        writeArray(g, "vx", s.solvent.vx, path);
+        writeArray(g, "vy", s.solvent.vy, path);
+      }
+      {
+        Hid g(H5Gcreate2(file, "accumulators", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+        if (!g.ok()) fail(path, "cannot create group /accumulators");
+        for (const auto& [name, v] : accumulators) writeArray(g, name, v, path);
+      }
+      if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) fail(path, "cannot flush '" + tmp + "'");
+    }
+    fsyncPath(tmp, false);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      fail(path, std::string("cannot rename: ") + std::strerror(errno));
+    fsyncPath(fs::path(path).parent_path().string(), true);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+}
+
+CheckpointData Checkpoint::read(const std::string& path) {
+  silenceHdf5();
+  if (!fs::is_regular_file(path)) fail(path, "no such file");
+  if (H5Fis_hdf5(path.c_str()) <= 0) fail(path, "not an HDF5 file (or truncated)");
+  Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) fail(path, "cannot open as HDF5 (truncated or damaged file?)");
+  if (!hasAttr(file, "format") || readStringAttr(file, "format", path) != kFormatName)
+    fail(path, "an HDF5 file, but not a clogsim checkpoint");
+  CheckpointData d;
+  d.formatVersion = readScalarAttr<int>(file, "format_version", H5T_NATIVE_INT, path);
+  if (d.formatVersion != kFormatVersion)
+    fail(path, "format version " + std::to_string(d.formatVersion) + ", but this clogsim reads version " +
+                   std::to_string(kFormatVersion));
+  d.step = readScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, path);
+  d.program = readStringAttr(file, "program", path);
+  d.configToml = readStringAttr(file, "config", path);
+  if (H5Lexists(file, "solvent", H5P_DEFAULT) <= 0) fail(path, "no group /solvent");
+  {
+    Hid g(H5Gopen2(file, "solvent", H5P_DEFAULT), H5Gclose);
+    d.solvent.x = readArray(g, "x", path);
+    d.solvent.y = readArray(g, "y", path);
+    d.solvent.vx = readArray(g, "vx", path);
+    d.solvent.vy = readArray(g, "vy", path);
+    const std::size_t n = d.solvent.x.size();
+    if (d.solvent.y.size() != n || d.solvent.vx.size() != n || d.solvent.vy.size() != n)
+      fail(path, "the solvent arrays differ in length");
+    d.solvent.cell.assign(n, 0);
+  }
+  if (H5Lexists(file, "accumulators", H5P_DEFAULT) > 0) {
+    Hid g(H5Gopen2(file, "accumulators", H5P_DEFAULT), H5Gclose);
+    H5G_info_t info{};
+    if (!g.ok() || H5Gget_info(g, &info) < 0) fail(path, "cannot read group /accumulators");
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+      const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+      if (len < 0) fail(path, "cannot list /accumulators");
+      std::string name(static_cast<std::size_t>(len) + 1, '\0');
+      H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+      name.resize(static_cast<std::size_t>(len));
+      d.accumulators[name] = readArray(g, name, path);
+    }
+  }
+  return d;
+}
+
+std::string Checkpoint::folder(const std::string& runDir) {
+  return (fs::path(runDir) / "checkpoints").string();
+}
+
+std::string Checkpoint::pathFor(const std::string& runDir, std::uint64_t step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "checkpoint_%012llu.h5", static_cast<unsigned long long>(step));
+  return (fs::path(folder(runDir)) / name).string();
+}
+
+namespace {
+// Completed checkpoints of a folder, oldest first (the zero-padded step sorts by name).
+std::vector<fs::path> listCheckpoints(const std::string& dir) {
+  std::vector<fs::path> v;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("checkpoint_", 0) == 0 && e.path().extension() == ".h5") v.push_back(e.path());
+  }
+  std::sort(v.begin(), v.end());
+  return v;
+}
+}  // namespace
+
+std::string Checkpoint::find(const std::string& arg) {
+  if (fs::is_regular_file(arg)) return arg;
+  if (!fs::is_directory(arg))
+    throw IoError("restart: '" + arg + "' is neither a run folder nor a checkpoint file");
+  const std::vector<fs::path> all = listCheckpoints(folder(arg));
+  if (all.empty())
+    throw IoError("restart: run folder '" + arg + "' holds no checkpoint (" + folder(arg) +
+                  "/checkpoint_*.h5)");
+  return all.back().string();
+}
+
+void Checkpoint::prune(const std::string& runDir) {
+  const std::vector<fs::path> all = listCheckpoints(folder(runDir));
+  for (std::size_t i = 0; i + kKeep < all.size(); ++i) fs::remove(all[i]);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder(runDir), ec))
+    if (e.path().filename().string().find(".h5.tmp.") != std::string::npos) fs::remove(e.path(), ec);
+}
+
+}  // namespace clogsim

@@ -1,0 +1,61 @@
+#pragma once
+// HDF5 checkpoints: everything a restart needs, so that N steps straight and
+// N/2 + checkpoint + restart + N/2 give bitwise the same state.
+//
+// File layout (format_version 1):
+//   /                 attributes: format = "clogsim checkpoint", format_version,
+//                     step (collision steps done), time (t0), program (version
+//                     and revision), config (the resolved TOML of the run)
+//   /solvent/x, y     positions, a0 (float64, in the current sorted order)
+//   /solvent/vx, vy   velocities, a0/t0
+//   /accumulators/*   partial sums of the output averages (float64 arrays)
+// The cell scratch array is not stored: it is rebuilt every step. Random
+// numbers are keyed by step, so no generator state exists to store.
+//
+// The C API of HDF5 (not the C++ one): it reports errors by return value,
+// which we turn into one-line messages, with the library's own error stack
+// printing switched off; and it is the API Debian's libhdf5-dev serial build
+// documents and tests best.
+//
+// Files are named checkpoint_<step>.h5 in <run>/checkpoints/, written to a
+// temporary name, synced and renamed, so a kill at any moment leaves the
+// previous checkpoint intact; the newest two are kept.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/OutputHook.h"
+#include "sim/State.h"
+
+namespace clogsim {
+
+struct CheckpointData {
+  int formatVersion = 0;
+  std::uint64_t step = 0;
+  std::string program;     ///< "clogsim 0.1.0, revision ..." of the writer
+  std::string configToml;  ///< the resolved config of the run
+  SolventParticles solvent;
+  NamedArrays accumulators;
+};
+
+class Checkpoint {
+ public:
+  static constexpr int kFormatVersion = 1;
+  static constexpr int kKeep = 2;  ///< checkpoints kept in a run folder
+
+  /// Writes `path` atomically (temporary name, fsync, rename). Throws IoError.
+  static void write(const std::string& path, const State& s, const NamedArrays& accumulators);
+  /// Reads and checks a checkpoint. Throws IoError naming the file and the problem.
+  static CheckpointData read(const std::string& path);
+
+  /// <runDir>/checkpoints
+  static std::string folder(const std::string& runDir);
+  /// <runDir>/checkpoints/checkpoint_<step, 12 digits>.h5
+  static std::string pathFor(const std::string& runDir, std::uint64_t step);
+  /// The newest checkpoint of a run folder; `arg` may also name a .h5 file. Throws IoError if none.
+  static std::string find(const std::string& arg);
+  /// Deletes all but the newest kKeep checkpoints and stale temporary files.
+  static void prune(const std::string& runDir);
+};
+
+}  // namespace clogsim

@@ -1,0 +1,45 @@
+#pragma once
+// The .pvd index of one VTK time series (ParaView's "Collection" file): one
+// <DataSet timestep="t" file="..."/> per written file, t the simulation time
+// in t0. It is rewritten whole through writeFileAtomic after every new file,
+// and a file is added only after it was renamed into place, so a kill at any
+// moment leaves an index that lists complete files only.
+//
+// File names carry the step ("<stem>_<12-digit step>.<ext>"), which is how a
+// restart recovers the step of each entry and drops the ones written after
+// the checkpoint.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace clogsim {
+
+class PvdIndex {
+ public:
+  /// path: the .pvd file; entries are file names relative to its folder.
+  explicit PvdIndex(std::string path) : path_(std::move(path)) {}
+
+  /// Restart: reads the existing index and keeps the entries of steps <= step.
+  /// Nothing is written. No index yet means no entries; an unreadable one throws IoError.
+  void loadUpTo(std::uint64_t step);
+  /// Adds an entry and rewrites the index atomically.
+  void add(std::uint64_t step, double time, const std::string& relativeFile);
+
+  struct Entry {
+    std::uint64_t step;
+    double time;       ///< t0
+    std::string file;  ///< relative to the index's folder
+  };
+  const std::vector<Entry>& entries() const { return entries_; }
+  const std::string& path() const { return path_; }
+
+  /// "<stem>_<12-digit step>.<ext>"
+  static std::string fileName(const std::string& stem, std::uint64_t step, const std::string& ext);
+
+ private:
+  void write() const;
+  std::string path_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace clogsim

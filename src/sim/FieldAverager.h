@@ -1,0 +1,55 @@
+#pragma once
+// Time-averaged solvent fields on the unshifted grid of Lx x Ly unit cells
+// (cell (i, j) covers [i, i+1) x [j, j+1)), for the VTK field series.
+//
+// Every sample adds, per cell, the particle count n, the momentum sums
+// sum v, and the thermal part sum |v|^2 - |sum v|^2 / n with its n - 1
+// degrees of freedom. Over the samples since the last reset:
+//   velocity    u = sum v / sum n               (mass-weighted mean, a0/t0)
+//   density     rho = sum n / (samples * 1 a0^2) (particles per a0^2)
+//   temperature kT = m sum_thermal / (2 sum (n - 1))  (2-D: 2 components)
+//   vorticity   w = du_y/dx - du_x/dy of the averaged u (central differences,
+//               periodic along y, one-sided at walls), 1/t0
+// Samples are summed in particle order on one thread: the order is fixed by
+// the state, so the averages are the same on any number of threads.
+#include <cstdint>
+#include <vector>
+
+#include "sim/OutputHook.h"
+#include "sim/State.h"
+
+namespace clogsim {
+
+struct CellFields {
+  int nx = 0, ny = 0;               ///< cells along x and y
+  std::int64_t samples = 0;         ///< samples averaged
+  std::vector<double> vx, vy;       ///< a0/t0
+  std::vector<double> speed;        ///< |u|, a0/t0
+  std::vector<double> density;      ///< particles per a0^2
+  std::vector<double> temperature;  ///< kT (0 where a cell never held two particles)
+  std::vector<double> vorticity;    ///< 1/t0
+};
+
+class FieldAverager {
+ public:
+  explicit FieldAverager(const Config& config);
+  void sample(const State& s);
+  std::int64_t samples() const { return samples_; }
+  /// The averages since the last reset (cell index i + nx * j).
+  CellFields average() const;
+  void reset();
+  /// Partial sums for a checkpoint, under `prefix`.
+  void save(NamedArrays& out, const std::string& prefix) const;
+  /// Restores save(); throws std::runtime_error if the arrays do not fit this grid.
+  void restore(const NamedArrays& in, const std::string& prefix);
+
+ private:
+  int nx_, ny_;
+  bool periodicX_;
+  double mass_;  ///< m
+  std::int64_t samples_ = 0;
+  std::vector<double> n_, px_, py_, thermal_, dof_;  // sums over samples
+  std::vector<double> sn_, sx_, sy_, s2_;            // one sample's cell sums (scratch)
+};
+
+}  // namespace clogsim

@@ -1,0 +1,54 @@
+#pragma once
+// The solvent-field series for ParaView: <run>/fields.pvd indexing
+// <run>/fields/fields_<step>.vti, one file every output.vtk_interval steps.
+//
+// Each .vti is 2-D image data of Lx x Ly unit cells (points at integer
+// coordinates, z = 0), so the bounds are the box. Arrays are CELL data, one
+// value per SRD cell of the unshifted grid, averaged over the samples taken
+// every output.sample_interval steps since the previous file (FieldAverager):
+//   velocity     3 components (u_x, u_y, 0), a0/t0  (z = 0 so Glyph works)
+//   speed        |u|, a0/t0
+//   density      particles per a0^2
+//   temperature  kT
+//   vorticity    du_y/dx - du_x/dy, 1/t0
+// Field data: TimeValue (t0, ParaView's time of a plain file series), Step,
+// PhysicalTime (s, t * output.seconds_per_time; NaN until that is
+// calibrated), Samples, and the strings Program (version and revision),
+// Config (the resolved TOML) and Units.
+// Arrays are float32 (they are averages for viewing; the checkpoint keeps the
+// exact state), in VTK's binary appended format with zlib compression.
+// Each file is written to a temporary name and renamed before the .pvd lists it.
+//
+// Colloid (.vtu) and deposit-map series follow the same pattern: an
+// OutputHook with its own PvdIndex.
+#include <memory>
+
+#include "io/PvdIndex.h"
+#include "sim/FieldAverager.h"
+#include "sim/OutputHook.h"
+
+namespace clogsim {
+
+class VtkFieldWriter : public OutputHook {
+ public:
+  explicit VtkFieldWriter(const Config& config);
+  void begin(const State& s, const std::string& dir, bool restarted) override;
+  void afterStep(const State& s) override;
+  void save(NamedArrays& out) const override;
+  void restore(const NamedArrays& in) override;
+  std::uint64_t bytesWritten() const override { return bytes_; }
+  std::string name() const override { return "fields"; }
+
+  /// Writes the current average of `s` as one .vti at `path` (atomic).
+  void writeFile(const State& s, const std::string& path) const;
+
+ private:
+  std::int64_t interval_, sampleInterval_;
+  double secondsPerTime_;
+  FieldAverager averager_;
+  std::string dir_;
+  std::unique_ptr<PvdIndex> index_;
+  std::uint64_t bytes_ = 0;
+};
+
+}  // namespace clogsim

@@ -1,0 +1,213 @@
+// HDF5 checkpoints and restart (issue 6): a restarted run continues exactly,
+// signals leave a checkpoint, a kill during a write leaves the previous one,
+// and bad checkpoints are refused with one line and nothing overwritten.
+#include <hdf5.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "TestSupport.h"
+#include "io/Checkpoint.h"
+#include "io/OutputFiles.h"
+
+using namespace clogsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Every file of a folder with its content: to check that nothing changed.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  return m;
+}
+
+std::string dataRows(const fs::path& csv) {
+  std::istringstream in(slurp(csv));
+  std::string line, rows;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') rows += line + "\n";
+  return rows;
+}
+
+// A small capillary with every output on, at intervals that do not divide the
+// restart step (sorting every 20, fields every 50: the stop falls mid-average).
+const std::string kArgs =
+    "-q --set box.lx=16 --set box.ly=24 --set solvent.body_force=0.001 --set output.interval=10 "
+    "--set output.vtk_interval=50 --set output.checkpoint_interval=0 --set run.warmup=40";
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+void requireSameSolvent(const CheckpointData& a, const CheckpointData& b) {
+  REQUIRE(a.step == b.step);
+  CHECK(a.solvent.x == b.solvent.x);  // bitwise: operator== on doubles, no tolerance
+  CHECK(a.solvent.y == b.solvent.y);
+  CHECK(a.solvent.vx == b.solvent.vx);
+  CHECK(a.solvent.vy == b.solvent.vy);
+  // The partial field averages too. (The profile's error blocks are sized from
+  // run.steps, which a restart may raise, so those are not compared.)
+  for (const auto& [name, v] : a.accumulators)
+    if (name.rfind("fields.", 0) == 0) {
+      INFO("accumulator " << name);
+      REQUIRE(b.accumulators.count(name) == 1);
+      CHECK(v == b.accumulators.at(name));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("restart is exact: N straight == N/2 + checkpoint + restart + N/2, on 1 and 2 threads",
+          "[checkpoint]") {
+  const std::string dir = test::tempDir("restart-exact");
+  std::map<int, CheckpointData> straightByThreads;
+  for (int threads : {1, 2}) {
+    INFO("threads: " << threads);
+    const fs::path a = fs::path(dir) / ("straight" + std::to_string(threads));
+    const fs::path b = fs::path(dir) / ("split" + std::to_string(threads));
+    const std::string t = " --threads " + std::to_string(threads);
+    REQUIRE(test::runClogsim("run " + kArgs + t + " --set run.steps=220 -o " + a.string()) == 0);
+    REQUIRE(test::runClogsim("run " + kArgs + t + " --set run.steps=110 -o " + b.string()) == 0);
+    std::string err;
+    REQUIRE(test::runClogsim("run -q --restart " + b.string() + t + " --set run.steps=220", nullptr, &err) ==
+            0);
+    const CheckpointData ca = Checkpoint::read(Checkpoint::pathFor(a.string(), 220));
+    const CheckpointData cb = Checkpoint::read(Checkpoint::pathFor(b.string(), 220));
+    requireSameSolvent(ca, cb);
+    // The outputs continue rather than restart: same rows, same files after the stop.
+    CHECK(dataRows(a / "timeseries.csv") == dataRows(b / "timeseries.csv"));
+    CHECK(slurp(a / "profile.csv") == slurp(b / "profile.csv"));
+    CHECK(slurp(a / "fields.pvd") == slurp(b / "fields.pvd"));
+    for (const char* f : {"fields/fields_000000000150.vti", "fields/fields_000000000200.vti"})
+      CHECK(slurp(a / f) == slurp(b / f));
+    straightByThreads[threads] = ca;
+  }
+  requireSameSolvent(straightByThreads[1], straightByThreads[2]);
+}
+
+TEST_CASE("SIGTERM leaves a checkpoint from which the run continues exactly", "[checkpoint]") {
+  const std::string dir = test::tempDir("sigterm");
+  const fs::path run = fs::path(dir) / "run";
+  const std::string args =
+      "-q --set box.lx=40 --set box.ly=60 --set output.vtk_interval=500 "
+      "--set output.checkpoint_interval=0";
+  const std::string cmd = std::string(CLOGSIM_BINARY) + " run " + args + " --set run.steps=100000000 -o " +
+                          run.string() + " 2>" + dir +
+                          "/err & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo $? >" + dir + "/rc";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK(slurp(fs::path(dir) / "rc") == "143\n");  // 128 + SIGTERM, after writing the checkpoint
+  const std::string err = slurp(fs::path(dir) / "err");
+  INFO("stderr: " << err);
+  CHECK(err.find("--restart") != std::string::npos);
+  const CheckpointData stopped = Checkpoint::read(Checkpoint::find(run.string()));
+  REQUIRE(stopped.step > 0);
+  const std::string steps = std::to_string(stopped.step + 30);
+  REQUIRE(test::runClogsim("run -q --restart " + run.string() + " --set run.steps=" + steps) == 0);
+  const fs::path straight = fs::path(dir) / "straight";
+  REQUIRE(test::runClogsim("run " + args + " --set run.steps=" + steps + " -o " + straight.string()) == 0);
+  requireSameSolvent(Checkpoint::read(Checkpoint::find(run.string())),
+                     Checkpoint::read(Checkpoint::find(straight.string())));
+  CHECK(dataRows(run / "timeseries.csv") == dataRows(straight / "timeseries.csv"));
+}
+
+TEST_CASE("SIGKILL during checkpoint writes leaves the previous checkpoint loadable", "[checkpoint]") {
+  const std::string dir = test::tempDir("sigkill");
+  const fs::path run = fs::path(dir) / "run";
+  // A checkpoint every step of a 1.6 MB-per-array state: most of the time is spent writing one.
+  const std::string cmd =
+      std::string(CLOGSIM_BINARY) +
+      " run -q --set box.lx=200 --set box.ly=200 "
+      "--set output.vtk_interval=0 --set output.checkpoint_interval=1 --set run.steps=100000 -o " +
+      run.string() + " & pid=$!; sleep 2; kill -KILL $pid; wait $pid; true";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  bool tmpLeft = false;
+  int complete = 0;
+  for (const auto& e : fs::directory_iterator(Checkpoint::folder(run.string()))) {
+    const std::string n = e.path().filename().string();
+    if (n.find(".tmp.") != std::string::npos) {
+      tmpLeft = true;
+      continue;
+    }
+    CHECK_NOTHROW(Checkpoint::read(e.path().string()));
+    ++complete;
+  }
+  INFO("a half-written temporary checkpoint was left: " << tmpLeft);
+  REQUIRE(complete >= 1);
+  REQUIRE(complete <= Checkpoint::kKeep);
+  const CheckpointData last = Checkpoint::read(Checkpoint::find(run.string()));
+  REQUIRE(test::runClogsim("run -q --restart " + run.string() + " --set run.steps=" +
+                           std::to_string(last.step + 2) + " --set output.checkpoint_interval=0") == 0);
+  CHECK(Checkpoint::read(Checkpoint::find(run.string())).step == last.step + 2);
+}
+
+namespace {
+
+// Runs a restart that must fail: one line naming `expect`, non-zero exit, the folder untouched.
+void expectRestartRejected(const fs::path& run, const std::string& args, const std::string& expect) {
+  const auto before = snapshot(run);
+  std::string err;
+  const int rc = test::runClogsim("run -q --restart " + args, nullptr, &err);
+  INFO("args: " << args << "\nstderr: " << err);
+  CHECK(rc != 0);
+  CHECK(lines(err) == 1);
+  CHECK(err.find("clogsim: error:") == 0);
+  CHECK(err.find(expect) != std::string::npos);
+  CHECK(snapshot(run) == before);
+}
+
+void setFormatVersion(const std::string& path, int version) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  const hid_t a = H5Aopen(f, "format_version", H5P_DEFAULT);
+  REQUIRE(a >= 0);
+  REQUIRE(H5Awrite(a, H5T_NATIVE_INT, &version) >= 0);
+  H5Aclose(a);
+  H5Fclose(f);
+}
+
+}  // namespace
+
+TEST_CASE("bad checkpoints and contradicting command lines are refused, nothing overwritten",
+          "[checkpoint]") {
+  const std::string dir = test::tempDir("bad-checkpoints");
+  const fs::path run = fs::path(dir) / "run";
+  REQUIRE(test::runClogsim("run " + kArgs + " --set run.steps=60 -o " + run.string()) == 0);
+  const std::string ckpt = Checkpoint::find(run.string());
+
+  expectRestartRejected(run, run.string() + " --set solvent.alpha_deg=130", "solvent.alpha_deg = 130.0");
+  expectRestartRejected(run, run.string() + " --set box.lx=17", "a restart may change only");
+  expectRestartRejected(run, run.string(), "nothing to continue");
+  expectRestartRejected(run, run.string() + " --set run.steps=100 -o " + dir + "/elsewhere", "drop --output");
+
+  // A copy of the run with a damaged newest checkpoint, one broken way at a time.
+  auto damaged = [&](const std::string& name, auto damage) {
+    const fs::path copy = fs::path(dir) / name;
+    fs::copy(run, copy, fs::copy_options::recursive);
+    const std::string c = (copy / fs::relative(ckpt, run)).string();
+    damage(c);
+    return copy;
+  };
+  const fs::path truncated =
+      damaged("truncated", [](const std::string& c) { fs::resize_file(c, fs::file_size(c) / 2); });
+  expectRestartRejected(truncated, truncated.string() + " --set run.steps=100", "truncated");
+  const fs::path text = damaged("text", [](const std::string& c) { std::ofstream(c) << "not hdf5\n"; });
+  expectRestartRejected(text, text.string() + " --set run.steps=100", "not an HDF5 file");
+  const fs::path foreign = damaged("foreign", [](const std::string& c) {
+    const hid_t f = H5Fcreate(c.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    H5Fclose(f);
+  });
+  expectRestartRejected(foreign, foreign.string() + " --set run.steps=100", "not a clogsim checkpoint");
+  const fs::path version = damaged("version", [](const std::string& c) { setFormatVersion(c, 99); });
+  expectRestartRejected(version, version.string() + " --set run.steps=100", "format version 99");
+  expectRestartRejected(run, (fs::path(dir) / "missing").string(), "neither a run folder nor a checkpoint");
+}
