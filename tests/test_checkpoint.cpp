@@ -42,10 +42,12 @@ std::string dataRows(const fs::path& csv) {
 }
 
 // A small capillary with every output on, at intervals that do not divide the
-// restart step (sorting every 20, fields every 50: the stop falls mid-average).
+// restart step (sorting every 20, field files every 50 averaging samples every
+// 10: the stop at 110 falls mid-average).
 const std::string kArgs =
     "-q --set box.lx=16 --set box.ly=24 --set solvent.body_force=0.001 --set output.interval=10 "
-    "--set output.vtk_interval=50 --set output.checkpoint_interval=0 --set run.warmup=40";
+    "--set output.vtk_interval=50 --set output.field_sample_interval=10 --set output.checkpoint_interval=0 "
+    "--set run.warmup=40";
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

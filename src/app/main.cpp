@@ -16,6 +16,7 @@
 #include "io/Config.h"
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
+#include "sim/StopSignal.h"
 #include "vtkio/VtkFieldWriter.h"
 
 namespace {
@@ -111,6 +112,8 @@ Config restartConfig(const CheckpointData& d, const std::string& ckpt, const Com
 
 int main(int argc, char** argv) {
   ensureSpinWait(argv);
+  // From the start, so that a SIGTERM during set-up also ends in a checkpoint after the first step.
+  StopSignal::install();
   CLI::App app{"clogsim: SRD-MD simulation of colloidal asphaltene deposition in capillary flow"};
   app.set_version_flag("-V,--version", versionString());
   app.require_subcommand(1);

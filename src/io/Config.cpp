@@ -145,12 +145,14 @@ const std::vector<Key>& keys() {
                      "progress on stderr: auto (only on a terminal), always, never"),
       CLOGSIM_INTEGER("output.interval", output.interval, "steps", "steps between time-series rows"),
       CLOGSIM_INTEGER("output.sample_interval", output.sampleInterval, "steps",
-                      "steps between samples of the velocity profile and of the averaged VTK fields"),
+                      "steps between samples of the velocity profile"),
       CLOGSIM_INTEGER("output.profile_bins", output.profileBins, "",
                       "bins across the channel (0 = one per cell column)"),
       // ---- VTK fields and HDF5 checkpoints (issue 6) ----
       CLOGSIM_INTEGER("output.vtk_interval", output.vtkInterval, "steps",
                       "steps between solvent-field .vti files, averaged over the interval (0 = off)"),
+      CLOGSIM_INTEGER("output.field_sample_interval", output.fieldSampleInterval, "steps",
+                      "steps between the samples averaged into each .vti file"),
       CLOGSIM_INTEGER("output.checkpoint_interval", output.checkpointInterval, "steps",
                       "steps between HDF5 checkpoints, the last two kept (0 = only at the end and on a signal)"),
       CLOGSIM_NUMBER("output.seconds_per_time", output.secondsPerTime, "s/t0",
@@ -269,10 +271,11 @@ void Config::validate() const {
   require(output.profileBins >= 0 && output.profileBins <= 100000, "output.profile_bins must be in [0, 100000]");
   // ---- VTK fields and HDF5 checkpoints (issue 6) ----
   require(output.vtkInterval >= 0, "output.vtk_interval must be >= 0 (0 = off)");
-  require(output.vtkInterval == 0 || output.vtkInterval % output.sampleInterval == 0,
+  require(output.fieldSampleInterval >= 1, "output.field_sample_interval must be >= 1 step");
+  require(output.vtkInterval == 0 || output.vtkInterval % output.fieldSampleInterval == 0,
           "output.vtk_interval = " + std::to_string(output.vtkInterval) +
-              " must be a multiple of output.sample_interval = " + std::to_string(output.sampleInterval) +
-              " (every field file averages whole samples)");
+              " must be a multiple of output.field_sample_interval = " + std::to_string(output.fieldSampleInterval) +
+              " (every field file averages the same number of samples)");
   require(output.checkpointInterval >= 0, "output.checkpoint_interval must be >= 0 (0 = only at the end)");
   require(output.secondsPerTime >= 0.0, "output.seconds_per_time must be >= 0 (0 = not calibrated)");
   // Streaming assumes a particle never crosses the whole channel in one step.

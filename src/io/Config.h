@@ -35,6 +35,7 @@ struct OutputParams {
   int profileBins = 0;               ///< bins across the channel; 0 = one per cell column
   // ---- VTK fields and HDF5 checkpoints (issue 6) ----
   std::int64_t vtkInterval = 1000;         ///< steps between averaged-field .vti files; 0 = off
+  std::int64_t fieldSampleInterval = 50;   ///< steps between samples of the averaged VTK fields
   std::int64_t checkpointInterval = 10000; ///< steps between HDF5 checkpoints; 0 = only at the end / on a signal
   double secondsPerTime = 0.0;             ///< s per t0, for the physical time in VTK files; 0 = not calibrated
 };

@@ -13,13 +13,13 @@
 namespace clogsim {
 namespace fs = std::filesystem;
 
-void writeFileAtomic(const std::string& path, const std::string& text) {
+void writeFileAtomic(const std::string& path, const std::string& text, bool sync) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));
     const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                    ::fsync(::fileno(f)) == 0;
+                    (!sync || ::fsync(::fileno(f)) == 0);
     const int err = errno;
     if (std::fclose(f) != 0 || !ok) {
       std::remove(tmp.c_str());

@@ -15,7 +15,10 @@ class IoError : public std::runtime_error {
 
 /// Writes `text` to `path` through a temporary file in the same directory and
 /// a rename, so readers see either the old file or the whole new one.
-void writeFileAtomic(const std::string& path, const std::string& text);
+/// `sync`: fsync before the rename, so the new file also survives a crash of
+/// the machine; without it a killed process still leaves old or new whole
+/// (used for the .pvd indices, rewritten often, where an fsync costs ~0.1 s).
+void writeFileAtomic(const std::string& path, const std::string& text, bool sync = true);
 
 /// Creates `dir` if needed and checks that files can be created in it.
 void prepareOutputDirectory(const std::string& dir);

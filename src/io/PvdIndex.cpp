@@ -49,7 +49,7 @@ void PvdIndex::write() const {
     os << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
   }
   os << "  </Collection>\n</VTKFile>\n";
-  writeFileAtomic(path_, os.str());
+  writeFileAtomic(path_, os.str(), /*sync=*/false);
 }
 
 }  // namespace clogsim

@@ -4,37 +4,56 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solvent/SrdCollision.h"
+
 namespace clogsim {
 
 FieldAverager::FieldAverager(const Config& config)
     : nx_(config.box.lx), ny_(config.box.ly), periodicX_(!config.box.walls()), mass_(config.solvent.mass) {
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
-  for (auto* v : {&n_, &px_, &py_, &thermal_, &dof_, &sn_, &sx_, &sy_, &s2_}) v->assign(cells, 0.0);
+  for (auto* v : {&n_, &px_, &py_, &thermal_, &dof_}) v->assign(cells, 0.0);
+  chunks_.resize(SrdCollision::kChunks);
+  for (ChunkSums& k : chunks_)
+    for (auto* v : {&k.n, &k.vx, &k.vy, &k.v2}) v->assign(cells, 0.0);
 }
 
 void FieldAverager::sample(const State& s) {
   const SolventParticles& p = s.solvent;
-  std::fill(sn_.begin(), sn_.end(), 0.0);
-  std::fill(sx_.begin(), sx_.end(), 0.0);
-  std::fill(sy_.begin(), sy_.end(), 0.0);
-  std::fill(s2_.begin(), s2_.end(), 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    // Positions lie in [0, Lx] x [0, Ly); clamp x = Lx (a particle on the wall) into the last column.
-    const int ix = std::min(static_cast<int>(p.x[i]), nx_ - 1);
-    const int iy = std::min(static_cast<int>(p.y[i]), ny_ - 1);
-    const std::size_t c = static_cast<std::size_t>(iy) * nx_ + ix;
-    sn_[c] += 1.0;
-    sx_[c] += p.vx[i];
-    sy_[c] += p.vy[i];
-    s2_[c] += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+  const int nx = nx_, ny = ny_;
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < SrdCollision::kChunks; ++k) {
+    ChunkSums& a = chunks_[k];
+    for (auto* v : {&a.n, &a.vx, &a.vy, &a.v2}) std::fill(v->begin(), v->end(), 0.0);
+    std::size_t b, e;
+    SrdCollision::chunkRange(k, p.size(), b, e);
+    for (std::size_t i = b; i < e; ++i) {
+      // Positions lie in [0, Lx] x [0, Ly); x = Lx (a particle on the wall) joins the last column.
+      const int ix = std::min(static_cast<int>(p.x[i]), nx - 1);
+      const int iy = std::min(static_cast<int>(p.y[i]), ny - 1);
+      const std::size_t c = static_cast<std::size_t>(iy) * nx + ix;
+      a.n[c] += 1.0;
+      a.vx[c] += p.vx[i];
+      a.vy[c] += p.vy[i];
+      a.v2[c] += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    }
   }
-  for (std::size_t c = 0; c < sn_.size(); ++c) {
-    n_[c] += sn_[c];
-    px_[c] += sx_[c];
-    py_[c] += sy_[c];
-    if (sn_[c] >= 2.0) {
-      thermal_[c] += s2_[c] - (sx_[c] * sx_[c] + sy_[c] * sy_[c]) / sn_[c];
-      dof_[c] += sn_[c] - 1.0;
+  const auto cells = static_cast<std::ptrdiff_t>(n_.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t ci = 0; ci < cells; ++ci) {
+    const auto c = static_cast<std::size_t>(ci);
+    double n = 0, vx = 0, vy = 0, v2 = 0;
+    for (const ChunkSums& a : chunks_) {  // in chunk order: the same sums on any thread count
+      n += a.n[c];
+      vx += a.vx[c];
+      vy += a.vy[c];
+      v2 += a.v2[c];
+    }
+    n_[c] += n;
+    px_[c] += vx;
+    py_[c] += vy;
+    if (n >= 2.0) {
+      thermal_[c] += v2 - (vx * vx + vy * vy) / n;
+      dof_[c] += n - 1.0;
     }
   }
   ++samples_;

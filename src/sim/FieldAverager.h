@@ -10,8 +10,9 @@
 //   temperature kT = m sum_thermal / (2 sum (n - 1))  (2-D: 2 components)
 //   vorticity   w = du_y/dx - du_x/dy of the averaged u (central differences,
 //               periodic along y, one-sided at walls), 1/t0
-// Samples are summed in particle order on one thread: the order is fixed by
-// the state, so the averages are the same on any number of threads.
+// Samples are summed over the fixed particle chunks of SrdCollision (one
+// thread each) and the chunk sums added in chunk order: the averages are the
+// same on any number of threads.
 #include <cstdint>
 #include <vector>
 
@@ -49,7 +50,10 @@ class FieldAverager {
   double mass_;  ///< m
   std::int64_t samples_ = 0;
   std::vector<double> n_, px_, py_, thermal_, dof_;  // sums over samples
-  std::vector<double> sn_, sx_, sy_, s2_;            // one sample's cell sums (scratch)
+  struct ChunkSums {
+    std::vector<double> n, vx, vy, v2;  // one sample's cell sums of one particle chunk (scratch)
+  };
+  std::vector<ChunkSums> chunks_;
 };
 
 }  // namespace clogsim

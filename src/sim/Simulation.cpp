@@ -185,7 +185,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
         ++tempRows;
       }
     }
+    const auto hooksStart = Clock::now();
     for (auto& h : hooks_) h->afterStep(state_);
+    sum.hookSeconds += std::chrono::duration<double>(Clock::now() - hooksStart).count();
     const std::int64_t every = c.output.checkpointInterval;
     if (every > 0 && step % every == 0 && state_.step != total) checkpoint();
     outputDone();
@@ -250,8 +252,11 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
      << sum.particleStepsPerSecond / 1e6 << " M particle-steps/s)\n"
      << "solvent particles: " << state_.solvent.size() << "\n"
      << "output: " << sum.outputSeconds << " s (" << 100.0 * sum.outputSeconds / std::max(sum.seconds, 1e-9)
-     << " % of the wall time; checkpoints " << sum.checkpointSeconds << " s)\n"
-     << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
+     << " % of the wall time; VTK series " << sum.hookSeconds << " s, checkpoints " << sum.checkpointSeconds
+     << " s)\n";
+  for (const auto& h : hooks_)
+    os << "  series " << h->name() << ": " << h->bytesWritten() << " bytes written in this run\n";
+  os << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
      << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";
   if (profile.samples() > 0 && c.box.walls() && g != 0.0) {
     const double tau = c.box.lx * c.box.lx / (units::pi * units::pi * sum.analyticViscosity);

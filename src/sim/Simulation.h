@@ -45,6 +45,7 @@ struct RunSummary {
   int stoppedBySignal = 0;      ///< SIGINT/SIGTERM number if the run stopped early, else 0
   std::string lastCheckpoint;   ///< path of the checkpoint written last
   double outputSeconds = 0.0;   ///< wall time spent in output (rows, hooks, checkpoints), s
+  double hookSeconds = 0.0;        ///< of which output hooks (VTK series), s
   double checkpointSeconds = 0.0;  ///< of which checkpoints, s
 };
 

@@ -57,7 +57,7 @@ void addFieldDouble(vtkFieldData* fd, const char* name, double value) {
 
 VtkFieldWriter::VtkFieldWriter(const Config& config)
     : interval_(config.output.vtkInterval),
-      sampleInterval_(config.output.sampleInterval),
+      sampleInterval_(config.output.fieldSampleInterval),
       secondsPerTime_(config.output.secondsPerTime),
       averager_(config) {}
 
@@ -123,6 +123,7 @@ void VtkFieldWriter::writeFile(const State& s, const std::string& path) const {
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary, not base64
   w->SetCompressorTypeToZLib();
+  w->SetCompressionLevel(1);  // averaged noise hardly compresses better at 9, and level 1 is several times faster
   w->SetHeaderTypeToUInt64();
   if (w->Write() != 1 || w->GetErrorCode() != 0) {
     std::remove(tmp.c_str());

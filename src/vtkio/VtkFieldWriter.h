@@ -5,7 +5,7 @@
 // Each .vti is 2-D image data of Lx x Ly unit cells (points at integer
 // coordinates, z = 0), so the bounds are the box. Arrays are CELL data, one
 // value per SRD cell of the unshifted grid, averaged over the samples taken
-// every output.sample_interval steps since the previous file (FieldAverager):
+// every output.field_sample_interval steps since the previous file (FieldAverager):
 //   velocity     3 components (u_x, u_y, 0), a0/t0  (z = 0 so Glyph works)
 //   speed        |u|, a0/t0
 //   density      particles per a0^2
