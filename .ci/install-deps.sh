@@ -15,6 +15,7 @@ packages=(
   libosmesa6-dev                         # off-screen OpenGL without X
   ffmpeg                                 # movies
   lammps openmpi-bin                     # the reference benchmark (fix srd)
+  libopenmpi-dev                         # MPI headers: ParaView's VTK (charts) looks for MPI at configure time
   xvfb xauth                             # pvbatch screenshots (ParaView is X-only)
 )
 

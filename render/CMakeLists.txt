@@ -6,6 +6,14 @@
 # OSMesa workaround in HeadlessGL.cpp makes it render with no X server.
 set(CLOGSIM_VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
     CACHE PATH "Folder with ParaView's vtk-config.cmake")
+# The chart modules make VTK's config look for MPI (ParaView's VTK is built
+# with it). OpenMPI's compiler wrapper comes with Debian's lammps; without
+# libopenmpi-dev (installed by .ci/install-deps.sh) FindMPI fails outright.
+# On a machine with no MPI at all an empty stand-in target is enough.
+find_package(MPI QUIET COMPONENTS C)
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
 find_package(VTK REQUIRED
   COMPONENTS CommonCore CommonDataModel FiltersSources ImagingCore IOImage
              RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation

@@ -177,6 +177,15 @@ const std::vector<Key>& keys() {
                       "segments along y for the wall coverage"),
       CLOGSIM_NUMBER("colloids.insert_gap", colloids.insertGap, "a0",
                      "minimum surface gap at insertion, between discs and to the walls"),
+      // ---- VTK fields and HDF5 checkpoints (issue 6) ----
+      CLOGSIM_INTEGER("output.vtk_interval", output.vtkInterval, "steps",
+                      "steps between solvent-field .vti files, averaged over the interval (0 = off)"),
+      CLOGSIM_INTEGER("output.field_sample_interval", output.fieldSampleInterval, "steps",
+                      "steps between the samples averaged into each .vti file"),
+      CLOGSIM_INTEGER("output.checkpoint_interval", output.checkpointInterval, "steps",
+                      "steps between HDF5 checkpoints, the last two kept (0 = only at the end and on a signal)"),
+      CLOGSIM_NUMBER("output.seconds_per_time", output.secondsPerTime, "s/t0",
+                     "physical seconds per time unit t0, for PhysicalTime in VTK files (0 = not calibrated)"),
   };
   return table;
 }
@@ -206,6 +215,24 @@ std::string nodeText(const toml::node& n, const std::string& key) {
   throw ConfigError("'" + key + "' must be a single value, not a table or array");
 }
 
+// Applies every key of a parsed TOML table to c (the file and the checkpoint text share this).
+void applyTable(Config& c, const toml::table& root, const std::string& path) {
+  for (const auto& [section, node] : root) {
+    const std::string sec(section.str());
+    const toml::table* t = node.as_table();
+    if (!t) throw ConfigError("config file '" + path + "': '" + sec + "' must be a [section]");
+    for (const auto& [name, value] : *t) {
+      const std::string key = sec + "." + std::string(name.str());
+      try {
+        findKey(key).set(c, nodeText(value, key));
+      } catch (const ConfigError& e) {
+        throw ConfigError("config file '" + path + "' line " +
+                          std::to_string(value.source().begin.line) + ": " + e.what());
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void Config::loadFile(const std::string& path) {
@@ -218,20 +245,19 @@ void Config::loadFile(const std::string& path) {
     os << "config file '" << path << "' line " << e.source().begin.line << ": " << e.description();
     throw ConfigError(os.str());
   }
-  for (const auto& [section, node] : root) {
-    const std::string sec(section.str());
-    const toml::table* t = node.as_table();
-    if (!t) throw ConfigError("config file '" + path + "': '" + sec + "' must be a [section]");
-    for (const auto& [name, value] : *t) {
-      const std::string key = sec + "." + std::string(name.str());
-      try {
-        findKey(key).set(*this, nodeText(value, key));
-      } catch (const ConfigError& e) {
-        throw ConfigError("config file '" + path + "' line " +
-                          std::to_string(value.source().begin.line) + ": " + e.what());
-      }
-    }
+  applyTable(*this, root, path);
+}
+
+void Config::loadText(const std::string& text, const std::string& origin) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "config file '" << origin << "' line " << e.source().begin.line << ": " << e.description();
+    throw ConfigError(os.str());
   }
+  applyTable(*this, root, origin);
 }
 
 void Config::set(const std::string& assignment) {
@@ -273,6 +299,15 @@ void Config::validate() const {
   require(output.interval >= 1, "output.interval must be >= 1 step");
   require(output.sampleInterval >= 1, "output.sample_interval must be >= 1 step");
   require(output.profileBins >= 0 && output.profileBins <= 100000, "output.profile_bins must be in [0, 100000]");
+  // ---- VTK fields and HDF5 checkpoints (issue 6) ----
+  require(output.vtkInterval >= 0, "output.vtk_interval must be >= 0 (0 = off)");
+  require(output.fieldSampleInterval >= 1, "output.field_sample_interval must be >= 1 step");
+  require(output.vtkInterval == 0 || output.vtkInterval % output.fieldSampleInterval == 0,
+          "output.vtk_interval = " + std::to_string(output.vtkInterval) +
+              " must be a multiple of output.field_sample_interval = " + std::to_string(output.fieldSampleInterval) +
+              " (every field file averages the same number of samples)");
+  require(output.checkpointInterval >= 0, "output.checkpoint_interval must be >= 0 (0 = only at the end)");
+  require(output.secondsPerTime >= 0.0, "output.seconds_per_time must be >= 0 (0 = not calibrated)");
   // Streaming assumes a particle never crosses the whole channel in one step.
   const double vmax = 10.0 * std::sqrt(solvent.kT / solvent.mass) + std::fabs(solvent.bodyForce) * solvent.dt;
   require(vmax * solvent.dt < box.lx,
