@@ -224,9 +224,16 @@ TEST_CASE("a sticky wall immobilises a colloid that reaches it, for good", "[col
   Config c = colloidConfig(20, 20, XBoundary::Walls, 2);
   Simulation sim(c);
   State& s = sim.state();
-  place(s, 0, 2.2, 10.0, -1.0, 0.0);  // heading for the wall at x = 0; the solvent film slows it
+  // Heading for the wall at x = 0, 0.1 from the sticky distance 2^(1/24) R:
+  // from further away the solvent film can turn it back (lubrication).
+  place(s, 0, 1.65, 10.0, -1.0, 0.0);
   place(s, 1, 10.0, 3.0, 0.0, 0.0);
-  for (int t = 0; t < 3000 && s.colloids.state[0] == ColloidState::Free; t += 10) sim.advance(10);
+  std::string path;
+  for (int t = 0; t < 3000 && s.colloids.state[0] == ColloidState::Free; t += 10) {
+    sim.advance(10);
+    path += std::to_string(s.colloids.x[0]) + " ";
+  }
+  INFO("x of the disc every 10 steps: " << path);
   REQUIRE(s.colloids.state[0] == ColloidState::Wall);
   const double x = s.colloids.x[0], y = s.colloids.y[0];
   const std::int64_t when = s.colloids.attachStep[0];

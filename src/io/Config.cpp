@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -374,18 +375,22 @@ DoubleYukawa Config::makePairPotential() const {
 }
 
 std::string Config::toToml() const {
-  std::ostringstream os;
-  std::string section;
+  // One [section] each, in the order sections first appear in the key table
+  // (a section's keys need not be adjacent there).
+  std::vector<std::string> sections;
   for (const Key& k : keys()) {
-    const auto dot = k.name.find('.');
-    const std::string sec = k.name.substr(0, dot);
-    if (sec != section) {
-      os << (section.empty() ? "" : "\n") << "[" << sec << "]\n";
-      section = sec;
+    const std::string sec = k.name.substr(0, k.name.find('.'));
+    if (std::find(sections.begin(), sections.end(), sec) == sections.end()) sections.push_back(sec);
+  }
+  std::ostringstream os;
+  for (const std::string& sec : sections) {
+    os << (&sec == &sections.front() ? "" : "\n") << "[" << sec << "]\n";
+    for (const Key& k : keys()) {
+      if (k.name.compare(0, sec.size() + 1, sec + ".") != 0) continue;
+      os << k.name.substr(sec.size() + 1) << " = " << k.get(*this);
+      if (!k.unit.empty()) os << "  # " << k.unit;
+      os << "\n";
     }
-    os << k.name.substr(dot + 1) << " = " << k.get(*this);
-    if (!k.unit.empty()) os << "  # " << k.unit;
-    os << "\n";
   }
   return os.str();
 }
