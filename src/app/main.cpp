@@ -247,8 +247,10 @@ int main(int argc, char** argv) {
           std::printf("viscosity from the Poiseuille fit: %.4f +- %.4f (analytic %.4f, %+.2f %%), wall slip %.4f / %.4f +- %.4f\n",
                       s.fit.viscosity, s.viscosityError, s.analyticViscosity,
                       100.0 * (s.fit.viscosity / s.analyticViscosity - 1.0), s.fit.slipLow, s.fit.slipHigh, s.slipError);
-        std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt,checkpoints/%s}\n", outputDir.c_str(),
-                    config.output.vtkInterval > 0 ? ",fields.pvd,fields/" : "");
+        std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt%s%s%s}\n", outputDir.c_str(),
+                    config.colloids.enabled() ? ",coverage.csv" : ",checkpoints/",
+                    config.output.vtkInterval > 0 ? ",fields.pvd,fields/" : "",
+                    config.colloids.enabled() ? " (runs with colloids are not checkpointed yet)" : "");
       }
       return 0;
     }

@@ -186,7 +186,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
       }
   };
   RunSummary sum;
-  fs::create_directories(Checkpoint::folder(outputDir));
+  if (checkpoints) fs::create_directories(Checkpoint::folder(outputDir));
   auto checkpoint = [&] {
     if (!checkpoints) return;
     const auto t0 = Clock::now();
