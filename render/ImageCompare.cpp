@@ -3,6 +3,7 @@
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 
 #include <algorithm>
 #include <cstring>
@@ -12,6 +13,21 @@
 #include "ImageIO.h"
 
 namespace clogsim::render {
+
+namespace {
+// vtkImageDifference as both the comparison and the difference image use it:
+// per-channel tolerance, a search over shifts of up to 2 pixels, averaging.
+vtkSmartPointer<vtkImageDifference> runDifference(vtkImageData* image, vtkImageData* baseline, int channelTolerance) {
+  auto difference = vtkSmartPointer<vtkImageDifference>::New();
+  difference->SetInputData(image);
+  difference->SetImageData(baseline);
+  difference->SetThreshold(channelTolerance);
+  difference->AllowShiftOn();
+  difference->AveragingOn();
+  difference->Update();
+  return difference;
+}
+}  // namespace
 
 ImageComparison compareImages(vtkImageData* image, vtkImageData* baseline, int channelTolerance) {
   if (!image || !baseline) throw std::invalid_argument("compareImages: null image");
@@ -33,13 +49,7 @@ ImageComparison compareImages(vtkImageData* image, vtkImageData* baseline, int c
   // vtkImageDifference takes about half a second for a 1280x720 frame.
   const std::size_t bytes = static_cast<std::size_t>(a[0]) * a[1] * a[2] * 3;
   if (std::memcmp(image->GetScalarPointer(), baseline->GetScalarPointer(), bytes) == 0) return result;
-  vtkNew<vtkImageDifference> difference;
-  difference->SetInputData(image);
-  difference->SetImageData(baseline);
-  difference->SetThreshold(channelTolerance);
-  difference->AllowShiftOn();
-  difference->AveragingOn();
-  difference->Update();
+  const vtkSmartPointer<vtkImageDifference> difference = runDifference(image, baseline, channelTolerance);
   result.error = difference->GetThresholdedError();
   result.rawError = difference->GetError();
   return result;
@@ -50,13 +60,7 @@ vtkSmartPointer<vtkImageData> differenceImage(vtkImageData* image, vtkImageData*
   image->GetDimensions(a);
   baseline->GetDimensions(b);
   if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) return nullptr;
-  vtkNew<vtkImageDifference> difference;
-  difference->SetInputData(image);
-  difference->SetImageData(baseline);
-  difference->SetThreshold(channelTolerance);
-  difference->AllowShiftOn();
-  difference->AveragingOn();
-  difference->Update();
+  const vtkSmartPointer<vtkImageDifference> difference = runDifference(image, baseline, channelTolerance);
   auto out = vtkSmartPointer<vtkImageData>::New();
   out->DeepCopy(difference->GetOutput());
   // vtkImageDifference leaves a 2-pixel border and may return a smaller

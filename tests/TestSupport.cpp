@@ -1,5 +1,9 @@
 #include "TestSupport.h"
 
+#include <omp.h>
+
+#include "sim/Simulation.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +23,15 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 }  // namespace
+
+State stateAfter(const Config& config, std::int64_t steps, int threads) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  Simulation sim(config);
+  sim.advance(steps);
+  omp_set_num_threads(before);
+  return sim.state();
+}
 
 std::string tempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("clogsim-test-" + std::to_string(::getpid())) / name;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/Config.h"
+#include "sim/State.h"
 #include "solvent/SolventParticles.h"
 
 namespace clogsim::test {
@@ -44,6 +45,10 @@ inline double kineticEnergy(const SolventParticles& p) {
   for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
   return e;
 }
+
+/// The state after `steps` steps of `config` on `threads` OpenMP threads
+/// (restores the thread count afterwards): for same-seed comparisons.
+State stateAfter(const Config& config, std::int64_t steps, int threads);
 
 /// Runs the clogsim binary with `args`; returns the exit code and fills stderr/stdout text.
 int runClogsim(const std::string& args, std::string* out = nullptr, std::string* err = nullptr);

@@ -285,14 +285,7 @@ TEST_CASE("colloids: same seed on 1 and 2 threads gives a bitwise identical stat
   Config c = colloidConfig(30, 40, XBoundary::Walls, 8);
   c.solvent.bodyForce = 0.001;
   c.solvent.sortInterval = 7;
-  auto runWith = [&](int threads) {
-    omp_set_num_threads(threads);
-    Simulation sim(c);
-    sim.advance(100);
-    return sim.state();
-  };
-  const State a = runWith(1), b = runWith(2);
-  omp_set_num_threads(omp_get_num_procs());
+  const State a = test::stateAfter(c, 100, 1), b = test::stateAfter(c, 100, 2);
   CHECK(a.solvent.x == b.solvent.x);
   CHECK(a.solvent.y == b.solvent.y);
   CHECK(a.solvent.vx == b.solvent.vx);

@@ -168,14 +168,7 @@ TEST_CASE("same seed on 1 and 2 threads gives a bitwise identical state after 10
   Config c = test::smallConfig(40, 60, XBoundary::Walls);
   c.solvent.bodyForce = 0.001;
   c.solvent.sortInterval = 7;
-  auto runWith = [&](int threads) {
-    omp_set_num_threads(threads);
-    Simulation sim(c);
-    sim.advance(100);
-    return sim.state().solvent;
-  };
-  const SolventParticles a = runWith(1), b = runWith(2);
-  omp_set_num_threads(omp_get_num_procs());
+  const SolventParticles a = test::stateAfter(c, 100, 1).solvent, b = test::stateAfter(c, 100, 2).solvent;
   REQUIRE(a.size() == b.size());
   CHECK(a.x == b.x);
   CHECK(a.y == b.y);
