@@ -36,7 +36,6 @@ class CellGrid {
     if (ix == lx_) return s.sx;
     return 1.0;
   }
-  bool isWallColumn(int ix) const { return walls_ && (ix == 0 || ix == lx_); }
 
   std::uint32_t cellOf(double x, double y, const GridShift& s) const {
     int ix = static_cast<int>(x + s.sx);  // x + sx >= 0: truncation is floor
