@@ -77,6 +77,10 @@ const std::vector<std::pair<std::string, InitialVelocities>> kInitVel{
     {"maxwell", InitialVelocities::Maxwell}, {"equal_speed", InitialVelocities::EqualSpeed}};
 const std::vector<std::pair<std::string, WallMode>> kWallMode{
     {"sticky", WallMode::Sticky}, {"coated", WallMode::Coated}, {"repulsive", WallMode::Repulsive}};
+const std::vector<std::pair<std::string, K0Source>> kK0Source{
+    {"analytic", K0Source::Analytic}, {"reference", K0Source::Reference}, {"given", K0Source::Given}};
+const std::vector<std::pair<std::string, InitialFlow>> kInitialFlow{{"rest", InitialFlow::Rest},
+                                                                    {"poiseuille", InitialFlow::Poiseuille}};
 const std::vector<std::pair<std::string, ProgressMode>> kProgress{
     {"auto", ProgressMode::Auto}, {"always", ProgressMode::Always}, {"never", ProgressMode::Never}};
 
@@ -130,8 +134,16 @@ const std::vector<Key>& keys() {
       CLOGSIM_NUMBER("solvent.mass", solvent.mass, "m", "mass of one SRD particle"),
       CLOGSIM_NUMBER("solvent.dt", solvent.dt, "t0", "collision interval dt_c"),
       CLOGSIM_NUMBER("solvent.alpha_deg", solvent.alphaDeg, "deg", "SRD rotation angle, in (0, 180)"),
-      CLOGSIM_NUMBER("solvent.body_force", solvent.bodyForce, "a0/t0^2",
-                     "g, acceleration along +y; pressure gradient dP/dy = rho g"),
+      // The stated body force; one of the three drivings (solvent/FlowDriving.h).
+      Key{"solvent.body_force", Kind::Number, "a0/t0^2",
+          "g, acceleration along +y, dP/dy = rho g (one driving: this, flow.mean_velocity or flow.peclet)",
+          [](Config& c, const std::string& v) {
+            c.flow.statedBodyForce = parseDouble("solvent.body_force", v);
+            c.solvent.bodyForce = c.flow.statedBodyForce;
+          },
+          [](const Config& c) {
+            return formatDouble(c.flow.derivedActive ? c.flow.statedBodyForce : c.solvent.bodyForce);
+          }},
       CLOGSIM_BOOL("solvent.grid_shift", solvent.gridShift, "random grid shift every step"),
       CLOGSIM_BOOL("solvent.virtual_wall_particles", solvent.virtualWallParticles,
                    "top up wall-cut cells with virtual particles (no slip)"),
@@ -187,6 +199,20 @@ const std::vector<Key>& keys() {
                       "steps between HDF5 checkpoints, the last two kept (0 = only at the end and on a signal)"),
       CLOGSIM_NUMBER("output.seconds_per_time", output.secondsPerTime, "s/t0",
                      "physical seconds per time unit t0, for PhysicalTime in VTK files (0 = not calibrated)"),
+      // ---- driving and k/k0 (issue 4) ----
+      CLOGSIM_NUMBER("flow.mean_velocity", flow.meanVelocity, "a0/t0",
+                     "drive by the clean-slit mean velocity v; g = 12 nu v / W^2 (0 = not stated)"),
+      CLOGSIM_NUMBER("flow.peclet", flow.peclet, "",
+                     "drive by the flow Peclet number Pe = v R / D (0 = not stated)"),
+      CLOGSIM_NUMBER("flow.colloid_diffusion", flow.colloidDiffusion, "a0^2/t0",
+                     "D of one colloid in the capillary, for Pe (measure it: clogsim calibrate)"),
+      CLOGSIM_CHOICE("flow.initial_profile", flow.initialFlow, kInitialFlow,
+                     "solvent at rest, or on the analytic Poiseuille profile of the driving"),
+      CLOGSIM_CHOICE("flow.k0", flow.k0, kK0Source,
+                     "k0 of k/k0: analytic clean slit, a clean reference run first, or given"),
+      CLOGSIM_NUMBER("flow.k0_value", flow.k0Value, "a0/t0", "clean-channel mean velocity when flow.k0 = given"),
+      CLOGSIM_INTEGER("flow.k0_steps", flow.k0Steps, "steps",
+                      "averaged steps of the reference run (0 = 6 slowest-mode lifetimes)"),
   };
   return table;
 }
@@ -204,7 +230,7 @@ const Key& findKey(const std::string& name) {
   for (const Key& k : keys())
     if (k.name.rfind(section + ".", 0) == 0) known += (known.empty() ? "" : ", ") + k.name;
   throw ConfigError("unknown config key '" + name + "'" +
-                    (known.empty() ? std::string(" (sections: box, solvent, run, output, colloids)")
+                    (known.empty() ? std::string(" (sections: box, solvent, run, output, colloids, flow)")
                                    : " (known in [" + section + "]: " + known + ")"));
 }
 
@@ -247,6 +273,7 @@ void Config::loadFile(const std::string& path) {
     throw ConfigError(os.str());
   }
   applyTable(*this, root, path);
+  applyDriving();
 }
 
 void Config::loadText(const std::string& text, const std::string& origin) {
@@ -259,6 +286,7 @@ void Config::loadText(const std::string& text, const std::string& origin) {
     throw ConfigError(os.str());
   }
   applyTable(*this, root, origin);
+  applyDriving();
 }
 
 void Config::set(const std::string& assignment) {
@@ -269,6 +297,37 @@ void Config::set(const std::string& assignment) {
   std::string value = assignment.substr(eq + 1);
   if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
   findKey(key).set(*this, value);
+  applyDriving();
+}
+
+DrivingReport Config::driving() const {
+  DrivingInputs in;
+  in.statedBodyForce = flow.statedBodyForce;
+  in.meanVelocity = flow.meanVelocity;
+  in.peclet = flow.peclet;
+  in.colloidDiffusion = flow.colloidDiffusion;
+  in.colloidRadius = 0.5 * colloids.diameter;
+  in.width = box.lx;
+  try {
+    return resolveDriving(solvent, in);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+}
+
+void Config::applyDriving() {
+  if (flow.meanVelocity != 0.0 || flow.peclet != 0.0) {
+    try {
+      const DrivingReport r = driving();
+      if (std::isfinite(r.bodyForce)) solvent.bodyForce = r.bodyForce;
+      flow.derivedActive = true;
+    } catch (const ConfigError&) {
+      // two drivings at once: validate() says so
+    }
+  } else if (flow.derivedActive) {
+    solvent.bodyForce = flow.statedBodyForce;
+    flow.derivedActive = false;
+  }
 }
 
 std::size_t Config::solventParticleCount() const {
@@ -309,6 +368,26 @@ void Config::validate() const {
               " (every field file averages the same number of samples)");
   require(output.checkpointInterval >= 0, "output.checkpoint_interval must be >= 0 (0 = only at the end)");
   require(output.secondsPerTime >= 0.0, "output.seconds_per_time must be >= 0 (0 = not calibrated)");
+  // ---- driving and k/k0 (issue 4)
+  const DrivingReport drive = driving();  // throws on two drivings at once
+  require(!(drive.stated == Driving::Peclet && flow.colloidDiffusion <= 0.0),
+          "flow.peclet needs the colloid diffusion coefficient flow.colloid_diffusion (a0^2/t0; measure it with "
+          "clogsim calibrate)");
+  require(flow.colloidDiffusion >= 0.0, "flow.colloid_diffusion must be >= 0");
+  require(!(drive.stated != Driving::BodyForce && drive.stated != Driving::None && !box.walls()),
+          "flow.mean_velocity and flow.peclet need walls (box.x_boundary = \"walls\"): the slit relations "
+          "define them");
+  require(std::isfinite(drive.bodyForce) && drive.mach < 0.5,
+          "the driving gives a centre-line velocity of " + formatDouble(std::round(drive.maxVelocity * 1e3) / 1e3) +
+              " a0/t0, Mach " + formatDouble(std::round(drive.mach * 1e3) / 1e3) +
+              ": SRD is compressible, keep Mach below 0.5 (lower the driving)");
+  require(flow.initialFlow == InitialFlow::Rest || box.walls(),
+          "flow.initial_profile = \"poiseuille\" needs walls (box.x_boundary = \"walls\")");
+  require(flow.k0 != K0Source::Given || flow.k0Value > 0.0, "flow.k0 = \"given\" needs flow.k0_value > 0");
+  require(flow.k0Value >= 0.0, "flow.k0_value must be >= 0");
+  require(flow.k0Steps >= 0, "flow.k0_steps must be >= 0 (0 = automatic)");
+  require(flow.k0 != K0Source::Reference || (box.walls() && solvent.bodyForce != 0.0),
+          "flow.k0 = \"reference\" needs walls and a driving (k0 is the clean channel's flow)");
   // Streaming assumes a particle never crosses the whole channel in one step.
   const double vmax = 10.0 * std::sqrt(solvent.kT / solvent.mass) + std::fabs(solvent.bodyForce) * solvent.dt;
   require(vmax * solvent.dt < box.lx,
@@ -391,6 +470,9 @@ std::string Config::toToml() const {
       if (!k.unit.empty()) os << "  # " << k.unit;
       os << "\n";
     }
+    if (sec == "flow")
+      os << "# resolved: body force g = " << formatDouble(solvent.bodyForce)
+         << " a0/t0^2 (from the one driving stated; solvent/FlowDriving.h)\n";
   }
   return os.str();
 }

@@ -11,6 +11,7 @@
 #include "colloids/ColloidParams.h"
 #include "colloids/DoubleYukawa.h"
 #include "core/Box.h"
+#include "solvent/FlowDriving.h"
 #include "solvent/SolventParams.h"
 
 namespace clogsim {
@@ -42,12 +43,35 @@ struct OutputParams {
   double secondsPerTime = 0.0;             ///< s per t0, for the physical time in VTK files; 0 = not calibrated
 };
 
+/// Where k0, the clean-channel mean velocity at the same gradient, comes from.
+enum class K0Source {
+  Analytic,   ///< the clean slit with the analytic viscosity, g W^2 / (12 nu)
+  Reference,  ///< a clean reference run of flow.k0_steps before the run (see Simulation.h)
+  Given,      ///< flow.k0_value, e.g. measured once per gradient by the study driver
+};
+
+enum class InitialFlow { Rest, Poiseuille };
+
+/// The driving of the flow (solvent/FlowDriving.h) and the reference of k/k0.
+struct FlowParams {
+  double statedBodyForce = 0.0;   ///< solvent.body_force as stated (0 = not stated)
+  double meanVelocity = 0.0;      ///< a0/t0; 0 = not stated
+  double peclet = 0.0;            ///< v R / D; 0 = not stated
+  double colloidDiffusion = 0.0;  ///< D of one colloid in the capillary, a0^2/t0 (clogsim calibrate)
+  InitialFlow initialFlow = InitialFlow::Rest;
+  K0Source k0 = K0Source::Analytic;
+  double k0Value = 0.0;           ///< a0/t0, for K0Source::Given
+  std::int64_t k0Steps = 0;       ///< steps of the reference run; 0 = 6 slowest-mode lifetimes
+  bool derivedActive = false;     ///< solvent.bodyForce currently derived from v or Pe (internal)
+};
+
 struct Config {
   Box box;
   SolventParams solvent;
   RunParams run;
   OutputParams output;
   ColloidParams colloids;
+  FlowParams flow;
 
   /// Parses a TOML file and applies it on top of the current values.
   void loadFile(const std::string& path);
@@ -55,6 +79,11 @@ struct Config {
   void loadText(const std::string& text, const std::string& origin);
   /// Applies one `section.key=value` override.
   void set(const std::string& assignment);
+  /// Sets solvent.bodyForce from the stated driving (flow.mean_velocity or
+  /// flow.peclet); called after every load and set.
+  void applyDriving();
+  /// Every driving number (g, v, Pe, Re, Ma); throws ConfigError on two drivings.
+  DrivingReport driving() const;
   /// Checks every value and their combinations; throws ConfigError.
   void validate() const;
   /// The resolved configuration as TOML (written into every run folder).

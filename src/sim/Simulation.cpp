@@ -12,6 +12,7 @@
 #include "colloids/DepositAnalysis.h"
 #include "core/Units.h"
 #include "io/OutputFiles.h"
+#include "sim/CleanReference.h"
 #include "sim/Progress.h"
 #include "sim/StopSignal.h"
 #include "solvent/SrdTheory.h"
@@ -66,6 +67,15 @@ class CsvAppender {
   std::FILE* f_ = nullptr;
 };
 
+std::string k0Comment(const CleanFlow& k0) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "# k0 = " << k0.k0 << " a0/t0 (" << k0.source;
+  if (k0.error > 0.0) os << ", statistical error " << k0.error << " a0/t0 from " << k0.steps << " steps";
+  os << "; see sim/CleanReference.h)\n";
+  return os.str();
+}
+
 std::string row(std::initializer_list<double> values) {
   std::ostringstream os;
   os.precision(10);
@@ -117,8 +127,8 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   const std::int64_t sampled = (c.run.steps - std::min(c.run.steps, c.run.warmup)) / c.output.sampleInterval;
   VelocityProfile profile(c.box, bins, std::max<std::int64_t>(1, sampled / 8));
 
-  double tempSum = 0.0;
-  int tempRows = 0;
+  double tempSum = 0.0, kSum = 0.0;
+  int tempRows = 0, kRows = 0;
   // ---- restart: partial sums of the averages, and the hooks (issue 6) ----
   if (restarted_) {
     try {
@@ -128,10 +138,26 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
         throw std::runtime_error("checkpoint lacks 'summary.temperature'");
       tempSum = it->second[0];
       tempRows = static_cast<int>(it->second[1]);
+      if (const auto k = restoredAccumulators_.find("summary.k_over_k0");
+          k != restoredAccumulators_.end() && k->second.size() == 2) {
+        kSum = k->second[0];
+        kRows = static_cast<int>(k->second[1]);
+      }
     } catch (const std::runtime_error& e) {
       throw IoError(std::string("restart: ") + e.what());
     }
   }
+  // ---- k0 of k/k0 and the physical time (issue 4) ----
+  CleanFlow k0;
+  if (restarted_ && restoredAccumulators_.count("flow.k0") && restoredAccumulators_.at("flow.k0").size() == 2) {
+    k0.k0 = restoredAccumulators_.at("flow.k0")[0];
+    k0.error = restoredAccumulators_.at("flow.k0")[1];
+    k0.source = c.flow.k0 == K0Source::Reference ? "reference (measured before the restart)" : k0.source;
+    if (c.flow.k0 == K0Source::Given) k0.source = "given";
+  } else {
+    k0 = cleanChannelFlow(c, progressOn);
+  }
+  const double hoursPerTime = c.output.secondsPerTime / 3600.0;
   for (auto& h : hooks_) {
     h->begin(state_, outputDir, restarted_);
     if (restarted_) h->restore(restoredAccumulators_);
@@ -140,6 +166,8 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
     NamedArrays a;
     profile.save(a, "profile.");
     a["summary.temperature"] = {tempSum, static_cast<double>(tempRows)};
+    a["flow.k0"] = {k0.k0, k0.error};
+    a["summary.k_over_k0"] = {kSum, static_cast<double>(kRows)};
     for (const auto& h : hooks_) h->save(a);
     return a;
   };
@@ -151,10 +179,12 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
                        seriesPath,
                        provenanceComment() +
                            "# units: a0 (cell size), t0 = a0 sqrt(m/kT), m (solvent particle mass), kT\n"
-                           "# step: collision steps; time: t0; mean_vx, mean_vy: a0/t0; flux: a0^2/t0 "
-                           "(<v_y> Lx); temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
-                           "# deposited, free, largest_cluster: colloids; blocked: 1 if a deposit spans the gap\n"
-                           "step,time,mean_vx,mean_vy,flux,temperature,px,py,kinetic_energy,"
+                           "# step: collision steps; time: t0; time_h: physical hours (output.seconds_per_time; "
+                           "nan if not calibrated); mean_vx, mean_vy: a0/t0; flux: a0^2/t0 (<v_y> Lx); "
+                           "k_over_k0: mean_vy / k0; temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
+                           "# deposited, free, largest_cluster: colloids; blocked: 1 if a deposit spans the gap\n" +
+                           k0Comment(k0) +
+                           "step,time,time_h,mean_vx,mean_vy,flux,k_over_k0,temperature,px,py,kinetic_energy,"
                            "deposited,free,largest_cluster,blocked\n");
   CsvAppender& series = *seriesFile;
   // Deposit bookkeeping: a row per output interval, and the wall coverage per segment.
@@ -172,8 +202,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   auto writeRow = [&](const FlowMoments& f) {
     DepositSummary d;
     if (deposits) d = deposits->analyse(state_.colloids);
-    std::string line = row({static_cast<double>(state_.step), state_.time(), f.meanVx, f.meanVy, f.flux,
-                            f.temperature, f.px, f.py, f.kinetic, static_cast<double>(d.deposited),
+    const double hours = hoursPerTime > 0.0 ? state_.time() * hoursPerTime : std::nan("");
+    std::string line = row({static_cast<double>(state_.step), state_.time(), hours, f.meanVx, f.meanVy, f.flux,
+                            k0.k0 != 0.0 ? f.meanVy / k0.k0 : std::nan(""), f.temperature, f.px, f.py, f.kinetic, static_cast<double>(d.deposited),
                             static_cast<double>(d.free), static_cast<double>(d.largestCluster),
                             d.blocked ? 1.0 : 0.0});
     series.write(line);
@@ -212,6 +243,10 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
       if (step > c.run.warmup) {
         tempSum += f.temperature;
         ++tempRows;
+        if (k0.k0 != 0.0) {
+          kSum += f.meanVy / k0.k0;
+          ++kRows;
+        }
       }
     }
     const auto hooksStart = Clock::now();
@@ -285,6 +320,8 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
      << " s)\n";
   for (const auto& h : hooks_)
     os << "  series " << h->name() << ": " << h->bytesWritten() << " bytes written in this run\n";
+  os << c.driving().text() << k0Comment(k0).substr(2);
+  if (kRows > 0) os << "mean k/k0 after warm-up: " << kSum / kRows << " over " << kRows << " rows\n";
   os << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
      << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";
   if (profile.samples() > 0 && c.box.walls() && g != 0.0) {

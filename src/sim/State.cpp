@@ -50,6 +50,14 @@ State makeInitialState(const Config& config) {
     const SolventRepulsion cs(config.colloids.epsCS, config.colloids.sigmaCS);
     relocateSolvent(config, s.colloids, cs.reach(), p);
   }
+  // Optionally start on the steady clean-slit profile of the driving, so that
+  // k/k0 starts at 1 instead of spinning up over W^2/(pi^2 nu).
+  if (config.flow.initialFlow == InitialFlow::Poiseuille && config.box.walls()) {
+    const double nu = config.driving().viscosity, g = config.solvent.bodyForce;
+    auto profile = [&](double x) { return g * x * (lx - x) / (2.0 * nu); };
+    for (std::size_t i = 0; i < n; ++i) p.vy[i] += profile(p.x[i]);
+    for (std::size_t i = 0; i < s.colloids.size(); ++i) s.colloids.vy[i] = profile(s.colloids.x[i]);
+  }
   return s;
 }
 
