@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/OutputFiles.h"
+#include "sim/ColloidVacf.h"
 #include "sim/Simulation.h"
 
 namespace clogsim {
@@ -70,43 +71,16 @@ int benchColloids(Config config, const BenchOptions& options) {
 int measureVacf(Config config, std::int64_t warmup, std::int64_t steps, std::int64_t lags) {
   if (!config.colloids.enabled()) config.colloids.count = 1;
   config.validate();
-  Simulation sim(config);
-  sim.advance(warmup);
-  const Colloids& c = sim.state().colloids;
-  const std::size_t nc = c.size();
-  const auto L = static_cast<std::size_t>(lags);
-  std::vector<double> hist((L + 1) * nc * 2, 0.0), sum(L + 1, 0.0), cnt(L + 1, 0.0);
-  double ke = 0.0;
-  for (std::int64_t t = 0; t < steps; ++t) {
-    const std::size_t slot = static_cast<std::size_t>(t) % (L + 1);
-    for (std::size_t i = 0; i < nc; ++i) {
-      hist[(slot * nc + i) * 2] = c.vx[i];
-      hist[(slot * nc + i) * 2 + 1] = c.vy[i];
-      ke += 0.5 * c.mass[i] * (c.vx[i] * c.vx[i] + c.vy[i] * c.vy[i]);  // kinetic temperature, d = 2
-    }
-    for (std::size_t lag = 0; lag <= L && lag <= static_cast<std::size_t>(t); ++lag) {
-      const std::size_t old = (static_cast<std::size_t>(t) - lag) % (L + 1);
-      for (std::size_t i = 0; i < nc; ++i)
-        sum[lag] += hist[(old * nc + i) * 2] * c.vx[i] + hist[(old * nc + i) * 2 + 1] * c.vy[i];
-      cnt[lag] += static_cast<double>(nc);
-    }
-    sim.advance(1);
-  }
+  const VacfResult r = measureColloidVacf(config, warmup, steps, lags);
   const double dt = config.solvent.dt;
   std::printf("# %s\n# VACF of %zu colloid(s), %lld collision steps after %lld warm-up; time: t0, vacf: a0^2/t0^2\n",
-              versionString().c_str(), nc, static_cast<long long>(steps), static_cast<long long>(warmup));
+              versionString().c_str(), r.colloids, static_cast<long long>(steps), static_cast<long long>(warmup));
   std::printf("time,vacf,D_running\n");
-  double D = 0.0;
-  for (std::size_t lag = 0; lag <= L; ++lag) {
-    const double v = cnt[lag] > 0 ? sum[lag] / cnt[lag] : 0.0;
-    const double prev = lag > 0 && cnt[lag - 1] > 0 ? sum[lag - 1] / cnt[lag - 1] : 0.0;
-    if (lag > 0) D += 0.5 * 0.5 * (v + prev) * dt;  // D = (1/d) integral, d = 2, trapezoid
-    std::printf("%g,%.6g,%.6g\n", static_cast<double>(lag) * dt, v, D);
-  }
-  const double R = 0.5 * config.colloids.diameter;
-  std::printf("# kinetic temperature <M V^2>/2: %.4f kT (equipartition: kT)\n", ke / static_cast<double>(steps * static_cast<std::int64_t>(nc)));
-  std::printf("# D = %.6g a0^2/t0 (integral of the VACF up to %g t0); tau_D = R^2/D = %.4g t0\n", D,
-              static_cast<double>(L) * dt, R * R / D);
+  for (std::size_t lag = 0; lag < r.vacf.size(); ++lag)
+    std::printf("%g,%.6g,%.6g\n", static_cast<double>(lag) * dt, r.vacf[lag], r.runningD[lag]);
+  std::printf("# kinetic temperature <M V^2>/2: %.4f kT (equipartition: kT)\n", r.kineticTemperature);
+  std::printf("# D = %.6g +- %.2g a0^2/t0 (integral of the VACF up to %g t0); tau_D = R^2/D = %.4g t0\n", r.D,
+              r.error, static_cast<double>(lags) * dt, r.tauD());
   return 0;
 }
 

@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "app/Bench.h"
+#include "app/CliConfig.h"
+#include "app/StudyCommands.h"
 #include "core/Threads.h"
 #include "io/Checkpoint.h"
 #include "io/Config.h"
@@ -26,32 +28,9 @@ namespace {
 
 using namespace clogsim;
 
-struct CommonOptions {
-  std::string configFile;
-  std::vector<std::string> sets;
-  int threads = -1;
-};
-
-void addConfigOptions(CLI::App* app, CommonOptions& o) {
-  app->add_option("-c,--config", o.configFile, "TOML config file (every key: clogsim keys)");
-  app->add_option("-s,--set", o.sets, "override a config key: section.key=value (repeatable)");
-  app->add_option("-t,--threads", o.threads, "OpenMP threads (default: run.threads, else all cores)")
-      ->check(CLI::NonNegativeNumber);
-}
-
-// Config file, then --set overrides, then validation: nothing is written before this succeeds.
-Config resolveConfig(const CommonOptions& o) {
-  Config c;
-  if (!o.configFile.empty()) c.loadFile(o.configFile);
-  for (const std::string& s : o.sets) c.set(s);
-  if (o.threads >= 0) c.run.threads = o.threads;
-  c.validate();
-  configureThreads(c.run.threads);
-  return c;
-}
-
-std::string defaultOutputDir(const std::string& configFile) {
-  const std::string stem = configFile.empty() ? "default" : std::filesystem::path(configFile).stem().string();
+std::string defaultOutputDir(const std::vector<std::string>& configFiles) {
+  const std::string stem =
+      configFiles.empty() ? "default" : std::filesystem::path(configFiles.front()).stem().string();
   return (std::filesystem::path("out") / stem).string();
 }
 
@@ -97,9 +76,7 @@ Config restartConfig(const CheckpointData& d, const std::string& ckpt, const Com
   Config saved;
   saved.loadText(d.configToml, ckpt);
   Config c = saved;
-  if (!o.configFile.empty()) c.loadFile(o.configFile);
-  for (const std::string& s : o.sets) c.set(s);
-  if (o.threads >= 0) c.run.threads = o.threads;
+  applyOptions(c, o);
   c.validate();
   const auto a = configLines(saved), b = configLines(c);
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
@@ -177,6 +154,7 @@ int main(int argc, char** argv) {
 #ifdef CLOGSIM_HAVE_RENDER
   render::RenderCommands renderCommands(app, *bench);
 #endif
+  StudyCommands studyCommands(app, *measure);
 
   try {
     app.parse(argc, argv);
@@ -188,6 +166,7 @@ int main(int argc, char** argv) {
 #ifdef CLOGSIM_HAVE_RENDER
     if (renderCommands.chosen()) return renderCommands.run();
 #endif
+    if (studyCommands.chosen()) return studyCommands.run(argv);
     if (*keys) {
       for (const std::string& line : Config::describeKeys()) std::printf("%s\n", line.c_str());
       return 0;
@@ -217,7 +196,7 @@ int main(int argc, char** argv) {
         simPtr = std::make_unique<Simulation>(config, std::move(data));
       } else {
         config = resolveConfig(runOpts);
-        if (outputDir.empty()) outputDir = defaultOutputDir(runOpts.configFile);
+        if (outputDir.empty()) outputDir = defaultOutputDir(runOpts.configFiles);
         if (!overwrite && std::filesystem::exists(std::filesystem::path(outputDir) / "config.toml"))
           throw IoError("output folder '" + outputDir +
                         "' already holds a run; choose another --output or pass --overwrite");
