@@ -11,4 +11,5 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML
              PATHS ${CLOGSIM_VTK_DIR} NO_DEFAULT_PATH)
 file(GLOB CLOGSIM_VTKIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(clogsim_vtkio STATIC ${CLOGSIM_VTKIO_SOURCES})
-target_link_libraries(clogsim_vtkio PUBLIC clogsim_core PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+# Public: the tests read the written files back with VTK's XML readers.
+target_link_libraries(clogsim_vtkio PUBLIC clogsim_core VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

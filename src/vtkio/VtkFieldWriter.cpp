@@ -1,28 +1,16 @@
 #include "vtkio/VtkFieldWriter.h"
 
-#include <unistd.h>
 #include <vtkCellData.h>
-#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
-#include <vtkStringArray.h>
-#include <vtkTypeInt64Array.h>
 #include <vtkXMLImageDataWriter.h>
-
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <limits>
 
 #include "io/OutputFiles.h"
 
 namespace clogsim {
-namespace fs = std::filesystem;
 namespace {
 
 void addCellArray(vtkImageData* img, const char* name, const std::vector<const std::vector<double>*>& comps) {
@@ -39,20 +27,6 @@ void addCellArray(vtkImageData* img, const char* name, const std::vector<const s
   img->GetCellData()->AddArray(a);
 }
 
-void addFieldString(vtkFieldData* fd, const char* name, const std::string& value) {
-  vtkNew<vtkStringArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
-void addFieldDouble(vtkFieldData* fd, const char* name, double value) {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
 }  // namespace
 
 VtkFieldWriter::VtkFieldWriter(const Config& config)
@@ -62,24 +36,16 @@ VtkFieldWriter::VtkFieldWriter(const Config& config)
       averager_(config) {}
 
 void VtkFieldWriter::begin(const State& s, const std::string& dir, bool restarted) {
-  dir_ = dir;
-  index_ = std::make_unique<PvdIndex>((fs::path(dir) / "fields.pvd").string());
-  if (restarted) index_->loadUpTo(s.step);  // reads only: nothing is written before the first new file
-  std::error_code ec;
-  fs::create_directories(fs::path(dir) / "fields", ec);
-  if (ec) throw IoError("cannot create '" + (fs::path(dir) / "fields").string() + "': " + ec.message());
+  series_.begin(s, dir, restarted);
 }
 
 void VtkFieldWriter::afterStep(const State& s) {
   const auto step = static_cast<std::int64_t>(s.step);
   if (step % sampleInterval_ == 0) averager_.sample(s);
   if (step % interval_ != 0) return;
-  const std::string rel = "fields/" + PvdIndex::fileName("fields", s.step, "vti");
-  const std::string path = (fs::path(dir_) / rel).string();
-  writeFile(s, path);
-  bytes_ += fs::file_size(path);
+  writeFile(s, series_.pathFor(s));
   averager_.reset();
-  index_->add(s.step, s.time(), rel);
+  series_.added(s);
 }
 
 void VtkFieldWriter::writeFile(const State& s, const std::string& path) const {
@@ -97,43 +63,18 @@ void VtkFieldWriter::writeFile(const State& s, const std::string& path) const {
   img->GetCellData()->SetActiveScalars("speed");
 
   vtkFieldData* fd = img->GetFieldData();
-  addFieldDouble(fd, "TimeValue", s.time());
-  vtkNew<vtkTypeInt64Array> step;
-  step->SetName("Step");
-  step->InsertNextValue(static_cast<vtkTypeInt64>(s.step));
-  fd->AddArray(step);
-  addFieldDouble(fd, "PhysicalTime",
-                 secondsPerTime_ > 0 ? s.time() * secondsPerTime_ : std::numeric_limits<double>::quiet_NaN());
+  vtkseries::addTimeFieldData(fd, s, secondsPerTime_);
   vtkNew<vtkIntArray> samples;
   samples->SetName("Samples");
   samples->InsertNextValue(static_cast<int>(f.samples));
   fd->AddArray(samples);
-  addFieldString(fd, "Program", versionString());
-  addFieldString(fd, "Config", s.config.toToml());
-  addFieldString(
-      fd, "Units",
+  vtkseries::addProvenanceFieldData(
+      fd, s,
       "length a0 (SRD cell), time t0 = a0 sqrt(m/kT); TimeValue t0, PhysicalTime s; velocity, speed "
       "a0/t0; density particles/a0^2; temperature kT; vorticity 1/t0; cell data averaged over Samples "
       "samples since the previous file");
-
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   vtkNew<vtkXMLImageDataWriter> w;
-  w->SetFileName(tmp.c_str());
-  w->SetInputData(img);
-  w->SetDataModeToAppended();
-  w->EncodeAppendedDataOff();  // raw binary, not base64
-  w->SetCompressorTypeToZLib();
-  w->SetCompressionLevel(1);  // averaged noise hardly compresses better at 9, and level 1 is several times faster
-  w->SetHeaderTypeToUInt64();
-  if (w->Write() != 1 || w->GetErrorCode() != 0) {
-    std::remove(tmp.c_str());
-    throw IoError("cannot write '" + path + "'");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw IoError("cannot rename '" + tmp + "': " + std::strerror(err));
-  }
+  vtkseries::writeAtomic(w, img, path);
 }
 
 void VtkFieldWriter::save(NamedArrays& out) const { averager_.save(out, "fields."); }

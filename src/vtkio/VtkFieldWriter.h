@@ -19,13 +19,13 @@
 // exact state), in VTK's binary appended format with zlib compression.
 // Each file is written to a temporary name and renamed before the .pvd lists it.
 //
-// Colloid (.vtu) and deposit-map series follow the same pattern: an
-// OutputHook with its own PvdIndex.
+// The colloid (.vtu) and deposit-map series follow the same pattern, with
+// the same field data and writer settings: VtkSeries.h.
 #include <memory>
 
-#include "io/PvdIndex.h"
 #include "sim/FieldAverager.h"
 #include "sim/OutputHook.h"
+#include "vtkio/VtkSeries.h"
 
 namespace clogsim {
 
@@ -36,7 +36,7 @@ class VtkFieldWriter : public OutputHook {
   void afterStep(const State& s) override;
   void save(NamedArrays& out) const override;
   void restore(const NamedArrays& in) override;
-  std::uint64_t bytesWritten() const override { return bytes_; }
+  std::uint64_t bytesWritten() const override { return series_.bytesWritten(); }
   std::string name() const override { return "fields"; }
 
   /// Writes the current average of `s` as one .vti at `path` (atomic).
@@ -46,9 +46,7 @@ class VtkFieldWriter : public OutputHook {
   std::int64_t interval_, sampleInterval_;
   double secondsPerTime_;
   FieldAverager averager_;
-  std::string dir_;
-  std::unique_ptr<PvdIndex> index_;
-  std::uint64_t bytes_ = 0;
+  VtkSeries series_{"fields", "vti"};
 };
 
 }  // namespace clogsim

@@ -1,0 +1,97 @@
+#include "vtkio/VtkSeries.h"
+
+#include <unistd.h>
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkStringArray.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLWriter.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include "io/OutputFiles.h"
+
+namespace clogsim {
+namespace fs = std::filesystem;
+
+namespace vtkseries {
+
+void addFieldString(vtkFieldData* fd, const char* name, const std::string& value) {
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+void addFieldDouble(vtkFieldData* fd, const char* name, double value) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+void addTimeFieldData(vtkFieldData* fd, const State& s, double secondsPerTime) {
+  addFieldDouble(fd, "TimeValue", s.time());
+  vtkNew<vtkTypeInt64Array> step;
+  step->SetName("Step");
+  step->InsertNextValue(static_cast<vtkTypeInt64>(s.step));
+  fd->AddArray(step);
+  addFieldDouble(fd, "PhysicalTime",
+                 secondsPerTime > 0 ? s.time() * secondsPerTime : std::numeric_limits<double>::quiet_NaN());
+}
+
+void addProvenanceFieldData(vtkFieldData* fd, const State& s, const std::string& units) {
+  addFieldString(fd, "Program", versionString());
+  addFieldString(fd, "Config", s.config.toToml());
+  addFieldString(fd, "Units", units);
+}
+
+void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  w->SetFileName(tmp.c_str());
+  w->SetInputData(data);
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();  // raw binary, not base64
+  w->SetCompressorTypeToZLib();
+  w->SetCompressionLevel(1);  // several times faster than 9, and noisy data hardly compresses better
+  w->SetHeaderTypeToUInt64();
+  if (w->Write() != 1 || w->GetErrorCode() != 0) {
+    std::remove(tmp.c_str());
+    throw IoError("cannot write '" + path + "'");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw IoError("cannot rename '" + tmp + "': " + std::strerror(err));
+  }
+}
+
+}  // namespace vtkseries
+
+void VtkSeries::begin(const State& s, const std::string& dir, bool restarted) {
+  dir_ = dir;
+  index_ = std::make_unique<PvdIndex>((fs::path(dir) / (stem_ + ".pvd")).string());
+  if (restarted) index_->loadUpTo(s.step);  // reads only: nothing is written before the first new file
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / stem_, ec);
+  if (ec) throw IoError("cannot create '" + (fs::path(dir) / stem_).string() + "': " + ec.message());
+}
+
+std::string VtkSeries::relative(const State& s) const {
+  return stem_ + "/" + PvdIndex::fileName(stem_, s.step, ext_);
+}
+
+std::string VtkSeries::pathFor(const State& s) const { return (fs::path(dir_) / relative(s)).string(); }
+
+void VtkSeries::added(const State& s) {
+  bytes_ += fs::file_size(pathFor(s));
+  index_->add(s.step, s.time(), relative(s));
+}
+
+}  // namespace clogsim
