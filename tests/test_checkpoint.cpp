@@ -51,12 +51,26 @@ const std::string kArgs =
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
-void requireSameSolvent(const CheckpointData& a, const CheckpointData& b) {
+// Solvent, colloids (every array, empty without colloids) and the partial field sums, bitwise.
+void requireSameState(const CheckpointData& a, const CheckpointData& b) {
   REQUIRE(a.step == b.step);
   CHECK(a.solvent.x == b.solvent.x);  // bitwise: operator== on doubles, no tolerance
   CHECK(a.solvent.y == b.solvent.y);
   CHECK(a.solvent.vx == b.solvent.vx);
   CHECK(a.solvent.vy == b.solvent.vy);
+  const Colloids &ca = a.colloids, &cb = b.colloids;
+  REQUIRE(ca.size() == cb.size());
+  CHECK(ca.x == cb.x);
+  CHECK(ca.y == cb.y);
+  CHECK(ca.vx == cb.vx);
+  CHECK(ca.vy == cb.vy);
+  CHECK(ca.fx == cb.fx);
+  CHECK(ca.fy == cb.fy);
+  CHECK(ca.mass == cb.mass);
+  CHECK(ca.radius == cb.radius);
+  CHECK(ca.state == cb.state);
+  CHECK(ca.id == cb.id);
+  CHECK(ca.attachStep == cb.attachStep);
   // The partial field averages too. (The profile's error blocks are sized from
   // run.steps, which a restart may raise, so those are not compared.)
   for (const auto& [name, v] : a.accumulators)
@@ -85,7 +99,7 @@ TEST_CASE("restart is exact: N straight == N/2 + checkpoint + restart + N/2, on 
             0);
     const CheckpointData ca = Checkpoint::read(Checkpoint::pathFor(a.string(), 220));
     const CheckpointData cb = Checkpoint::read(Checkpoint::pathFor(b.string(), 220));
-    requireSameSolvent(ca, cb);
+    requireSameState(ca, cb);
     // The outputs continue rather than restart: same rows, same files after the stop.
     CHECK(dataRows(a / "timeseries.csv") == dataRows(b / "timeseries.csv"));
     CHECK(slurp(a / "profile.csv") == slurp(b / "profile.csv"));
@@ -94,15 +108,72 @@ TEST_CASE("restart is exact: N straight == N/2 + checkpoint + restart + N/2, on 
       CHECK(slurp(a / f) == slurp(b / f));
     straightByThreads[threads] = ca;
   }
-  requireSameSolvent(straightByThreads[1], straightByThreads[2]);
+  requireSameState(straightByThreads[1], straightByThreads[2]);
 }
 
-TEST_CASE("SIGTERM leaves a checkpoint from which the run continues exactly", "[checkpoint]") {
-  const std::string dir = test::tempDir("sigterm");
+namespace {
+
+// A 20 x 60 capillary with sticky walls, twelve discs (inserted as close as
+// 0.05 a0 to the walls, so that one sticks after the restart step) and a
+// strong body force, every output on (colloid and deposit series too), at
+// intervals that do not divide the restart step.
+const std::string kColloidArgs =
+    "-q --set box.lx=20 --set box.ly=60 --set solvent.body_force=0.01 --set colloids.count=12 "
+    "--set colloids.insert_gap=0.05 "
+    "--set output.interval=10 --set output.vtk_interval=50 --set output.field_sample_interval=10 "
+    "--set output.checkpoint_interval=0 --set run.warmup=40";
+
+int stuck(const Colloids& c) {
+  return static_cast<int>(std::count(c.state.begin(), c.state.end(), ColloidState::Wall));
+}
+
+}  // namespace
+
+TEST_CASE("colloid restart is exact: solvent and colloids bitwise, series continued, on 1 and 2 threads",
+          "[checkpoint][colloids]") {
+  const std::string dir = test::tempDir("restart-colloids");
+  std::map<int, CheckpointData> straightByThreads;
+  for (int threads : {1, 2}) {
+    INFO("threads: " << threads);
+    const fs::path a = fs::path(dir) / ("straight" + std::to_string(threads));
+    const fs::path b = fs::path(dir) / ("split" + std::to_string(threads));
+    const std::string t = " --threads " + std::to_string(threads);
+    REQUIRE(test::runClogsim("run " + kColloidArgs + t + " --set run.steps=220 -o " + a.string()) == 0);
+    REQUIRE(test::runClogsim("run " + kColloidArgs + t + " --set run.steps=110 -o " + b.string()) == 0);
+    const CheckpointData half = Checkpoint::read(Checkpoint::pathFor(b.string(), 110));
+    std::string err;
+    REQUIRE(test::runClogsim("run -q --restart " + b.string() + t + " --set run.steps=220", nullptr, &err) ==
+            0);
+    const CheckpointData ca = Checkpoint::read(Checkpoint::pathFor(a.string(), 220));
+    const CheckpointData cb = Checkpoint::read(Checkpoint::pathFor(b.string(), 220));
+    REQUIRE(ca.colloids.size() == 12);
+    requireSameState(ca, cb);
+    // Something happened in both halves: discs moved, and discs stuck to the walls.
+    CHECK(half.colloids.x != ca.colloids.x);
+    INFO("stuck at 110: " << stuck(half.colloids) << ", at 220: " << stuck(ca.colloids));
+    CHECK(stuck(ca.colloids) > 0);
+    CHECK(dataRows(a / "timeseries.csv") == dataRows(b / "timeseries.csv"));
+    CHECK(dataRows(a / "coverage.csv") == dataRows(b / "coverage.csv"));
+    // Files written after the restart (earlier ones hold the first half's run.steps in Config).
+    for (const char* f : {"fields.pvd", "colloids.pvd", "deposits.pvd", "colloids/colloids_000000000150.vtu",
+                          "colloids/colloids_000000000200.vtu", "deposits/deposits_000000000150.vti",
+                          "deposits/deposits_000000000200.vti", "fields/fields_000000000200.vti"}) {
+      INFO("file " << f);
+      const bool same = slurp(a / f) == slurp(b / f);  // not CHECK(a == b): binary text in the report
+      CHECK(same);
+    }
+    straightByThreads[threads] = ca;
+  }
+  requireSameState(straightByThreads[1], straightByThreads[2]);
+}
+
+namespace {
+
+// A long run of `args` stopped by SIGTERM after 1.5 s, continued by 30 steps,
+// against the same number of steps straight.
+void sigtermContinuesExactly(const std::string& name, const std::string& args) {
+  const std::string dir = test::tempDir(name);
   const fs::path run = fs::path(dir) / "run";
-  const std::string args =
-      "-q --set box.lx=40 --set box.ly=60 --set output.vtk_interval=500 "
-      "--set output.checkpoint_interval=0";
   const std::string cmd = std::string(CLOGSIM_BINARY) + " run " + args + " --set run.steps=100000000 -o " +
                           run.string() + " 2>" + dir +
                           "/err & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo $? >" + dir + "/rc";
@@ -117,9 +188,23 @@ TEST_CASE("SIGTERM leaves a checkpoint from which the run continues exactly", "[
   REQUIRE(test::runClogsim("run -q --restart " + run.string() + " --set run.steps=" + steps) == 0);
   const fs::path straight = fs::path(dir) / "straight";
   REQUIRE(test::runClogsim("run " + args + " --set run.steps=" + steps + " -o " + straight.string()) == 0);
-  requireSameSolvent(Checkpoint::read(Checkpoint::find(run.string())),
-                     Checkpoint::read(Checkpoint::find(straight.string())));
+  requireSameState(Checkpoint::read(Checkpoint::find(run.string())),
+                   Checkpoint::read(Checkpoint::find(straight.string())));
   CHECK(dataRows(run / "timeseries.csv") == dataRows(straight / "timeseries.csv"));
+}
+
+}  // namespace
+
+TEST_CASE("SIGTERM leaves a checkpoint from which the run continues exactly", "[checkpoint]") {
+  sigtermContinuesExactly("sigterm", "-q --set box.lx=40 --set box.ly=60 --set output.vtk_interval=500 "
+                                     "--set output.checkpoint_interval=0");
+}
+
+TEST_CASE("SIGTERM of a colloid run leaves a checkpoint from which it continues exactly",
+          "[checkpoint][colloids]") {
+  sigtermContinuesExactly("sigterm-colloids",
+                          "-q --set box.lx=20 --set box.ly=60 --set solvent.body_force=0.01 "
+                          "--set colloids.count=8 --set output.vtk_interval=500 --set output.checkpoint_interval=0");
 }
 
 TEST_CASE("SIGKILL during checkpoint writes leaves the previous checkpoint loadable", "[checkpoint]") {
@@ -210,6 +295,8 @@ TEST_CASE("bad checkpoints and contradicting command lines are refused, nothing 
   });
   expectRestartRejected(foreign, foreign.string() + " --set run.steps=100", "not a clogsim checkpoint");
   const fs::path version = damaged("version", [](const std::string& c) { setFormatVersion(c, 99); });
-  expectRestartRejected(version, version.string() + " --set run.steps=100", "format version 99");
+  expectRestartRejected(version, version.string() + " --set run.steps=100", "checkpoint format version 99");
+  const fs::path v1 = damaged("version1", [](const std::string& c) { setFormatVersion(c, 1); });
+  expectRestartRejected(v1, v1.string() + " --set run.steps=100", "checkpoint format version 1, this clogsim reads 2");
   expectRestartRejected(run, (fs::path(dir) / "missing").string(), "neither a run folder nor a checkpoint");
 }

@@ -20,6 +20,8 @@
 #include "RenderCommands.h"
 #endif
 #include "sim/StopSignal.h"
+#include "vtkio/VtkColloidWriter.h"
+#include "vtkio/VtkDepositWriter.h"
 #include "vtkio/VtkFieldWriter.h"
 
 namespace {
@@ -212,8 +214,6 @@ int main(int argc, char** argv) {
         outputDir = runDir;
         CheckpointData data = Checkpoint::read(ckpt);
         config = restartConfig(data, ckpt, runOpts);
-        if (config.colloids.enabled())
-          throw ConfigError("checkpoint '" + ckpt + "': runs with colloids cannot be restarted yet (checkpoints hold the solvent only)");
         simPtr = std::make_unique<Simulation>(config, std::move(data));
       } else {
         config = resolveConfig(runOpts);
@@ -224,11 +224,18 @@ int main(int argc, char** argv) {
         simPtr = std::make_unique<Simulation>(config);  // colloid insertion can still fail: before anything is written
         prepareOutputDirectory(outputDir);
         // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
-        for (const char* old : {"checkpoints", "fields", "fields.pvd"})
+        for (const char* old :
+             {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits", "deposits.pvd"})
           std::filesystem::remove_all(std::filesystem::path(outputDir) / old);
       }
       Simulation& sim = *simPtr;
-      if (config.output.vtkInterval > 0) sim.addHook(std::make_unique<VtkFieldWriter>(config));
+      if (config.output.vtkInterval > 0) {
+        sim.addHook(std::make_unique<VtkFieldWriter>(config));
+        if (config.colloids.enabled()) {
+          sim.addHook(std::make_unique<VtkColloidWriter>(config));
+          sim.addHook(std::make_unique<VtkDepositWriter>(config));
+        }
+      }
       const bool showProgress =
           !quiet && (config.run.progress == ProgressMode::Always || progressFlag ||
                      (config.run.progress == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
@@ -247,10 +254,11 @@ int main(int argc, char** argv) {
           std::printf("viscosity from the Poiseuille fit: %.4f +- %.4f (analytic %.4f, %+.2f %%), wall slip %.4f / %.4f +- %.4f\n",
                       s.fit.viscosity, s.viscosityError, s.analyticViscosity,
                       100.0 * (s.fit.viscosity / s.analyticViscosity - 1.0), s.fit.slipLow, s.fit.slipHigh, s.slipError);
-        std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt%s%s%s}\n", outputDir.c_str(),
-                    config.colloids.enabled() ? ",coverage.csv" : ",checkpoints/",
-                    config.output.vtkInterval > 0 ? ",fields.pvd,fields/" : "",
-                    config.colloids.enabled() ? " (runs with colloids are not checkpointed yet)" : "");
+        const bool colloids = config.colloids.enabled(), vtk = config.output.vtkInterval > 0;
+        std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt%s,checkpoints/%s%s}\n",
+                    outputDir.c_str(), colloids && config.box.walls() ? ",coverage.csv" : "",
+                    vtk ? ",fields.pvd,fields/" : "",
+                    vtk && colloids ? ",colloids.pvd,colloids/,deposits.pvd,deposits/" : "");
       }
       return 0;
     }

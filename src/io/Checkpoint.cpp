@@ -88,16 +88,42 @@ T readScalarAttr(hid_t obj, const char* name, hid_t memType, const std::string& 
   return v;
 }
 
-void writeArray(hid_t group, const std::string& name, const std::vector<double>& v, const std::string& path) {
+// HDF5 file and memory types of the array element types a checkpoint holds.
+template <class T>
+struct H5Types;
+template <>
+struct H5Types<double> {
+  static hid_t file() { return H5T_IEEE_F64LE; }
+  static hid_t mem() { return H5T_NATIVE_DOUBLE; }
+};
+template <>
+struct H5Types<std::uint8_t> {
+  static hid_t file() { return H5T_STD_U8LE; }
+  static hid_t mem() { return H5T_NATIVE_UINT8; }
+};
+template <>
+struct H5Types<std::uint32_t> {
+  static hid_t file() { return H5T_STD_U32LE; }
+  static hid_t mem() { return H5T_NATIVE_UINT32; }
+};
+template <>
+struct H5Types<std::int64_t> {
+  static hid_t file() { return H5T_STD_I64LE; }
+  static hid_t mem() { return H5T_NATIVE_INT64; }
+};
+
+template <class T>
+void writeArray(hid_t group, const std::string& name, const std::vector<T>& v, const std::string& path) {
   const hsize_t n = v.size();
   Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Hid ds(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Hid ds(H5Dcreate2(group, name.c_str(), H5Types<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
          H5Dclose);
-  if (!ds.ok() || (n > 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0))
+  if (!ds.ok() || (n > 0 && H5Dwrite(ds, H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0))
     fail(path, "cannot write dataset " + name);
 }
 
-std::vector<double> readArray(hid_t group, const std::string& name, const std::string& path) {
+template <class T = double>
+std::vector<T> readArray(hid_t group, const std::string& name, const std::string& path) {
   if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) fail(path, "no dataset '" + name + "'");
   Hid ds(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
   Hid space(ds.ok() ? H5Dget_space(ds) : -1, H5Sclose);
@@ -105,10 +131,57 @@ std::vector<double> readArray(hid_t group, const std::string& name, const std::s
     fail(path, "dataset '" + name + "' is not a 1-D array");
   hsize_t n = 0;
   H5Sget_simple_extent_dims(space, &n, nullptr);
-  std::vector<double> v(n);
-  if (n > 0 && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+  std::vector<T> v(n);
+  if (n > 0 && H5Dread(ds, H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     fail(path, "cannot read dataset '" + name + "' (truncated or damaged file?)");
   return v;
+}
+
+void writeColloids(hid_t file, const Colloids& c, const std::string& path) {
+  Hid g(H5Gcreate2(file, "colloids", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  if (!g.ok()) fail(path, "cannot create group /colloids");
+  writeArray(g, "x", c.x, path);
+  writeArray(g, "y", c.y, path);
+  writeArray(g, "vx", c.vx, path);
+  writeArray(g, "vy", c.vy, path);
+  writeArray(g, "fx", c.fx, path);
+  writeArray(g, "fy", c.fy, path);
+  writeArray(g, "mass", c.mass, path);
+  writeArray(g, "radius", c.radius, path);
+  std::vector<std::uint8_t> state(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) state[i] = static_cast<std::uint8_t>(c.state[i]);
+  writeArray(g, "state", state, path);
+  writeArray(g, "id", c.id, path);
+  writeArray(g, "attach_step", c.attachStep, path);
+}
+
+Colloids readColloids(hid_t file, const std::string& path) {
+  if (H5Lexists(file, "colloids", H5P_DEFAULT) <= 0) fail(path, "no group /colloids");
+  Hid g(H5Gopen2(file, "colloids", H5P_DEFAULT), H5Gclose);
+  if (!g.ok()) fail(path, "cannot open group /colloids");
+  Colloids c;
+  c.x = readArray(g, "x", path);
+  c.y = readArray(g, "y", path);
+  c.vx = readArray(g, "vx", path);
+  c.vy = readArray(g, "vy", path);
+  c.fx = readArray(g, "fx", path);
+  c.fy = readArray(g, "fy", path);
+  c.mass = readArray(g, "mass", path);
+  c.radius = readArray(g, "radius", path);
+  const std::vector<std::uint8_t> state = readArray<std::uint8_t>(g, "state", path);
+  c.id = readArray<std::uint32_t>(g, "id", path);
+  c.attachStep = readArray<std::int64_t>(g, "attach_step", path);
+  const std::size_t n = c.x.size();
+  for (std::size_t len : {c.y.size(), c.vx.size(), c.vy.size(), c.fx.size(), c.fy.size(), c.mass.size(),
+                          c.radius.size(), state.size(), c.id.size(), c.attachStep.size()})
+    if (len != n) fail(path, "the colloid arrays differ in length");
+  c.state.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (state[i] > static_cast<std::uint8_t>(ColloidState::Wall))
+      fail(path, "colloid state " + std::to_string(state[i]) + " is neither 0 (free) nor 1 (on a wall)");
+    c.state[i] = static_cast<ColloidState>(state[i]);
+  }
+  return c;
 }
 
 void fsyncPath(const std::string& p, bool directory) {
@@ -141,6 +214,7 @@ void Checkpoint::write(const std::string& path, const State& s, const NamedArray
         writeArray(g, "vx", s.solvent.vx, path);
         writeArray(g, "vy", s.solvent.vy, path);
       }
+      writeColloids(file, s.colloids, path);
       {
         Hid g(H5Gcreate2(file, "accumulators", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
         if (!g.ok()) fail(path, "cannot create group /accumulators");
@@ -169,8 +243,10 @@ CheckpointData Checkpoint::read(const std::string& path) {
   CheckpointData d;
   d.formatVersion = readScalarAttr<int>(file, "format_version", H5T_NATIVE_INT, path);
   if (d.formatVersion != kFormatVersion)
-    fail(path, "format version " + std::to_string(d.formatVersion) + ", but this clogsim reads version " +
-                   std::to_string(kFormatVersion));
+    fail(path, "checkpoint format version " + std::to_string(d.formatVersion) + ", this clogsim reads " +
+                   std::to_string(kFormatVersion) +
+                   (d.formatVersion < kFormatVersion ? " (written by an older clogsim: continue it with that one)"
+                                                     : " (written by a newer clogsim)"));
   d.step = readScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, path);
   d.program = readStringAttr(file, "program", path);
   d.configToml = readStringAttr(file, "config", path);
@@ -186,6 +262,7 @@ CheckpointData Checkpoint::read(const std::string& path) {
       fail(path, "the solvent arrays differ in length");
     d.solvent.cell.assign(n, 0);
   }
+  d.colloids = readColloids(file, path);
   if (H5Lexists(file, "accumulators", H5P_DEFAULT) > 0) {
     Hid g(H5Gopen2(file, "accumulators", H5P_DEFAULT), H5Gclose);
     H5G_info_t info{};

@@ -2,15 +2,33 @@
 // HDF5 checkpoints: everything a restart needs, so that N steps straight and
 // N/2 + checkpoint + restart + N/2 give bitwise the same state.
 //
-// File layout (format_version 1):
+// File layout (format_version 2):
 //   /                 attributes: format = "clogsim checkpoint", format_version,
 //                     step (collision steps done), time (t0), program (version
 //                     and revision), config (the resolved TOML of the run)
 //   /solvent/x, y     positions, a0 (float64, in the current sorted order)
 //   /solvent/vx, vy   velocities, a0/t0
+//   /colloids/x, y    centres, a0 (float64; empty arrays when colloids are off)
+//   /colloids/vx, vy  velocities, a0/t0
+//   /colloids/fx, fy  forces of the current positions, kT/a0
+//   /colloids/mass    M, m;  /colloids/radius  sigma/2, a0
+//   /colloids/state   uint8: 0 free, 1 immobilised by a sticky wall
+//   /colloids/id      uint32: stable identity (insertion order)
+//   /colloids/attach_step  int64: MD step at which it stuck; -1 = never
 //   /accumulators/*   partial sums of the output averages (float64 arrays)
-// The cell scratch array is not stored: it is rebuilt every step. Random
-// numbers are keyed by step, so no generator state exists to store.
+// Version 1 (solvent only) is refused with a message naming both versions.
+//
+// Not stored, because it is rebuilt from the stored state at the start of
+// every collision interval, identically in a straight and a restarted run:
+// the cell scratch array (every step); the colloid MD's reach lists, near
+// solvent set, skin margin and start positions (ColloidDynamics::
+// beginInterval, from the colloid positions and velocities); the colloid
+// cell list and the forces (recomputed from the positions at the start of
+// ColloidDynamics::integrate, so the stored fx, fy are for output only); the
+// MD step counter (step * colloids.md_steps). The sort schedule is keyed by
+// the step. Random numbers are keyed by step, so no generator state exists
+// to store. The MD's diagnostic counters (margin violations, mean near
+// count; bench only) restart from zero.
 //
 // The C API of HDF5 (not the C++ one): it reports errors by return value,
 // which we turn into one-line messages, with the library's own error stack
@@ -35,12 +53,13 @@ struct CheckpointData {
   std::string program;     ///< "clogsim 0.1.0, revision ..." of the writer
   std::string configToml;  ///< the resolved config of the run
   SolventParticles solvent;
+  Colloids colloids;  ///< empty when colloids are off
   NamedArrays accumulators;
 };
 
 class Checkpoint {
  public:
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;
   static constexpr int kKeep = 2;  ///< checkpoints kept in a run folder
 
   /// Writes `path` atomically (temporary name, fsync, rename). Throws IoError.

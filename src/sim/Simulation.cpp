@@ -88,8 +88,13 @@ Simulation::Simulation(const Config& config, CheckpointData restored) : integrat
   if (restored.solvent.size() != config.solventParticleCount())
     throw IoError("checkpoint holds " + std::to_string(restored.solvent.size()) + " solvent particles, its config " +
                   std::to_string(config.solventParticleCount()));
+  const std::size_t colloids = config.colloids.enabled() ? config.colloidCount() : 0;
+  if (restored.colloids.size() != colloids)
+    throw IoError("checkpoint holds " + std::to_string(restored.colloids.size()) + " colloids, its config " +
+                  std::to_string(colloids));
   state_.config = config;
   state_.solvent = std::move(restored.solvent);
+  state_.colloids = std::move(restored.colloids);
   state_.step = restored.step;
   restoredAccumulators_ = std::move(restored.accumulators);
   restarted_ = true;
@@ -110,8 +115,6 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   if (restarted_ && startStep >= total)
     throw ConfigError("the checkpoint is at step " + std::to_string(startStep) + " and run.steps = " +
                       std::to_string(total) + ": nothing to continue; raise it with --set run.steps=N");
-  // Checkpoints hold the solvent only so far: a run with colloids is not checkpointed.
-  const bool checkpoints = !c.colloids.enabled();
   const int bins = c.output.profileBins > 0 ? c.output.profileBins : c.box.lx;
   // Eight blocks of samples for the error bars of the fit.
   const std::int64_t sampled = (c.run.steps - std::min(c.run.steps, c.run.warmup)) / c.output.sampleInterval;
@@ -162,11 +165,15 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   std::unique_ptr<CsvAppender> coverage;
   if (c.colloids.enabled()) {
     deposits = std::make_unique<DepositAnalysis>(c);
+    const std::string coveragePath = (dir / "coverage.csv").string();
     if (c.box.walls())
-      coverage = std::make_unique<CsvAppender>(
-          (dir / "coverage.csv").string(),
-          provenanceComment() + "# fraction of each of " + std::to_string(c.colloids.coverageSegments) +
-              " segments along y covered by discs on the wall (wall 0: x = 0, wall 1: x = Lx)\nstep,wall,coverage...\n");
+      coverage = restarted_ ? std::make_unique<CsvAppender>(coveragePath, startStep)
+                            : std::make_unique<CsvAppender>(
+                                  coveragePath,
+                                  provenanceComment() + "# fraction of each of " +
+                                      std::to_string(c.colloids.coverageSegments) +
+                                      " segments along y covered by discs on the wall (wall 0: x = 0, wall 1: x "
+                                      "= Lx)\nstep,wall,coverage...\n");
   }
   writeFileAtomic((dir / "config.toml").string(), provenanceComment() + "\n" + c.toToml());
   auto writeRow = [&](const FlowMoments& f) {
@@ -186,9 +193,8 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
       }
   };
   RunSummary sum;
-  if (checkpoints) fs::create_directories(Checkpoint::folder(outputDir));
+  fs::create_directories(Checkpoint::folder(outputDir));
   auto checkpoint = [&] {
-    if (!checkpoints) return;
     const auto t0 = Clock::now();
     sum.lastCheckpoint = Checkpoint::pathFor(outputDir, state_.step);
     Checkpoint::write(sum.lastCheckpoint, state_, accumulators());
