@@ -32,3 +32,17 @@ add_test(NAME paraview_check_run
 set_tests_properties(paraview_run_first_half PROPERTIES FIXTURES_SETUP paraview_run)
 set_tests_properties(paraview_run_restart PROPERTIES FIXTURES_SETUP paraview_run DEPENDS paraview_run_first_half)
 set_tests_properties(paraview_check_run PROPERTIES FIXTURES_REQUIRED paraview_run)
+# The same with colloids: the colloid and deposit series too, continued by a restart.
+set(CLOGSIM_PV_COLLOID_RUN ${CMAKE_CURRENT_BINARY_DIR}/paraview-colloid-run)
+set(CLOGSIM_PV_COLLOID_ARGS ${CLOGSIM_PV_ARGS} --set colloids.count=4 --set colloids.insert_gap=0.05)
+add_test(NAME paraview_colloid_run_first_half
+         COMMAND clogsim run ${CLOGSIM_PV_COLLOID_ARGS} --set run.steps=130 --overwrite -o ${CLOGSIM_PV_COLLOID_RUN})
+add_test(NAME paraview_colloid_run_restart
+         COMMAND clogsim run -q --restart ${CLOGSIM_PV_COLLOID_RUN} --set run.steps=250)
+add_test(NAME paraview_check_colloid_run
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
+                 ${CMAKE_SOURCE_DIR}/pipelines/paraview/check_run.py ${CLOGSIM_PV_COLLOID_RUN})
+set_tests_properties(paraview_colloid_run_first_half PROPERTIES FIXTURES_SETUP paraview_colloid_run)
+set_tests_properties(paraview_colloid_run_restart PROPERTIES FIXTURES_SETUP paraview_colloid_run
+                     DEPENDS paraview_colloid_run_first_half)
+set_tests_properties(paraview_check_colloid_run PROPERTIES FIXTURES_REQUIRED paraview_colloid_run)

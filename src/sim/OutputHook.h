@@ -1,8 +1,9 @@
 #pragma once
-// A periodic output of the run loop (VTK fields now; colloid and deposit
-// series later). Hooks read the state and never change it. A hook that
-// accumulates between outputs (a time average) hands its partial sums to the
-// checkpoint, so that a restarted run writes the same files as a straight one.
+// A periodic output of the run loop (the VTK series of the solvent fields,
+// the colloids and the deposit map). Hooks read the state and never change
+// it. A hook that accumulates between outputs (a time average) hands its
+// partial sums to the checkpoint, so that a restarted run writes the same
+// files as a straight one.
 #include <map>
 #include <string>
 #include <vector>

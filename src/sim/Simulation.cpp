@@ -193,6 +193,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
       }
   };
   RunSummary sum;
+  std::vector<double> hookSeconds(hooks_.size(), 0.0);  // wall time of each hook, s
   fs::create_directories(Checkpoint::folder(outputDir));
   auto checkpoint = [&] {
     const auto t0 = Clock::now();
@@ -220,9 +221,13 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
         ++tempRows;
       }
     }
-    const auto hooksStart = Clock::now();
-    for (auto& h : hooks_) h->afterStep(state_);
-    sum.hookSeconds += std::chrono::duration<double>(Clock::now() - hooksStart).count();
+    for (std::size_t k = 0; k < hooks_.size(); ++k) {
+      const auto hookStart = Clock::now();
+      hooks_[k]->afterStep(state_);
+      const double dt = std::chrono::duration<double>(Clock::now() - hookStart).count();
+      hookSeconds[k] += dt;
+      sum.hookSeconds += dt;
+    }
     const std::int64_t every = c.output.checkpointInterval;
     if (every > 0 && step % every == 0 && state_.step != total) checkpoint();
     outputDone();
@@ -289,8 +294,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
      << "output: " << sum.outputSeconds << " s (" << 100.0 * sum.outputSeconds / std::max(sum.seconds, 1e-9)
      << " % of the wall time; VTK series " << sum.hookSeconds << " s, checkpoints " << sum.checkpointSeconds
      << " s)\n";
-  for (const auto& h : hooks_)
-    os << "  series " << h->name() << ": " << h->bytesWritten() << " bytes written in this run\n";
+  for (std::size_t k = 0; k < hooks_.size(); ++k)
+    os << "  series " << hooks_[k]->name() << ": " << hooks_[k]->bytesWritten() << " bytes written in this run, "
+       << hookSeconds[k] << " s\n";
   os << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
      << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";
   if (profile.samples() > 0 && c.box.walls() && g != 0.0) {

@@ -12,10 +12,12 @@
 //   checkpoints/    HDF5 checkpoints (io/Checkpoint.h): every
 //                   output.checkpoint_interval steps, at the end, and on
 //                   SIGINT/SIGTERM; the newest two are kept
-// plus whatever the output hooks write (fields/ and fields.pvd, VTK).
+//   coverage.csv    with colloids and walls: covered fraction of each wall segment
+// plus whatever the output hooks write (VTK: fields/ and fields.pvd; with
+// colloids colloids/, colloids.pvd, deposits/ and deposits.pvd).
 //
 // A restarted run (built from a checkpoint) continues in its folder: the time
-// series is trimmed to the checkpoint's step and appended to, the hooks
+// series (and coverage.csv) is trimmed to the checkpoint's step and appended to, the hooks
 // continue their series and averages, and the state evolves exactly as it
 // would have without the stop.
 #include <memory>
