@@ -298,5 +298,12 @@ TEST_CASE("bad checkpoints and contradicting command lines are refused, nothing 
   expectRestartRejected(version, version.string() + " --set run.steps=100", "checkpoint format version 99");
   const fs::path v1 = damaged("version1", [](const std::string& c) { setFormatVersion(c, 1); });
   expectRestartRejected(v1, v1.string() + " --set run.steps=100", "checkpoint format version 1, this clogsim reads 2");
+  const fs::path noColloids = damaged("no-colloids", [](const std::string& c) {
+    const hid_t f = H5Fopen(c.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    REQUIRE(H5Ldelete(f, "colloids", H5P_DEFAULT) >= 0);
+    H5Fclose(f);
+  });
+  expectRestartRejected(noColloids, noColloids.string() + " --set run.steps=100", "no group /colloids");
   expectRestartRejected(run, (fs::path(dir) / "missing").string(), "neither a run folder nor a checkpoint");
 }
