@@ -58,6 +58,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
         if (name.empty()) throw IoError("'" + source + "' line " + std::to_string(lineNo) + ": empty column name");
       }
       t.names_ = cells;
+      t.headerLine_ = lineNo;
       t.columns_.assign(cells.size(), {});
       continue;
     }
@@ -75,6 +76,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
       }
       t.columns_[c].push_back(v);
     }
+    t.lines_.push_back(lineNo);
     ++t.rows_;
   }
   if (t.names_.empty()) throw IoError("'" + source + "' has no header line (only comments or nothing)");

@@ -18,6 +18,10 @@ class CsvTable {
 
   const std::vector<std::string>& columnNames() const { return names_; }
   std::size_t rows() const { return rows_; }
+  /// The 1-based line of the file that holds data row `row` (for error messages).
+  int line(std::size_t row) const { return lines_.at(row); }
+  /// The 1-based line of the header.
+  int headerLine() const { return headerLine_; }
   bool has(const std::string& name) const;
   /// A whole column. Throws IoError "'<file>' has no column '<name>' (columns: a, b, ...)".
   const std::vector<double>& column(const std::string& name) const;
@@ -30,6 +34,8 @@ class CsvTable {
   std::vector<std::string> names_;
   std::vector<std::vector<double>> columns_;
   std::vector<std::string> comments_;
+  std::vector<int> lines_;
+  int headerLine_ = 0;
   std::size_t rows_ = 0;
 };
 
