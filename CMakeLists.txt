@@ -51,6 +51,11 @@ target_include_directories(clogsim_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(clogsim_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus Eigen3::Eigen)
 target_compile_definitions(clogsim_core PUBLIC CLOGSIM_VERSION="${PROJECT_VERSION}")
 
+# ---- the study: physical units, experiment logs, matching (no rendering) -------
+file(GLOB CLOGSIM_STUDY_SOURCES CONFIGURE_DEPENDS src/study/*.cpp)
+add_library(clogsim_study STATIC ${CLOGSIM_STUDY_SOURCES})
+target_link_libraries(clogsim_study PUBLIC clogsim_core)
+
 # ---- HDF5 checkpoints (C API; Debian libhdf5-dev, serial) ------------------------
 enable_language(C)  # FindHDF5 compiles a C probe
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -64,7 +69,7 @@ add_subdirectory(src/vtkio)
 # ---- the command-line program -------------------------------------------------
 file(GLOB CLOGSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(clogsim ${CLOGSIM_APP_SOURCES})
-target_link_libraries(clogsim PRIVATE clogsim_core clogsim_vtkio CLI11::CLI11)
+target_link_libraries(clogsim PRIVATE clogsim_core clogsim_study clogsim_vtkio CLI11::CLI11)
 
 # ---- off-screen rendering (VTK; kept out of clogsim_core) -----------------------
 option(CLOGSIM_RENDER "Build the headless VTK renderer in render/" ON)
