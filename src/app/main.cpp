@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/Bench.h"
@@ -20,6 +22,10 @@
 #include "RenderCommands.h"
 #endif
 #include "sim/StopSignal.h"
+#include "study/ExperimentLog.h"
+#include "study/Matching.h"
+#include "study/PhysicalUnits.h"
+#include "study/UnitsReport.h"
 #include "vtkio/VtkFieldWriter.h"
 
 namespace {
@@ -111,6 +117,97 @@ Config restartConfig(const CheckpointData& d, const std::string& ckpt, const Com
   return c;
 }
 
+// ---- units and compare (issue 4) ----
+// Numbers are taken as text and checked here, so that a bad one is a single
+// "clogsim: error:" line like every other input error.
+double numberOption(const std::string& option, const std::string& text, const std::string& unit,
+                    bool positive) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  const std::string what = option + (unit.empty() ? "" : " (" + unit + ")");
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw ConfigError(what + " must be a number, got '" + text + "'");
+  if (positive && !(v > 0.0)) throw ConfigError(what + " must be > 0, got '" + text + "'");
+  return v;
+}
+
+struct UnitsOptions {
+  std::string flowRate = "5", depth = "50", width = "500", length = "100", radius = "3", viscosity = "1e-3",
+              temperature = "298", density = "1000";
+  std::string diffusion, radiusSim = "1.5", dtMd = "0.01", steps = "1e7", writeUnits;
+  bool json = false, csv = false, measured = false;
+};
+
+int runUnits(const UnitsOptions& o) {
+  study::ExperimentInputs in;
+  in.flowRate = numberOption("--flow-rate", o.flowRate, "uL/min", true) * 1e-9 / 60.0;
+  in.slotDepth = numberOption("--depth", o.depth, "um", true) * 1e-6;
+  in.slotWidth = numberOption("--width", o.width, "um", true) * 1e-6;
+  in.length = numberOption("--length", o.length, "mm", true) * 1e-3;
+  in.colloidRadius = numberOption("--radius", o.radius, "um", true) * 1e-6;
+  in.viscosity = numberOption("--viscosity", o.viscosity, "Pa s", true);
+  in.temperature = numberOption("--temperature", o.temperature, "K", true);
+  in.density = numberOption("--density", o.density, "kg/m^3", true);
+  study::RunLength runLength;
+  runLength.dtMd = numberOption("--dt-md", o.dtMd, "t0", true);
+  runLength.steps = numberOption("--steps", o.steps, "MD steps", true);
+  const double rSim = numberOption("--radius-sim", o.radiusSim, "a0", true);
+  std::optional<study::TimeMapping> mapping;
+  if (!o.diffusion.empty())
+    mapping = study::TimeMapping::fromDiffusion(numberOption("--diffusion", o.diffusion, "a0^2/t0", true),
+                                                rSim, study::computeScales(in).diffusionTime,
+                                                o.measured ? "measured VACF" : "given");
+  if (!o.writeUnits.empty() && !mapping)
+    throw ConfigError("--write-units needs --diffusion (the simulated D)");
+  const std::vector<study::UnitsRow> rows = study::unitsRows(in, mapping, runLength);
+  if (!o.writeUnits.empty()) mapping->writeFile(o.writeUnits);
+  const std::string text = o.json  ? study::formatJson(rows)
+                           : o.csv ? study::formatCsv(rows)
+                                   : study::formatText(rows);
+  std::fputs(text.c_str(), stdout);
+  return 0;
+}
+
+struct CompareOptions {
+  std::string log, secondsPerTime, baselineSamples = "1", minOverlap = "1", minSamples = "3", output;
+  std::vector<std::string> runs;
+};
+
+int wholeOption(const std::string& option, const std::string& text) {
+  const double v = numberOption(option, text, "", true);
+  if (v != std::floor(v) || v > 1e9)
+    throw ConfigError(option + " must be a whole number >= 1, got '" + text + "'");
+  return static_cast<int>(v);
+}
+
+int runCompare(const CompareOptions& o) {
+  study::MatchOptions m;
+  m.minOverlapHours = numberOption("--min-overlap", o.minOverlap, "h", false);
+  if (m.minOverlapHours < 0.0)
+    throw ConfigError("--min-overlap (h) must be >= 0, got '" + o.minOverlap + "'");
+  m.minSamples = wholeOption("--min-samples", o.minSamples);
+  const int baseline = wholeOption("--baseline-samples", o.baselineSamples);
+  const double spt =
+      o.secondsPerTime.empty() ? 0.0 : numberOption("--seconds-per-time", o.secondsPerTime, "s/t0", true);
+  const study::ExperimentLog log = study::ExperimentLog::read(o.log, baseline);
+  std::vector<study::SimulationRun> runs;
+  for (const std::string& dir : o.runs) runs.push_back(study::SimulationRun::load(dir, spt));
+  const std::vector<study::MatchResult> ranking = study::rankRuns(log, runs, m);
+  if (!o.output.empty()) writeFileAtomic(o.output, study::rankingCsv(log, ranking, runs, m));
+  std::fputs(study::rankingText(log, ranking, runs, m).c_str(), stdout);
+  if (!study::bestEps(ranking, runs)) {
+    std::fprintf(stderr, "clogsim: error: no run overlaps '%s' by %g h with %d samples\n", o.log.c_str(),
+                 m.minOverlapHours, m.minSamples);
+    return 4;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,6 +271,62 @@ int main(int argc, char** argv) {
       "potential", "the colloid pair potential for eps_cc = 2, 5, 10, 20, 50 kT as CSV");
   addConfigOptions(potentialCmd, potentialOpts);
 
+  // units (issue 4)
+  UnitsOptions unitsOpts;
+  CLI::App* unitsCmd = app.add_subcommand(
+      "units",
+      "the experiment's scales (SPEC section 2) and, with --diffusion, seconds per t0 (SPEC section 3)");
+  unitsCmd->add_option("--flow-rate", unitsOpts.flowRate, "flow rate Q, uL/min")->capture_default_str();
+  unitsCmd->add_option("--depth", unitsOpts.depth, "slot depth 2a, um")->capture_default_str();
+  unitsCmd->add_option("--width", unitsOpts.width, "slot width 2b, um")->capture_default_str();
+  unitsCmd->add_option("--length", unitsOpts.length, "capillary length, mm")->capture_default_str();
+  unitsCmd->add_option("--radius", unitsOpts.radius, "colloid radius R, um")->capture_default_str();
+  unitsCmd->add_option("--viscosity", unitsOpts.viscosity, "solvent viscosity eta, Pa s")
+      ->capture_default_str();
+  unitsCmd->add_option("--temperature", unitsOpts.temperature, "temperature T, K")->capture_default_str();
+  unitsCmd->add_option("--density", unitsOpts.density, "solvent density rho, kg/m^3")->capture_default_str();
+  unitsCmd->add_option(
+      "--diffusion", unitsOpts.diffusion,
+      "simulated colloid self-diffusion D_sim, a0^2/t0 (clogsim measure vacf): adds the time mapping");
+  unitsCmd->add_option("--radius-sim", unitsOpts.radiusSim, "simulated colloid radius, a0")
+      ->capture_default_str();
+  unitsCmd->add_option("--dt-md", unitsOpts.dtMd, "MD time step, t0")->capture_default_str();
+  unitsCmd->add_option("--steps", unitsOpts.steps, "MD steps of a run, for its duration in hours")
+      ->capture_default_str();
+  unitsCmd->add_flag("--measured", unitsOpts.measured,
+                     "D_sim was measured from the VACF (recorded as the source)");
+  unitsCmd->add_option("--write-units", unitsOpts.writeUnits,
+                       "also write the time mapping to this units.toml (needs --diffusion)");
+  CLI::Option* unitsJson = unitsCmd->add_flag("--json", unitsOpts.json, "print JSON instead of a table");
+  unitsCmd->add_flag("--csv", unitsOpts.csv, "print CSV instead of a table")->excludes(unitsJson);
+
+  // compare (issue 4)
+  CompareOptions compareOpts;
+  CLI::App* compareCmd = app.add_subcommand(
+      "compare", "rank runs by the RMS distance of their k/k0(t) from a laboratory log; the best eps_cc");
+  compareCmd
+      ->add_option("--log", compareOpts.log,
+                   "experiment log CSV: time_<s|min|h>, dp_<Pa|kPa|psi|bar>, "
+                   "q_<uL_min|uL_h|mL_min|mL_h|m3_s> (src/study/ExperimentLog.h)")
+      ->required();
+  compareCmd->add_option("runs", compareOpts.runs, "run folders (timeseries.csv, config.toml, units.toml)")
+      ->required();
+  compareCmd->add_option("--seconds-per-time", compareOpts.secondsPerTime,
+                         "s per t0 for runs with neither a time_h column nor units.toml");
+  compareCmd
+      ->add_option("--baseline-samples", compareOpts.baselineSamples,
+                   "dP0/Q0 = mean of dP/Q over this many first samples of the log")
+      ->capture_default_str();
+  compareCmd
+      ->add_option("--min-overlap", compareOpts.minOverlap,
+                   "shortest overlap of run and log that is ranked, h")
+      ->capture_default_str();
+  compareCmd
+      ->add_option("--min-samples", compareOpts.minSamples,
+                   "fewest log samples in the overlap that are ranked")
+      ->capture_default_str();
+  compareCmd->add_option("-o,--output", compareOpts.output, "also write the ranking as CSV to this file");
+
 #ifdef CLOGSIM_HAVE_RENDER
   render::RenderCommands renderCommands(app, *bench);
 #endif
@@ -188,6 +341,8 @@ int main(int argc, char** argv) {
 #ifdef CLOGSIM_HAVE_RENDER
     if (renderCommands.chosen()) return renderCommands.run();
 #endif
+    if (*unitsCmd) return runUnits(unitsOpts);
+    if (*compareCmd) return runCompare(compareOpts);
     if (*keys) {
       for (const std::string& line : Config::describeKeys()) std::printf("%s\n", line.c_str());
       return 0;
