@@ -116,6 +116,12 @@ TEST_CASE("runs that overlap the log too little are listed, not ranked", "[match
   CHECK(ranking[1].overlapHours == Approx(0.5));
   CHECK(std::isnan(ranking[1].distance));
   CHECK_THAT(rankingText(log, ranking, runs, MatchOptions{}), Contains("need 1 h, 3"));
+  // Ranked runs with overlaps of different lengths are flagged.
+  std::vector<SimulationRun> mixed = {runs[1], SimulationRun::load(writeRun(root / "mid", 5.0, 3.0))};
+  CHECK_THAT(rankingText(log, rankRuns(log, mixed, MatchOptions{}), mixed, MatchOptions{}),
+             Contains("the overlaps differ (3 to 8 h)"));
+  CHECK_THAT(rankingText(log, rankRuns(log, runs, MatchOptions{}), runs, MatchOptions{}),
+             !Contains("overlaps differ"));
 
   // A run that starts after the log ends has no overlap at all.
   SimulationRun late = runs[1];

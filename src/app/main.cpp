@@ -276,23 +276,35 @@ int main(int argc, char** argv) {
   CLI::App* unitsCmd = app.add_subcommand(
       "units",
       "the experiment's scales (SPEC section 2) and, with --diffusion, seconds per t0 (SPEC section 3)");
-  unitsCmd->add_option("--flow-rate", unitsOpts.flowRate, "flow rate Q, uL/min")->capture_default_str();
-  unitsCmd->add_option("--depth", unitsOpts.depth, "slot depth 2a, um")->capture_default_str();
-  unitsCmd->add_option("--width", unitsOpts.width, "slot width 2b, um")->capture_default_str();
-  unitsCmd->add_option("--length", unitsOpts.length, "capillary length, mm")->capture_default_str();
-  unitsCmd->add_option("--radius", unitsOpts.radius, "colloid radius R, um")->capture_default_str();
+  unitsCmd->add_option("--flow-rate", unitsOpts.flowRate, "flow rate Q, uL/min")->capture_default_str()
+      ->type_name("NUMBER");
+  unitsCmd->add_option("--depth", unitsOpts.depth, "slot depth 2a, um")->capture_default_str()
+      ->type_name("NUMBER");
+  unitsCmd->add_option("--width", unitsOpts.width, "slot width 2b, um")->capture_default_str()
+      ->type_name("NUMBER");
+  unitsCmd->add_option("--length", unitsOpts.length, "capillary length, mm")->capture_default_str()
+      ->type_name("NUMBER");
+  unitsCmd->add_option("--radius", unitsOpts.radius, "colloid radius R, um")->capture_default_str()
+      ->type_name("NUMBER");
   unitsCmd->add_option("--viscosity", unitsOpts.viscosity, "solvent viscosity eta, Pa s")
-      ->capture_default_str();
-  unitsCmd->add_option("--temperature", unitsOpts.temperature, "temperature T, K")->capture_default_str();
-  unitsCmd->add_option("--density", unitsOpts.density, "solvent density rho, kg/m^3")->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
+  unitsCmd->add_option("--temperature", unitsOpts.temperature, "temperature T, K")->capture_default_str()
+      ->type_name("NUMBER");
+  unitsCmd->add_option("--density", unitsOpts.density, "solvent density rho, kg/m^3")->capture_default_str()
+      ->type_name("NUMBER");
   unitsCmd->add_option(
       "--diffusion", unitsOpts.diffusion,
-      "simulated colloid self-diffusion D_sim, a0^2/t0 (clogsim measure vacf): adds the time mapping");
+      "simulated colloid self-diffusion D_sim, a0^2/t0 (clogsim measure vacf): adds the time mapping")
+      ->type_name("NUMBER");
   unitsCmd->add_option("--radius-sim", unitsOpts.radiusSim, "simulated colloid radius, a0")
-      ->capture_default_str();
-  unitsCmd->add_option("--dt-md", unitsOpts.dtMd, "MD time step, t0")->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
+  unitsCmd->add_option("--dt-md", unitsOpts.dtMd, "MD time step, t0")->capture_default_str()
+      ->type_name("NUMBER");
   unitsCmd->add_option("--steps", unitsOpts.steps, "MD steps of a run, for its duration in hours")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
   unitsCmd->add_flag("--measured", unitsOpts.measured,
                      "D_sim was measured from the VACF (recorded as the source)");
   unitsCmd->add_option("--write-units", unitsOpts.writeUnits,
@@ -312,19 +324,23 @@ int main(int argc, char** argv) {
   compareCmd->add_option("runs", compareOpts.runs, "run folders (timeseries.csv, config.toml, units.toml)")
       ->required();
   compareCmd->add_option("--seconds-per-time", compareOpts.secondsPerTime,
-                         "s per t0 for runs with neither a time_h column nor units.toml");
+                         "s per t0 for runs with neither a time_h column nor units.toml")
+      ->type_name("NUMBER");
   compareCmd
       ->add_option("--baseline-samples", compareOpts.baselineSamples,
                    "dP0/Q0 = mean of dP/Q over this many first samples of the log")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
   compareCmd
       ->add_option("--min-overlap", compareOpts.minOverlap,
                    "shortest overlap of run and log that is ranked, h")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
   compareCmd
       ->add_option("--min-samples", compareOpts.minSamples,
                    "fewest log samples in the overlap that are ranked")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
   compareCmd->add_option("-o,--output", compareOpts.output, "also write the ranking as CSV to this file");
 
 #ifdef CLOGSIM_HAVE_RENDER

@@ -205,6 +205,15 @@ std::string rankingText(const ExperimentLog& log, const std::vector<MatchResult>
     for (std::size_t c = 0; c < row.size(); ++c) line += (c ? "  " : "") + pad(row[c], w[c]);
     os << line.substr(0, line.find_last_not_of(' ') + 1) << "\n";
   }
+  double shortest = 0.0, longest = 0.0;
+  for (const MatchResult& r : ranking)
+    if (r.ranked) {
+      shortest = shortest == 0.0 ? r.overlapHours : std::min(shortest, r.overlapHours);
+      longest = std::max(longest, r.overlapHours);
+    }
+  if (longest > 1.01 * shortest)
+    os << "note: the overlaps differ (" << fmt("%.3g", shortest) << " to " << fmt("%.3g", longest)
+       << " h), so the distances cover different stretches of the log\n";
   if (const auto b = bestEps(ranking, runs)) {
     auto one = [](const EpsNeighbour& e) {
       return fmt("%g", e.epsCC) + " kT: distance " + fmt("%.4g", e.distance) + " (run " + e.run + ")";
