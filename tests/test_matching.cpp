@@ -158,6 +158,14 @@ TEST_CASE("a run's time and k/k0 come from time_h and k_over_k0, units.toml or t
   CHECK(rb.timeSource == "--seconds-per-time");
   CHECK(rb.time == std::vector<double>{300.0, 600.0});
   CHECK(rb.kOverK0 == std::vector<double>{1.0, 0.5});
+  // Round-off at rest is not a flow; a reference time skips the start-up.
+  writeText(fs::path(b) / "timeseries.csv",
+            "step,time,mean_vy\n0,0,7e-18\n10,100,0.04\n20,200,0.02\n30,300,0.01\n");
+  CHECK(SimulationRun::load(b, 3.0).kOverK0 == std::vector<double>{1.0, 0.5, 0.25});
+  const SimulationRun late = SimulationRun::load(b, 3.0, 150.0);
+  CHECK(late.time == std::vector<double>{600.0, 900.0});
+  CHECK(late.kOverK0 == std::vector<double>{1.0, 0.5});
+  CHECK_THROWS_WITH(SimulationRun::load(b, 3.0, 1000.0), Contains("from time 1000 t0 on"));
 
   // Bad run folders name the file.
   CHECK_THROWS_WITH(SimulationRun::load((root / "none").string()), Contains("does not exist"));

@@ -174,7 +174,8 @@ int runUnits(const UnitsOptions& o) {
 }
 
 struct CompareOptions {
-  std::string log, secondsPerTime, baselineSamples = "1", minOverlap = "1", minSamples = "3", output;
+  std::string log, secondsPerTime, referenceTime = "0", baselineSamples = "1", minOverlap = "1", minSamples = "3",
+      output;
   std::vector<std::string> runs;
 };
 
@@ -194,9 +195,11 @@ int runCompare(const CompareOptions& o) {
   const int baseline = wholeOption("--baseline-samples", o.baselineSamples);
   const double spt =
       o.secondsPerTime.empty() ? 0.0 : numberOption("--seconds-per-time", o.secondsPerTime, "s/t0", true);
+  const double reference = numberOption("--reference-time", o.referenceTime, "t0", false);
+  if (reference < 0.0) throw ConfigError("--reference-time (t0) must be >= 0, got '" + o.referenceTime + "'");
   const study::ExperimentLog log = study::ExperimentLog::read(o.log, baseline);
   std::vector<study::SimulationRun> runs;
-  for (const std::string& dir : o.runs) runs.push_back(study::SimulationRun::load(dir, spt));
+  for (const std::string& dir : o.runs) runs.push_back(study::SimulationRun::load(dir, spt, reference));
   const std::vector<study::MatchResult> ranking = study::rankRuns(log, runs, m);
   if (!o.output.empty()) writeFileAtomic(o.output, study::rankingCsv(log, ranking, runs, m));
   std::fputs(study::rankingText(log, ranking, runs, m).c_str(), stdout);
@@ -326,6 +329,11 @@ int main(int argc, char** argv) {
   compareCmd->add_option("--seconds-per-time", compareOpts.secondsPerTime,
                          "s per t0 for runs with neither a time_h column nor units.toml")
       ->type_name("NUMBER");
+  compareCmd
+      ->add_option("--reference-time", compareOpts.referenceTime,
+                   "runs without k_over_k0: v0 = mean_vy of the first row at or after this time, t0")
+      ->type_name("NUMBER")
+      ->capture_default_str();
   compareCmd
       ->add_option("--baseline-samples", compareOpts.baselineSamples,
                    "dP0/Q0 = mean of dP/Q over this many first samples of the log")

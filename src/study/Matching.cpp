@@ -68,7 +68,8 @@ std::string header(const ExperimentLog& log, const MatchOptions& o, const std::s
 
 }  // namespace
 
-SimulationRun SimulationRun::load(const std::string& dir, double fallbackSecondsPerTime) {
+SimulationRun SimulationRun::load(const std::string& dir, double fallbackSecondsPerTime,
+                                  double referenceTime) {
   const fs::path d(dir);
   if (!fs::is_directory(d)) throw IoError("run folder '" + dir + "' does not exist");
   SimulationRun run;
@@ -109,8 +110,15 @@ SimulationRun SimulationRun::load(const std::string& dir, double fallbackSeconds
     run.kSource = "k_over_k0";
   } else {
     const std::vector<double>& v = t.column("mean_vy");
-    while (first < v.size() && v[first] == 0.0) ++first;
-    if (first == v.size()) throw IoError("'" + series + "': mean_vy is zero in every row; k/k0 is undefined");
+    const std::vector<double>& t0 = t.column("time");
+    double vmax = 0.0;
+    for (double x : v) vmax = std::max(vmax, std::abs(x));
+    while (first < v.size() && (t0[first] < referenceTime || !(std::abs(v[first]) > 1e-9 * vmax))) ++first;
+    if (first == v.size())
+      throw IoError(
+          "'" + series + "': mean_vy is zero in every row" +
+          (referenceTime > 0.0 ? " from time " + fmt("%g", referenceTime) + " t0 on" : std::string()) +
+          "; k/k0 is undefined");
     for (double x : v) k.push_back(x / v[first]);
     run.kSource = "mean_vy";
   }

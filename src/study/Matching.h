@@ -4,9 +4,14 @@
 //
 // A run folder supplies
 //   timeseries.csv  k/k0 from the column `k_over_k0` if present; otherwise
-//                   k/k0 = mean_vy / v0 with v0 = mean_vy of the first row
-//                   where it is non-zero (at constant pressure gradient
-//                   k/k0 = v/v0); the rows before that row are dropped.
+//                   k/k0 = mean_vy / v0 (at constant pressure gradient
+//                   k/k0 = v/v0) with v0 = mean_vy of the first row at or
+//                   after the reference time (`time` >= referenceTime, t0;
+//                   default 0) where it is non-zero, i.e. |mean_vy| >
+//                   1e-9 max|mean_vy| (a run from rest starts at round-off,
+//                   ~1e-17); the rows before that row are dropped. A run
+//                   that starts from rest needs a reference time after the
+//                   flow has developed (--reference-time).
 //                   Physical time from the column `time_h` (hours) if
 //                   present; otherwise `time` (t0) times seconds_per_time
 //                   from the folder's units.toml; otherwise times the
@@ -38,9 +43,11 @@ struct SimulationRun {
   std::string timeSource;       ///< "time_h", "units.toml" or "--seconds-per-time"
   std::string kSource;          ///< "k_over_k0" or "mean_vy"
 
-  /// Reads a run folder (rules above). fallbackSecondsPerTime <= 0: none.
+  /// Reads a run folder (rules above). fallbackSecondsPerTime <= 0: none;
+  /// referenceTime (t0) applies to the mean_vy rule only.
   /// Throws IoError naming the file for a missing file, column or key.
-  static SimulationRun load(const std::string& dir, double fallbackSecondsPerTime = 0.0);
+  static SimulationRun load(const std::string& dir, double fallbackSecondsPerTime = 0.0,
+                            double referenceTime = 0.0);
 };
 
 struct MatchOptions {
