@@ -102,6 +102,10 @@ TEST_CASE("units.toml round-trips and bad ones are refused", "[units]") {
   CHECK(r.tauDSeconds == m.tauDSeconds);
   CHECK(r.source == "measured VACF");
 
+  TimeMapping odd = m;
+  odd.source = "a \"quoted\" \\ source";
+  CHECK(TimeMapping::parseToml(odd.toToml(), "mem").source == odd.source);
+
   const TimeMapping minimal = TimeMapping::parseToml("seconds_per_time = 2\n", "mem");
   CHECK(minimal.secondsPerTime == 2.0);
   CHECK(std::isnan(minimal.tauDSim));

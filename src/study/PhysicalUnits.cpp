@@ -29,6 +29,16 @@ std::string number(double v) {
   return s;
 }
 
+// A TOML basic string.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += (c == '\n') ? ' ' : c;
+  }
+  return out + "\"";
+}
+
 }  // namespace
 
 void ExperimentInputs::validate() const {
@@ -83,7 +93,7 @@ std::string TimeMapping::toToml(const std::string& header) const {
      << "D_sim = " << number(dSim) << "  # a0^2/t0\n"
      << "R_sim = " << number(rSim) << "  # a0\n"
      << "tau_D_s = " << number(tauDSeconds) << "  # s\n"
-     << "source = \"" << source << "\"\n";
+     << "source = " << quoted(source) << "\n";
   return os.str();
 }
 
