@@ -15,14 +15,17 @@
 namespace clogsim::test {
 namespace fs = std::filesystem;
 
-namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
+std::string readText(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
 }
-}  // namespace
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+}
 
 State stateAfter(const Config& config, std::int64_t steps, int threads) {
   const int before = omp_get_max_threads();
@@ -44,8 +47,8 @@ int runClogsim(const std::string& args, std::string* out, std::string* err) {
   const std::string d = tempDir("cli-capture");
   const std::string cmd = std::string(CLOGSIM_BINARY) + " " + args + " >" + d + "/out 2>" + d + "/err </dev/null";
   const int status = std::system(cmd.c_str());
-  if (out) *out = slurp(fs::path(d) / "out");
-  if (err) *err = slurp(fs::path(d) / "err");
+  if (out) *out = readText(d + "/out");
+  if (err) *err = readText(d + "/err");
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

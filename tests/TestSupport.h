@@ -53,6 +53,12 @@ State stateAfter(const Config& config, std::int64_t steps, int threads);
 /// Runs the clogsim binary with `args`; returns the exit code and fills stderr/stdout text.
 int runClogsim(const std::string& args, std::string* out = nullptr, std::string* err = nullptr);
 
+/// The whole content of a file ("" if it cannot be read), and a file written with `text`.
+std::string readText(const std::string& path);
+void writeText(const std::string& path, const std::string& text);
+/// Number of newline characters in `s`.
+inline int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
 /// A fresh empty temporary directory for one test.
 std::string tempDir(const std::string& name);
 

@@ -18,23 +18,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 // Every file of a folder with its content: to check that nothing changed.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> m;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
+    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = test::readText(e.path());
   return m;
 }
 
 std::string dataRows(const fs::path& csv) {
-  std::istringstream in(slurp(csv));
+  std::istringstream in(test::readText(csv));
   std::string line, rows;
   while (std::getline(in, line))
     if (!line.empty() && line[0] != '#') rows += line + "\n";
@@ -48,8 +41,6 @@ const std::string kArgs =
     "-q --set box.lx=16 --set box.ly=24 --set solvent.body_force=0.001 --set output.interval=10 "
     "--set output.vtk_interval=50 --set output.field_sample_interval=10 --set output.checkpoint_interval=0 "
     "--set run.warmup=40";
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 // Solvent, colloids (every array, empty without colloids) and the partial field sums, bitwise.
 void requireSameState(const CheckpointData& a, const CheckpointData& b) {
@@ -102,10 +93,10 @@ TEST_CASE("restart is exact: N straight == N/2 + checkpoint + restart + N/2, on 
     requireSameState(ca, cb);
     // The outputs continue rather than restart: same rows, same files after the stop.
     CHECK(dataRows(a / "timeseries.csv") == dataRows(b / "timeseries.csv"));
-    CHECK(slurp(a / "profile.csv") == slurp(b / "profile.csv"));
-    CHECK(slurp(a / "fields.pvd") == slurp(b / "fields.pvd"));
+    CHECK(test::readText(a / "profile.csv") == test::readText(b / "profile.csv"));
+    CHECK(test::readText(a / "fields.pvd") == test::readText(b / "fields.pvd"));
     for (const char* f : {"fields/fields_000000000150.vti", "fields/fields_000000000200.vti"})
-      CHECK(slurp(a / f) == slurp(b / f));
+      CHECK(test::readText(a / f) == test::readText(b / f));
     straightByThreads[threads] = ca;
   }
   requireSameState(straightByThreads[1], straightByThreads[2]);
@@ -159,7 +150,7 @@ TEST_CASE("colloid restart is exact: solvent and colloids bitwise, series contin
                           "colloids/colloids_000000000200.vtu", "deposits/deposits_000000000150.vti",
                           "deposits/deposits_000000000200.vti", "fields/fields_000000000200.vti"}) {
       INFO("file " << f);
-      const bool same = slurp(a / f) == slurp(b / f);  // not CHECK(a == b): binary text in the report
+      const bool same = test::readText(a / f) == test::readText(b / f);  // not CHECK(a == b): binary text in the report
       CHECK(same);
     }
     straightByThreads[threads] = ca;
@@ -178,8 +169,8 @@ void sigtermContinuesExactly(const std::string& name, const std::string& args) {
                           run.string() + " 2>" + dir +
                           "/err & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo $? >" + dir + "/rc";
   REQUIRE(std::system(cmd.c_str()) == 0);
-  CHECK(slurp(fs::path(dir) / "rc") == "143\n");  // 128 + SIGTERM, after writing the checkpoint
-  const std::string err = slurp(fs::path(dir) / "err");
+  CHECK(test::readText(fs::path(dir) / "rc") == "143\n");  // 128 + SIGTERM, after writing the checkpoint
+  const std::string err = test::readText(fs::path(dir) / "err");
   INFO("stderr: " << err);
   CHECK(err.find("--restart") != std::string::npos);
   const CheckpointData stopped = Checkpoint::read(Checkpoint::find(run.string()));
@@ -246,7 +237,7 @@ void expectRestartRejected(const fs::path& run, const std::string& args, const s
   const int rc = test::runClogsim("run -q --restart " + args, nullptr, &err);
   INFO("args: " << args << "\nstderr: " << err);
   CHECK(rc != 0);
-  CHECK(lines(err) == 1);
+  CHECK(test::lineCount(err) == 1);
   CHECK(err.find("clogsim: error:") == 0);
   CHECK(err.find(expect) != std::string::npos);
   CHECK(snapshot(run) == before);

@@ -11,13 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text;
-}
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
 // Runs `clogsim run` with `args` into a fresh folder; checks it fails cleanly
 // with a message containing `expect`, and that the folder was not created.
 void expectRejected(const std::string& args, const std::string& expect) {
@@ -27,7 +20,7 @@ void expectRejected(const std::string& args, const std::string& expect) {
   const int rc = test::runClogsim("run -q -o " + out.string() + " " + args, nullptr, &err);
   INFO("args: " << args << "\nstderr: " << err);
   CHECK(rc != 0);
-  CHECK(lines(err) == 1);
+  CHECK(test::lineCount(err) == 1);
   CHECK(err.find("clogsim: error:") == 0);
   CHECK(err.find(expect) != std::string::npos);
   CHECK_FALSE(fs::exists(out));
@@ -38,14 +31,14 @@ void expectRejected(const std::string& args, const std::string& expect) {
 TEST_CASE("bad input is rejected with one clear line and nothing written", "[cli]") {
   const std::string dir = test::tempDir("cli-configs");
   const fs::path bad = fs::path(dir) / "bad.toml";
-  writeText(bad, "[solvent]\nalpah_deg = 90\n");
+  test::writeText(bad, "[solvent]\nalpah_deg = 90\n");
   expectRejected("--config " + bad.string(), "unknown config key 'solvent.alpah_deg'");
   expectRejected("--config " + (fs::path(dir) / "missing.toml").string(), "does not exist");
   const fs::path text = fs::path(dir) / "text.toml";
-  writeText(text, "[solvent]\ndensity = \"five\"\n");
+  test::writeText(text, "[solvent]\ndensity = \"five\"\n");
   expectRejected("--config " + text.string(), "'solvent.density' must be a number");
   const fs::path broken = fs::path(dir) / "broken.toml";
-  writeText(broken, "[solvent\ndensity = 5\n");
+  test::writeText(broken, "[solvent\ndensity = 5\n");
   expectRejected("--config " + broken.string(), "line 1");
   expectRejected("--set solvent.density=abc", "must be a number");
   expectRejected("--set solvent.density=0", "solvent.density");
@@ -64,15 +57,15 @@ TEST_CASE("bad input is rejected with one clear line and nothing written", "[cli
 TEST_CASE("an unwritable output directory is an error that writes nothing", "[cli]") {
   const std::string dir = test::tempDir("cli-unwritable");
   const fs::path file = fs::path(dir) / "a-file";
-  writeText(file, "x");
+  test::writeText(file, "x");
   std::string err;
   const int rc = test::runClogsim("run -q --set run.steps=10 -o " + (file / "run").string(), nullptr, &err);
   CHECK(rc != 0);
-  CHECK(lines(err) == 1);
+  CHECK(test::lineCount(err) == 1);
   CHECK(err.find("cannot create output directory") != std::string::npos);
   const int rc2 = test::runClogsim("run -q --set run.steps=10 -o /proc/clogsim-run", nullptr, &err);
   CHECK(rc2 != 0);
-  CHECK(lines(err) == 1);
+  CHECK(test::lineCount(err) == 1);
 }
 
 TEST_CASE("a run leaves a complete folder and refuses to overwrite it by accident", "[cli]") {

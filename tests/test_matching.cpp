@@ -20,11 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text;
-}
-
 // k/k0 of the synthetic run with well depth eps: decays to 0.2 with a time
 // constant of 30/eps hours (deeper wells clog faster).
 double syntheticK(double eps, double hours) { return 0.2 + 0.8 * std::exp(-hours * eps / 30.0); }
@@ -36,7 +31,7 @@ std::string writeRun(const fs::path& root, double eps, double hours, bool withUn
   name << "eps" << eps;
   const fs::path d = root / name.str();
   fs::create_directories(d);
-  writeText(d / "config.toml", "# clogsim test run\n[run]\nsteps = 100\n\n[colloids]\neps_cc = " +
+  test::writeText(d / "config.toml", "# clogsim test run\n[run]\nsteps = 100\n\n[colloids]\neps_cc = " +
                                    std::to_string(eps) + "\nmd_steps = 10\n");
   const double spt = 10.0;  // s per t0
   std::ostringstream ts;
@@ -46,8 +41,8 @@ std::string writeRun(const fs::path& root, double eps, double hours, bool withUn
     const double t = 36.0 * i;
     ts << i * 360 << "," << t << "," << 0.02 * syntheticK(eps, t * spt / 3600.0) << "\n";
   }
-  writeText(d / "timeseries.csv", ts.str());
-  if (withUnitsToml) writeText(d / "units.toml", "seconds_per_time = 10.0\nsource = \"given\"\n");
+  test::writeText(d / "timeseries.csv", ts.str());
+  if (withUnitsToml) test::writeText(d / "units.toml", "seconds_per_time = 10.0\nsource = \"given\"\n");
   return d.string();
 }
 
@@ -140,8 +135,8 @@ TEST_CASE("a run's time and k/k0 come from time_h and k_over_k0, units.toml or t
   const fs::path root = test::tempDir("matching-sources");
   const fs::path a = root / "a";
   fs::create_directories(a);
-  writeText(a / "config.toml", "[colloids]\neps_cc = 5\n");
-  writeText(a / "timeseries.csv",
+  test::writeText(a / "config.toml", "[colloids]\neps_cc = 5\n");
+  test::writeText(a / "timeseries.csv",
             "step,time,time_h,mean_vy,k_over_k0\n0,0,0,0,1\n10,1,0.5,0.01,0.9\n20,2,1,0.01,0.7\n");
   const SimulationRun ra = SimulationRun::load(a.string());
   CHECK(ra.timeSource == "time_h");
@@ -153,13 +148,13 @@ TEST_CASE("a run's time and k/k0 come from time_h and k_over_k0, units.toml or t
   // No units.toml: the fallback; rows before the first non-zero mean_vy are dropped.
   const std::string b = writeRun(root, 2.0, 1.0, false);
   CHECK_THROWS_WITH(SimulationRun::load(b), Contains("--seconds-per-time"));
-  writeText(fs::path(b) / "timeseries.csv", "step,time,mean_vy\n0,0,0\n10,100,0.02\n20,200,0.01\n");
+  test::writeText(fs::path(b) / "timeseries.csv", "step,time,mean_vy\n0,0,0\n10,100,0.02\n20,200,0.01\n");
   const SimulationRun rb = SimulationRun::load(b, 3.0);
   CHECK(rb.timeSource == "--seconds-per-time");
   CHECK(rb.time == std::vector<double>{300.0, 600.0});
   CHECK(rb.kOverK0 == std::vector<double>{1.0, 0.5});
   // Round-off at rest is not a flow; a reference time skips the start-up.
-  writeText(fs::path(b) / "timeseries.csv",
+  test::writeText(fs::path(b) / "timeseries.csv",
             "step,time,mean_vy\n0,0,7e-18\n10,100,0.04\n20,200,0.02\n30,300,0.01\n");
   CHECK(SimulationRun::load(b, 3.0).kOverK0 == std::vector<double>{1.0, 0.5, 0.25});
   const SimulationRun late = SimulationRun::load(b, 3.0, 150.0);
@@ -172,14 +167,14 @@ TEST_CASE("a run's time and k/k0 come from time_h and k_over_k0, units.toml or t
   const fs::path c = root / "c";
   fs::create_directories(c);
   CHECK_THROWS_WITH(SimulationRun::load(c.string()), Contains("config.toml"));
-  writeText(c / "config.toml", "[colloids]\ncount = 3\n");
+  test::writeText(c / "config.toml", "[colloids]\ncount = 3\n");
   CHECK_THROWS_WITH(SimulationRun::load(c.string()), Contains("has no colloids.eps_cc"));
-  writeText(c / "config.toml", "[colloids]\neps_cc = 5\n");
+  test::writeText(c / "config.toml", "[colloids]\neps_cc = 5\n");
   CHECK_THROWS_WITH(SimulationRun::load(c.string()), Contains("timeseries.csv"));
-  writeText(c / "timeseries.csv", "step,time,mean_vy\n0,0,0\n1,1,0\n");
+  test::writeText(c / "timeseries.csv", "step,time,mean_vy\n0,0,0\n1,1,0\n");
   CHECK_THROWS_WITH(SimulationRun::load(c.string(), 1.0), Contains("zero in every row"));
-  writeText(c / "timeseries.csv", "step,time,mean_vy\n0,0,1\n1,0,1\n");
+  test::writeText(c / "timeseries.csv", "step,time,mean_vy\n0,0,1\n1,0,1\n");
   CHECK_THROWS_WITH(SimulationRun::load(c.string(), 1.0), Contains("line 3: time does not increase"));
-  writeText(c / "units.toml", "seconds_per_time = 0\n");
+  test::writeText(c / "units.toml", "seconds_per_time = 0\n");
   CHECK_THROWS_WITH(SimulationRun::load(c.string(), 1.0), Contains("units.toml"));
 }

@@ -13,25 +13,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text;
-}
-
 // Two clean small channels: 'a' short, 'b' long enough to be stopped.
 std::string twoRunStudy(const std::string& dir, std::int64_t bSteps) {
-  write(fs::path(dir) / "base.toml",
+  test::writeText(fs::path(dir) / "base.toml",
         "[box]\nlx = 20\nly = 40\n[solvent]\nbody_force = 2e-4\n[run]\nsteps = 400\nprogress = \"never\"\n"
         "[output]\ninterval = 100\nvtk_interval = 0\ncheckpoint_interval = 2000\n");
   const fs::path study = fs::path(dir) / "two.toml";
-  write(study, "[study]\nname = \"two\"\nconfig = [\"base.toml\"]\nset = [\"run.seed=3\"]\n"
+  test::writeText(study, "[study]\nname = \"two\"\nconfig = [\"base.toml\"]\nset = [\"run.seed=3\"]\n"
                "[[run]]\nname = \"a\"\n"
                "[[run]]\nname = \"b\"\nset = [\"run.steps=" + std::to_string(bSteps) + "\"]\n");
   return study.string();
@@ -64,8 +52,8 @@ TEST_CASE("A study stopped during a run continues it from its checkpoint and ski
                           "/b/checkpoints/*.h5 >/dev/null 2>&1 || [ $i -gt 600 ]; do sleep 0.05; i=$((i+1)); done; "
                           "kill -TERM $pid; wait $pid; echo $? >" + dir + "/rc'";
   REQUIRE(std::system(cmd.c_str()) == 0);
-  CHECK(slurp(fs::path(dir) / "rc") == "143\n");
-  CHECK_THAT(slurp(fs::path(dir) / "err1"), Catch::Contains("stopped by signal 15 during run 'b'"));
+  CHECK(test::readText(fs::path(dir) / "rc") == "143\n");
+  CHECK_THAT(test::readText(fs::path(dir) / "err1"), Catch::Contains("stopped by signal 15 during run 'b'"));
   CHECK(fs::exists(fs::path(outDir) / "a/summary.txt"));
   REQUIRE_FALSE(fs::exists(fs::path(outDir) / "b/summary.txt"));
   std::string out, err;
@@ -77,12 +65,12 @@ TEST_CASE("A study stopped during a run continues it from its checkpoint and ski
 
 TEST_CASE("Study files with mistakes are refused before any run starts", "[study]") {
   const std::string dir = test::tempDir("study-bad");
-  write(fs::path(dir) / "nobase.toml", "[study]\nconfig = [\"missing.toml\"]\n[[run]]\nname = \"x\"\n");
-  write(fs::path(dir) / "noruns.toml", "[study]\nname = \"n\"\n");
-  write(fs::path(dir) / "twice.toml", "[study]\n[[run]]\nname = \"x\"\n[[run]]\nname = \"x\"\n");
-  write(fs::path(dir) / "badset.toml",
+  test::writeText(fs::path(dir) / "nobase.toml", "[study]\nconfig = [\"missing.toml\"]\n[[run]]\nname = \"x\"\n");
+  test::writeText(fs::path(dir) / "noruns.toml", "[study]\nname = \"n\"\n");
+  test::writeText(fs::path(dir) / "twice.toml", "[study]\n[[run]]\nname = \"x\"\n[[run]]\nname = \"x\"\n");
+  test::writeText(fs::path(dir) / "badset.toml",
         "[study]\n[[run]]\nname = \"ok\"\n[[run]]\nname = \"y\"\nset = [\"solvent.alpha_deg=200\"]\n");
-  write(fs::path(dir) / "twodrive.toml",
+  test::writeText(fs::path(dir) / "twodrive.toml",
         "[study]\nset = [\"solvent.body_force=1e-4\"]\n[[run]]\nname = \"y\"\nset = [\"flow.mean_velocity=0.1\"]\n");
   const std::pair<const char*, const char*> cases[] = {
       {"nobase.toml", "missing.toml' does not exist"},

@@ -15,19 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text;
-}
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
 void expectOneLineError(const std::string& args, const std::string& expect) {
   std::string out, err;
   const int rc = test::runClogsim(args, &out, &err);
   INFO("args: " << args << "\nstderr: " << err);
   CHECK(rc != 0);
-  CHECK(lines(err) == 1);
+  CHECK(test::lineCount(err) == 1);
   CHECK(err.find("clogsim: error:") == 0);
   CHECK(err.find(expect) != std::string::npos);
 }
@@ -35,12 +28,12 @@ void expectOneLineError(const std::string& args, const std::string& expect) {
 // A run folder whose k/k0 decays with time constant tauHours (time_h and k_over_k0 columns).
 void writeRun(const fs::path& d, double eps, double tauHours) {
   fs::create_directories(d);
-  writeText(d / "config.toml", "[colloids]\neps_cc = " + std::to_string(eps) + "\n");
+  test::writeText(d / "config.toml", "[colloids]\neps_cc = " + std::to_string(eps) + "\n");
   std::ostringstream ts;
   ts << "step,time,time_h,mean_vy,k_over_k0\n";
   for (int i = 0; i <= 60; ++i)
     ts << i << "," << i << "," << 0.1 * i << ",0.01," << std::exp(-0.1 * i / tauHours) << "\n";
-  writeText(d / "timeseries.csv", ts.str());
+  test::writeText(d / "timeseries.csv", ts.str());
 }
 
 }  // namespace
@@ -105,7 +98,7 @@ TEST_CASE("clogsim compare ranks run folders against a log and writes the table"
   std::ostringstream log;
   log << "# units: time=min, dp=kPa, q=uL/min\ntime,dp,q\n";
   for (int i = 0; i <= 30; ++i) log << 10 * i << "," << 3.0 * std::exp(10.0 * i / 60.0 / 4.0) << ",10\n";
-  writeText(dir / "lab.csv", log.str());
+  test::writeText(dir / "lab.csv", log.str());
   std::string out, err;
   const std::string runs =
       (dir / "slow").string() + " " + (dir / "mid").string() + " " + (dir / "fast").string();
@@ -128,7 +121,7 @@ TEST_CASE("clogsim compare ranks run folders against a log and writes the table"
   CHECK(err.find("no run overlaps") != std::string::npos);
 
   // Bad input: one line.
-  writeText(dir / "bad.csv", "time_h,dp_psi,q_ul_min\n0,1,10\n1,1,0\n");
+  test::writeText(dir / "bad.csv", "time_h,dp_psi,q_ul_min\n0,1,10\n1,1,0\n");
   expectOneLineError("compare --log " + (dir / "bad.csv").string() + " " + runs,
                      "line 3: flow rate 0 must be > 0");
   expectOneLineError("compare --log " + (dir / "missing.csv").string() + " " + runs, "no such file");

@@ -190,6 +190,22 @@ int runCompare(const CompareOptions& o) {
   return 0;
 }
 
+// units.toml of a run folder (study/PhysicalUnits.h): the time mapping the
+// config states (output.seconds_per_time, with flow.colloid_diffusion when
+// known), so that `clogsim compare` and the plots put the run in hours.
+void writeRunUnits(const Config& c, const std::string& dir) {
+  if (c.output.secondsPerTime <= 0.0) return;
+  study::TimeMapping m;
+  m.secondsPerTime = c.output.secondsPerTime;
+  m.rSim = 0.5 * c.colloids.diameter;
+  m.dSim = c.flow.colloidDiffusion > 0.0 ? c.flow.colloidDiffusion : std::nan("");
+  m.tauDSim = m.rSim * m.rSim / m.dSim;
+  m.tauDSeconds = m.tauDSim * m.secondsPerTime;
+  m.source = c.flow.colloidDiffusion > 0.0 ? "given (config: output.seconds_per_time, flow.colloid_diffusion)"
+                                           : "given (config: output.seconds_per_time)";
+  m.writeFile((std::filesystem::path(dir) / "units.toml").string());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -383,8 +399,10 @@ int main(int argc, char** argv) {
         prepareOutputDirectory(outputDir);
         // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
         for (const char* old :
-             {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits", "deposits.pvd"})
+             {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits", "deposits.pvd",
+              "units.toml"})
           std::filesystem::remove_all(std::filesystem::path(outputDir) / old);
+        writeRunUnits(config, outputDir);
       }
       Simulation& sim = *simPtr;
       if (config.output.vtkInterval > 0) {

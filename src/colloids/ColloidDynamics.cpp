@@ -1,5 +1,7 @@
 #include "colloids/ColloidDynamics.h"
 
+#include <sstream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -179,6 +181,28 @@ void ColloidDynamics::computeForces(Colloids& c) {
   }
 }
 
+void ColloidDynamics::blowUp(const Colloids& c, std::uint32_t particle, double x, double y, double vx, double vy,
+                             std::int64_t mdStep) const {
+  std::size_t nearest = 0;
+  double best = 1e300;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    double dx, dy;
+    separation(x, y, c.x[i], c.y[i], dx, dy);
+    if (dx * dx + dy * dy < best) {
+      best = dx * dx + dy * dy;
+      nearest = i;
+    }
+  }
+  std::ostringstream os;
+  os << "numerical blow-up at MD step " << mdStep << ": solvent particle " << particle << " at (" << x << ", " << y
+     << ") has speed " << std::sqrt(vx * vx + vy * vy) << " a0/t0";
+  if (c.size() > 0)
+    os << "; nearest colloid " << c.id[nearest] << " at (" << c.x[nearest] << ", " << c.y[nearest] << "), distance "
+       << std::sqrt(best) << ", state " << static_cast<int>(c.state[nearest]);
+  os << ". The MD step is too long for the colloid-solvent repulsion here: raise colloids.md_steps";
+  throw std::runtime_error(os.str());
+}
+
 void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vector<std::uint32_t>& near,
                                 std::int64_t mdStep) {
   const std::size_t n = c.size(), ns = near.size();
@@ -214,6 +238,9 @@ void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vec
     for (std::size_t j = 0; j < ns; ++j) {
       svx_[j] += hh * invm * sfx_[j];
       svy_[j] += hh * invm * sfy_[j] + gy;
+      // A particle this fast has been driven into a colloid core: stop with the facts
+      // instead of bouncing across the channel forever.
+      if (!(svx_[j] * svx_[j] + svy_[j] * svy_[j] < kBlowUpSpeed2)) blowUp(c, near[j], sx_[j], sy_[j], svx_[j], svy_[j], mdStep + s);
       streamParticle(sx_[j], sy_[j], svx_[j], svy_[j], box_, drift);
     }
     computeForces(c);

@@ -76,6 +76,10 @@ class ColloidDynamics {
   double margin() const { return margin_; }
 
  private:
+  /// |v|^2 above which a near solvent particle is taken as a numerical blow-up, (a0/t0)^2.
+  static constexpr double kBlowUpSpeed2 = 1.0e4;
+  [[noreturn]] void blowUp(const Colloids& c, std::uint32_t particle, double x, double y, double vx, double vy,
+                           std::int64_t mdStep) const;
   std::size_t cellIndex(double x, double y) const {
     int ix = static_cast<int>(x), iy = static_cast<int>(y);
     ix = ix < 0 ? 0 : (ix >= lx_ ? lx_ - 1 : ix);

@@ -1,5 +1,7 @@
 #include "sim/Integrator.h"
 
+#include <exception>
+
 #include "core/Random.h"
 #include "solvent/Streaming.h"
 
@@ -26,6 +28,7 @@ void Integrator::step(State& state) {
 
   ColloidDynamics* md = dynamics_.get();
   if (md) md->beginInterval(state.colloids);
+  std::exception_ptr failure;
 
 #pragma omp parallel
   {
@@ -59,7 +62,11 @@ void Integrator::step(State& state) {
         nearAll_.clear();
         for (const auto& v : near_) nearAll_.insert(nearAll_.end(), v.begin(), v.end());
         const auto nmd = static_cast<std::int64_t>(config_.colloids.mdSteps);
-        md->integrate(state.colloids, p, nearAll_, static_cast<std::int64_t>(state.step) * nmd);
+        try {
+          md->integrate(state.colloids, p, nearAll_, static_cast<std::int64_t>(state.step) * nmd);
+        } catch (...) {
+          failure = std::current_exception();  // rethrown after the parallel region
+        }
       }
 #pragma omp for schedule(static, 1)
       for (int k = 0; k < SrdCollision::kChunks; ++k)
@@ -71,6 +78,7 @@ void Integrator::step(State& state) {
 #pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < sn; ++i) collision_.rotate(p, static_cast<std::size_t>(i));
   }
+  if (failure) std::rethrow_exception(failure);
   ++state.step;
   const int every = config_.solvent.sortInterval;
   if (every > 0 && state.step % static_cast<std::uint64_t>(every) == 0) sorter_.sort(p);

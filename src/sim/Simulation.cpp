@@ -130,6 +130,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   const std::int64_t sampled = (c.run.steps - std::min(c.run.steps, c.run.warmup)) / c.output.sampleInterval;
   VelocityProfile profile(c.box, bins, std::max<std::int64_t>(1, sampled / 8));
 
+  // Detachments: discs that were deposited at one row and free at the next, counted over the run.
+  double detachments = 0.0;
+  std::vector<std::uint8_t> lastState;  // deposit state per colloid id at the previous row
   double tempSum = 0.0, kSum = 0.0;
   int tempRows = 0, kRows = 0;
   // ---- restart: partial sums of the averages, and the hooks (issue 6) ----
@@ -141,6 +144,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
         throw std::runtime_error("checkpoint lacks 'summary.temperature'");
       tempSum = it->second[0];
       tempRows = static_cast<int>(it->second[1]);
+      if (const auto k = restoredAccumulators_.find("summary.detachments");
+          k != restoredAccumulators_.end() && k->second.size() == 1)
+        detachments = k->second[0];
       if (const auto k = restoredAccumulators_.find("summary.k_over_k0");
           k != restoredAccumulators_.end() && k->second.size() == 2) {
         kSum = k->second[0];
@@ -171,6 +177,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
     a["summary.temperature"] = {tempSum, static_cast<double>(tempRows)};
     a["flow.k0"] = {k0.k0, k0.error};
     a["summary.k_over_k0"] = {kSum, static_cast<double>(kRows)};
+    a["summary.detachments"] = {detachments};
     for (const auto& h : hooks_) h->save(a);
     return a;
   };
@@ -185,10 +192,11 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
                            "# step: collision steps; time: t0; time_h: physical hours (output.seconds_per_time; "
                            "nan if not calibrated); mean_vx, mean_vy: a0/t0; flux: a0^2/t0 (<v_y> Lx); "
                            "k_over_k0: mean_vy / k0; temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
-                           "# deposited, free, largest_cluster: colloids; blocked: 1 if a deposit spans the gap\n" +
+                           "# deposited, free, largest_cluster: colloids; blocked: 1 if a deposit spans the gap; "
+                           "detachments: deposited discs found free at the next row, summed over the run\n" +
                            k0Comment(k0) +
                            "step,time,time_h,mean_vx,mean_vy,flux,k_over_k0,temperature,px,py,kinetic_energy,"
-                           "deposited,free,largest_cluster,blocked\n");
+                           "deposited,free,largest_cluster,blocked,detachments\n");
   CsvAppender& series = *seriesFile;
   // Deposit bookkeeping: a row per output interval, and the wall coverage per segment.
   std::unique_ptr<DepositAnalysis> deposits;
@@ -206,14 +214,30 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
                                       "= Lx)\nstep,wall,coverage...\n");
   }
   writeFileAtomic((dir / "config.toml").string(), provenanceComment() + "\n" + c.toToml());
+  // The deposit states of the colloids, by id; counts deposited -> free since the last call.
+  auto trackDetachments = [&](const DepositSummary& d) {
+    const Colloids& col = state_.colloids;
+    const bool first = lastState.empty();
+    if (first) lastState.assign(col.size(), 0);
+    for (std::size_t i = 0; i < col.size() && i < d.state.size(); ++i) {
+      const auto now = static_cast<std::uint8_t>(d.state[i]);
+      std::uint8_t& before = lastState.at(col.id[i]);
+      if (!first && before != 0 && now == 0) detachments += 1.0;
+      before = now;
+    }
+  };
+  if (deposits && restarted_) trackDetachments(deposits->analyse(state_.colloids));
   auto writeRow = [&](const FlowMoments& f) {
     DepositSummary d;
-    if (deposits) d = deposits->analyse(state_.colloids);
+    if (deposits) {
+      d = deposits->analyse(state_.colloids);
+      trackDetachments(d);
+    }
     const double hours = hoursPerTime > 0.0 ? state_.time() * hoursPerTime : std::nan("");
     std::string line = row({static_cast<double>(state_.step), state_.time(), hours, f.meanVx, f.meanVy, f.flux,
                             k0.k0 != 0.0 ? f.meanVy / k0.k0 : std::nan(""), f.temperature, f.px, f.py, f.kinetic, static_cast<double>(d.deposited),
                             static_cast<double>(d.free), static_cast<double>(d.largestCluster),
-                            d.blocked ? 1.0 : 0.0});
+                            d.blocked ? 1.0 : 0.0, detachments});
     series.write(line);
     if (coverage)
       for (int w = 0; w < 2; ++w) {

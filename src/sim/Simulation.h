@@ -5,10 +5,13 @@
 //
 // A run folder holds:
 //   config.toml     the resolved input (every key), with the revision
-//   timeseries.csv  one row every output.interval steps
+//   timeseries.csv  one row every output.interval steps: time in t0 and in
+//                   physical hours, flow, k/k0 against k0 of the clean channel
+//                   (sim/CleanReference.h), deposits and detachments
 //   profile.csv     v_y(x) averaged after run.warmup, with the fitted and the
 //                   analytic Poiseuille parabola
-//   summary.txt     fitted viscosity and slip against the analytic numbers
+//   summary.txt     the driving (g, v, Pe, Re, Ma), k0, mean k/k0, fitted
+//                   viscosity and slip against the analytic numbers
 //   checkpoints/    HDF5 checkpoints (io/Checkpoint.h): every
 //                   output.checkpoint_interval steps, at the end, and on
 //                   SIGINT/SIGTERM; the newest two are kept
