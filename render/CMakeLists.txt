@@ -15,7 +15,7 @@ if(NOT TARGET MPI::MPI_C)
   add_library(MPI::MPI_C INTERFACE IMPORTED)
 endif()
 find_package(VTK REQUIRED
-  COMPONENTS CommonCore CommonDataModel FiltersSources ImagingCore IOImage
+  COMPONENTS CommonCore CommonDataModel FiltersSources ImagingCore ImagingGeneral IOImage IOXML
              RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
              ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 IOOggTheora
   PATHS ${CLOGSIM_VTK_DIR} NO_DEFAULT_PATH)

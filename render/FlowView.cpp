@@ -1,7 +1,10 @@
 #include "FlowView.h"
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCoordinate.h>
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataSetMapper.h>
@@ -11,12 +14,17 @@
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -77,7 +85,39 @@ void makeFlat(vtkActor* actor) {
   actor->GetProperty()->SetDiffuse(1.0);
 }
 
+// A quad in normalized viewport coordinates, for the legend's colour swatches.
+vtkSmartPointer<vtkActor2D> swatch(double x0, double y0, double w, double h, const std::array<double, 3>& rgb) {
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(x0, y0, 0.0);
+  pts->InsertNextPoint(x0 + w, y0, 0.0);
+  pts->InsertNextPoint(x0 + w, y0 + h, 0.0);
+  pts->InsertNextPoint(x0, y0 + h, 0.0);
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType ids[4] = {0, 1, 2, 3};
+  quad->InsertNextCell(4, ids);
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetPolys(quad);
+  vtkNew<vtkCoordinate> normalized;
+  normalized->SetCoordinateSystemToNormalizedViewport();
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(poly);
+  mapper->SetTransformCoordinate(normalized);
+  auto actor = vtkSmartPointer<vtkActor2D>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  return actor;
+}
+
 }  // namespace
+
+std::array<double, 3> discColour(DiscState state) {
+  switch (state) {
+    case DiscState::OnWall: return {1.0, 0.50, 0.05};   // orange
+    case DiscState::Deposit: return {0.93, 0.16, 0.62}; // magenta
+    default: return {0.97, 0.97, 0.97};                 // white
+  }
+}
 
 std::vector<std::string> colourMapNames() { return {"viridis", "coolwarm", "grey", "rainbow"}; }
 
@@ -151,9 +191,97 @@ FlowView::FlowView(OffscreenContext& context, const FlowViewOptions& options)
   flowLabel_->GetTextProperty()->SetColor(0.8, 0.8, 0.8);
   flowLabel_->GetTextProperty()->SetVerticalJustificationToTop();
   renderer_->AddViewProp(flowLabel_);
+
+  // Discs: filled polygons coloured per cell (direct RGB), with a dark outline
+  // so touching discs stay apart; slightly in front of the field.
+  discs_ = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPolyDataMapper> discMapper;
+  discMapper->SetInputData(discs_);
+  discMapper->SetScalarModeToUseCellData();
+  discMapper->SetColorModeToDirectScalars();
+  discMapper->ScalarVisibilityOn();
+  discActor_ = vtkSmartPointer<vtkActor>::New();
+  discActor_->SetMapper(discMapper);
+  discActor_->SetPosition(0.0, 0.0, 0.5);
+  makeFlat(discActor_);
+  renderer_->AddActor(discActor_);
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputData(discs_);
+  outlineMapper->ScalarVisibilityOff();
+  discOutline_ = vtkSmartPointer<vtkActor>::New();
+  discOutline_->SetMapper(outlineMapper);
+  discOutline_->SetPosition(0.0, 0.0, 0.6);
+  discOutline_->GetProperty()->SetRepresentationToWireframe();
+  discOutline_->GetProperty()->SetColor(0.05, 0.05, 0.08);
+  discOutline_->GetProperty()->SetLineWidth(static_cast<float>(std::max(1.0, scale)));
+  makeFlat(discOutline_);
+  renderer_->AddActor(discOutline_);
+
+  // The legend of the disc colours: a row of swatches under the capillary.
+  const double box = 16.0 * scale;  // pixels
+  const double w = box / context.width(), h = box / context.height();
+  const char* names[3] = {"free", "on the wall", "in a deposit"};
+  const DiscState states[3] = {DiscState::Free, DiscState::OnWall, DiscState::Deposit};
+  double x = 0.30;
+  for (int k = 0; k < 3; ++k) {
+    legendSwatches_.push_back(swatch(x, 0.035, w, h, discColour(states[k])));
+    renderer_->AddViewProp(legendSwatches_.back());
+    auto label = vtkSmartPointer<vtkTextActor>::New();
+    label->SetInput(names[k]);
+    label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    label->GetPositionCoordinate()->SetValue(x + w + 6.0 / context.width(), 0.035 + 0.5 * h);
+    label->GetTextProperty()->SetFontFamilyToArial();
+    label->GetTextProperty()->SetFontSize(static_cast<int>(20 * scale));
+    label->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
+    label->GetTextProperty()->SetVerticalJustificationToCentered();
+    renderer_->AddViewProp(label);
+    legendLabels_.push_back(label);
+    x += w + (std::string(names[k]).size() * 10.5 * scale + 30.0 * scale) / context.width();
+  }
 }
 
 FlowView::~FlowView() = default;
+
+void FlowView::setDiscs(const DiscSet& discs, double length) {
+  // Screen x = the simulation's y (along), screen y = its x (across). A disc
+  // cut by the periodic end of the capillary is drawn at both ends.
+  constexpr int kSides = 40;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetName("state colour");
+  auto addDisc = [&](double cx, double cy, double r, const std::array<double, 3>& rgb) {
+    std::vector<vtkIdType> ids(kSides);
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2.0 * M_PI * k / kSides;
+      ids[k] = pts->InsertNextPoint(cx + r * std::cos(a), cy + r * std::sin(a), 0.0);
+    }
+    polys->InsertNextCell(kSides, ids.data());
+    const unsigned char c[3] = {static_cast<unsigned char>(std::lround(255 * rgb[0])),
+                                static_cast<unsigned char>(std::lround(255 * rgb[1])),
+                                static_cast<unsigned char>(std::lround(255 * rgb[2]))};
+    colours->InsertNextTypedTuple(c);
+  };
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const int s = discs.state[i];
+    const auto rgb = discColour(s == 1 ? DiscState::OnWall : s == 2 ? DiscState::Deposit : DiscState::Free);
+    const double r = discs.radius[i];
+    addDisc(discs.y[i], discs.x[i], r, rgb);
+    if (discs.y[i] - r < 0.0) addDisc(discs.y[i] + length, discs.x[i], r, rgb);
+    if (discs.y[i] + r > length) addDisc(discs.y[i] - length, discs.x[i], r, rgb);
+  }
+  discs_->Initialize();
+  discs_->SetPoints(pts);
+  discs_->SetPolys(polys);
+  discs_->GetCellData()->SetScalars(colours);
+  discs_->Modified();
+  const bool any = discs.size() > 0;
+  discActor_->SetVisibility(any);
+  discOutline_->SetVisibility(any);
+  for (auto& a : legendSwatches_) a->SetVisibility(any);
+  for (auto& a : legendLabels_) a->SetVisibility(any);
+}
 
 void FlowView::frameCamera(const FlowField& field) {
   const double length = field.nx * field.cellSize;
@@ -185,6 +313,12 @@ void FlowView::frameCamera(const FlowField& field) {
 }
 
 vtkSmartPointer<vtkImageData> FlowView::render(const FlowField& field, const std::string& annotation) {
+  return render(field, DiscSet{}, annotation);
+}
+
+vtkSmartPointer<vtkImageData> FlowView::render(const FlowField& field, const DiscSet& discs,
+                                               const std::string& annotation) {
+  discs.check();
   if (field.nx < 1 || field.ny < 1 || field.cellSize <= 0.0 ||
       field.values.size() != static_cast<std::size_t>(field.nx) * static_cast<std::size_t>(field.ny)) {
     throw std::invalid_argument("flow field of " + std::to_string(field.nx) + " x " + std::to_string(field.ny) +
@@ -217,6 +351,7 @@ vtkSmartPointer<vtkImageData> FlowView::render(const FlowField& field, const std
   const std::string title = field.unit.empty() ? field.quantity : field.quantity + "\n(" + field.unit + ")";
   bar_->SetTitle(title.c_str());
   text_->SetInput(annotation.c_str());
+  setDiscs(discs, field.nx * field.cellSize);
   window_->Render();
   return captureImage(window_);
 }

@@ -9,11 +9,16 @@
 // nx x ny cell values, row by row. Sim axes map as: screen x = along the
 // capillary (the simulation's y), screen y = across it (the simulation's x).
 //
+// Colloids (a DiscSet) are drawn on top as discs at their true radius,
+// coloured by state (free, on the wall, in a deposit) with a legend under the
+// capillary; discColour() gives the colours.
+//
 // A FlowView keeps its window and pipeline, so drawing one frame after
 // another (a movie, the benchmark) only uploads the new values.
 #include <vtkImageData.h>  // complete type: returned in a smart pointer
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -24,6 +29,11 @@ class vtkLookupTable;
 class vtkScalarBarActor;
 class vtkTextActor;
 class vtkPlaneSource;
+class vtkPolyData;
+class vtkActor;
+class vtkActor2D;
+
+#include "DiscSet.h"
 
 namespace clogsim::render {
 
@@ -46,6 +56,10 @@ struct FlowViewOptions {
   double wallThickness = 3.0;  ///< a0, drawn
 };
 
+/// The colour of a disc of `state` in the flow view (RGB, 0-1): white for
+/// free, orange on the wall, magenta in a deposit; clear of every colour map.
+std::array<double, 3> discColour(DiscState state);
+
 /// The colour maps FlowViewOptions::colourMap accepts.
 std::vector<std::string> colourMapNames();
 
@@ -61,9 +75,14 @@ class FlowView {
   /// top-left corner and returns the frame (RGB, the context's size).
   /// Throws std::invalid_argument if values.size() != nx * ny or nx, ny < 1.
   vtkSmartPointer<vtkImageData> render(const FlowField& field, const std::string& annotation);
+  /// The same with `discs` on top (positions in a0, simulation axes: x
+  /// across, y along); an empty set draws no legend either.
+  /// Throws std::invalid_argument for a malformed disc set.
+  vtkSmartPointer<vtkImageData> render(const FlowField& field, const DiscSet& discs, const std::string& annotation);
 
  private:
   void frameCamera(const FlowField& field);
+  void setDiscs(const DiscSet& discs, double length);
 
   OffscreenContext& context_;
   FlowViewOptions options_;
@@ -75,6 +94,10 @@ class FlowView {
   vtkSmartPointer<vtkTextActor> text_;
   vtkSmartPointer<vtkTextActor> flowLabel_;  ///< "flow ->" under the lower wall
   std::vector<vtkSmartPointer<vtkPlaneSource>> walls_;
+  vtkSmartPointer<vtkPolyData> discs_;         ///< one polygon per disc, coloured by state
+  vtkSmartPointer<vtkActor> discActor_, discOutline_;
+  std::vector<vtkSmartPointer<vtkActor2D>> legendSwatches_;
+  std::vector<vtkSmartPointer<vtkTextActor>> legendLabels_;
   int shownNx_ = -1, shownNy_ = -1;
   double shownCell_ = -1.0;
 };

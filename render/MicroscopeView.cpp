@@ -1,0 +1,207 @@
+#include "MicroscopeView.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkImageGaussianSmooth.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "HeadlessGL.h"
+#include "LabelCanvas.h"
+
+namespace clogsim::render {
+namespace {
+
+// Counter-based noise: a splitmix64 hash of (seed, pixel), so grain is the
+// same for a given seed whatever order the pixels are visited in.
+double uniform01(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + index + 0x632BE59BD9B4E019ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+}
+
+// Sum of three uniforms, rescaled: close enough to a unit Gaussian for grain.
+double grainNoise(std::uint64_t seed, std::uint64_t pixel) {
+  const double s = uniform01(seed, 3 * pixel) + uniform01(seed, 3 * pixel + 1) + uniform01(seed, 3 * pixel + 2);
+  return (s - 1.5) * 2.0;  // variance 3/12 * 4 = 1
+}
+
+// 1, 2 or 5 times a power of ten, the closest to `target`.
+double roundLength(double target) {
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  double best = p;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (std::fabs(std::log(m * p / target)) < std::fabs(std::log(best / target))) best = m * p;
+  return best;
+}
+
+}  // namespace
+
+std::string micrometres(double um) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g \xC2\xB5m", um);
+  return buf;
+}
+
+Micrograph micrograph(double lx, double ly, const DiscSet& discs, const MicroscopeOptions& o, int width,
+                      int height) {
+  discs.check();
+  if (!(lx > 0.0) || !(ly > 0.0)) throw std::invalid_argument("micrograph: the capillary must be > 0 a0 each way");
+  if (width < 8 || height < 8) throw std::invalid_argument("micrograph: image too small");
+  if (!(o.umPerA0 > 0.0)) throw std::invalid_argument("micrograph: micrometres per a0 must be > 0");
+  const double length = o.windowLength > 0.0 ? o.windowLength : ly;
+  if (length > ly + 1e-9)
+    throw std::invalid_argument("micrograph: a window of " + std::to_string(length) + " a0 is longer than the capillary (" +
+                                std::to_string(ly) + " a0)");
+  const double y0 = o.windowStart;
+
+  // The window fills the width unless the channel and a little glass either
+  // side would not fit the height; the glass then fills the rest vertically.
+  const double s = std::min(width / length, height / (1.3 * lx));  // pixels per a0
+  const double fieldW = length * s;
+  const double fx0 = 0.5 * (width - fieldW);
+  const double channelY0 = 0.5 * (height - lx * s);  // pixel row of x = 0
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+
+  // Optical density: walls, then discs (and their periodic images along y).
+  std::vector<double> od(n, 0.0);
+  const double line = std::max(0.25, 0.9 / s);  // a0: the inner-surface line, at least ~a pixel
+  for (int py = 0; py < height; ++py) {
+    const double x = (py + 0.5 - channelY0) / s;
+    double d = 0.0;
+    if (x < 0.0 || x > lx) d += o.glassDensity;
+    if (std::fabs(x) < line || std::fabs(x - lx) < line) d += o.surfaceDensity;
+    for (int px = 0; px < width; ++px) od[static_cast<std::size_t>(py) * width + px] = d;
+  }
+  const double edge = std::max(o.edgeWidth, 0.8 / s);
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const double r = discs.radius[i];
+    const bool stuck = discs.state[i] == 1 || discs.state[i] == 2;
+    const double density = o.discDensity * (stuck ? o.depositFactor : 1.0);
+    for (double shift : {-ly, 0.0, ly}) {
+      const double cy = discs.y[i] + shift;  // along: screen x
+      const double cxp = fx0 + (cy - y0) * s, cyp = channelY0 + discs.x[i] * s;
+      const double reach = (r + edge) * s + 1.0;
+      const int i0 = std::max(0, static_cast<int>(std::floor(cxp - reach)));
+      const int i1 = std::min(width - 1, static_cast<int>(std::ceil(cxp + reach)));
+      const int j0 = std::max(0, static_cast<int>(std::floor(cyp - reach)));
+      const int j1 = std::min(height - 1, static_cast<int>(std::ceil(cyp + reach)));
+      for (int py = j0; py <= j1; ++py) {
+        for (int px = i0; px <= i1; ++px) {
+          const double dx = (px + 0.5 - cxp) / s, dy = (py + 0.5 - cyp) / s;
+          const double rr = std::sqrt(dx * dx + dy * dy);
+          const double cover = std::clamp((r - rr) / edge + 0.5, 0.0, 1.0);
+          if (cover <= 0.0) continue;
+          const double q = rr / (0.4 * r);
+          od[static_cast<std::size_t>(py) * width + px] += density * cover * (1.0 - 0.45 * std::exp(-q * q));
+        }
+      }
+    }
+  }
+
+  // Transmittance, with the field stop (outside the window) nearly dark.
+  vtkNew<vtkImageData> t;
+  t->SetDimensions(width, height, 1);
+  t->AllocateScalars(VTK_DOUBLE, 1);
+  auto* tp = static_cast<double*>(t->GetScalarPointer());
+  for (int py = 0; py < height; ++py)
+    for (int px = 0; px < width; ++px) {
+      const std::size_t k = static_cast<std::size_t>(py) * width + px;
+      const bool inField = px + 0.5 >= fx0 && px + 0.5 <= fx0 + fieldW;
+      tp[k] = inField ? std::exp(-od[k]) : 0.10;
+    }
+  vtkSmartPointer<vtkImageData> blurred = t;
+  const double sigma = o.defocus * s;  // pixels
+  if (sigma > 0.3) {
+    vtkNew<vtkImageGaussianSmooth> blur;
+    blur->SetInputData(t);
+    blur->SetDimensionality(2);
+    blur->SetStandardDeviations(sigma, sigma, 0.0);
+    blur->SetRadiusFactors(3.0, 3.0, 0.0);
+    blur->Update();
+    blurred = blur->GetOutput();
+  }
+  const auto* bp = static_cast<const double*>(blurred->GetScalarPointer());
+
+  Micrograph m;
+  m.pixelsPerA0 = s;
+  m.fieldX0 = static_cast<int>(std::lround(fx0));
+  m.fieldWidth = static_cast<int>(std::lround(fieldW));
+  m.image = vtkSmartPointer<vtkImageData>::New();
+  m.image->SetDimensions(width, height, 1);
+  m.image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* out = static_cast<unsigned char*>(m.image->GetScalarPointer());
+  const double hx = 0.5 * width, hy = 0.5 * height;
+  for (int py = 0; py < height; ++py)
+    for (int px = 0; px < width; ++px) {
+      const std::size_t k = static_cast<std::size_t>(py) * width + px;
+      const double u = (px + 0.5 - hx) / hx, v = (py + 0.5 - hy) / hy;
+      double value = o.brightness * bp[k] * (1.0 - o.vignette * 0.5 * (u * u + v * v));
+      if (o.grain > 0.0) value += o.grain * grainNoise(o.grainSeed, k);
+      const auto g = static_cast<unsigned char>(std::lround(255.0 * std::clamp(value, 0.0, 1.0)));
+      out[3 * k] = out[3 * k + 1] = out[3 * k + 2] = g;
+    }
+
+  // Scale bar: a dark bar on the pale glass in the bottom-right of the field.
+  if (o.scaleBar) {
+    const double fieldUm = length * o.umPerA0;
+    m.scaleBarUm = o.scaleBarUm > 0.0 ? o.scaleBarUm : roundLength(0.2 * fieldUm);
+    const int barPx = static_cast<int>(std::lround(m.scaleBarUm / o.umPerA0 * s));
+    const int thick = std::max(3, height / 80);
+    const int margin = std::max(6, height / 25);
+    const int xr = static_cast<int>(fx0 + fieldW) - margin, xl = xr - barPx;
+    const int yb = margin;
+    for (int py = yb; py < yb + thick && py < height; ++py)
+      for (int px = std::max(0, xl); px < xr && px < width; ++px) {
+        const std::size_t k = static_cast<std::size_t>(py) * width + px;
+        out[3 * k] = out[3 * k + 1] = out[3 * k + 2] = 20;
+      }
+    m.barLabelX = xr;  // the label ends with the bar: clear of the picture's edge however short the bar
+    m.barLabelY = yb + thick + std::max(2, height / 120);
+  }
+  return m;
+}
+
+MicroscopeView::MicroscopeView(OffscreenContext& context, const MicroscopeOptions& options)
+    : context_(context), options_(options), canvas_(std::make_unique<LabelCanvas>(context)) {}
+
+MicroscopeView::~MicroscopeView() = default;
+
+vtkSmartPointer<vtkImageData> MicroscopeView::render(double lx, double ly, const DiscSet& discs,
+                                                     const std::string& timeStamp) {
+  const int w = context_.width(), h = context_.height();
+  const Micrograph m = micrograph(lx, ly, discs, options_, w, h);
+  const int font = std::max(12, static_cast<int>(std::lround(h / 18.0)));
+  std::vector<ImageLabel> labels;
+  if (m.scaleBarUm > 0.0) {
+    ImageLabel bar;
+    bar.text = micrometres(m.scaleBarUm);
+    bar.x = m.barLabelX;
+    bar.y = m.barLabelY;
+    bar.align = ImageLabel::Align::Right;
+    bar.fontSize = font;
+    bar.colour = {0.05, 0.05, 0.05};
+    labels.push_back(bar);
+  }
+  if (!timeStamp.empty()) {
+    ImageLabel t;
+    t.text = timeStamp;
+    t.x = m.fieldX0 + std::max(6, h / 30);
+    t.y = h - std::max(6, h / 30);
+    t.top = true;
+    t.fontSize = font;
+    t.colour = {0.05, 0.05, 0.05};
+    labels.push_back(t);
+  }
+  return canvas_->render(m.image, labels);
+}
+
+}  // namespace clogsim::render

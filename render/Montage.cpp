@@ -1,0 +1,107 @@
+#include "Montage.h"
+
+#include <vtkImageData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "HeadlessGL.h"
+#include "LabelCanvas.h"
+
+namespace clogsim::render {
+
+MontageLayout montageLayout(int frames, double length, double lx, int width, int height, int titleHeight, int gap) {
+  MontageLayout best;
+  double bestScale = -1.0;
+  for (int cols = 1; cols <= frames; ++cols) {
+    const int rows = (frames + cols - 1) / cols;
+    const int tw = (width - gap * (cols + 1)) / cols;
+    const int th = (height - titleHeight - gap * (rows + 1)) / rows;
+    if (tw < 8 || th < 8) continue;
+    const double scale = std::min(tw / length, th / (1.3 * lx));  // as micrograph() fits it
+    if (scale > bestScale * 1.0001) {
+      bestScale = scale;
+      // Tiles no wider than the window at that scale: no dark field stop beside it.
+      best = {cols, rows, std::min(tw, static_cast<int>(std::floor(length * scale))), th};
+    }
+  }
+  if (bestScale < 0.0) throw std::invalid_argument("montage: " + std::to_string(frames) + " tiles do not fit the image");
+  return best;
+}
+
+vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx, double ly,
+                                            const std::vector<MontageFrame>& frames, const MontageOptions& options) {
+  if (frames.empty()) throw std::invalid_argument("montage: no frames");
+  const int w = context.width(), h = context.height();
+  const int font = std::max(11, static_cast<int>(std::lround(h / 22.0)));
+  const int titleHeight = font + std::max(6, h / 40);
+  const int gap = std::max(2, h / 120);
+  const MicroscopeOptions& mo = options.microscope;
+  const double length = mo.windowLength > 0.0 ? mo.windowLength : ly;
+  const MontageLayout lay = montageLayout(static_cast<int>(frames.size()), length, lx, w, h, titleHeight, gap);
+
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
+  std::fill(out, out + 3 * static_cast<std::size_t>(w) * h, 30);
+
+  std::vector<ImageLabel> labels;
+  const int tileFont = std::max(10, std::min(font, lay.tileHeight / 6));
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const int col = static_cast<int>(f) % lay.columns, row = static_cast<int>(f) / lay.columns;
+    const int gridWidth = lay.columns * lay.tileWidth + (lay.columns - 1) * gap;
+    const int x0 = (w - gridWidth) / 2 + col * (lay.tileWidth + gap);
+    const int yTop = h - titleHeight - gap - row * (lay.tileHeight + gap);  // rows from the top
+    const int y0 = yTop - lay.tileHeight;
+    MicroscopeOptions tileOptions = mo;
+    tileOptions.scaleBar = f + 1 == frames.size();  // one bar, on the last tile
+    const Micrograph m = micrograph(lx, ly, frames[f].discs, tileOptions, lay.tileWidth, lay.tileHeight);
+    const auto* src = static_cast<const unsigned char*>(m.image->GetScalarPointer());
+    for (int py = 0; py < lay.tileHeight; ++py)
+      std::copy(src + 3 * static_cast<std::size_t>(py) * lay.tileWidth,
+                src + 3 * static_cast<std::size_t>(py + 1) * lay.tileWidth,
+                out + 3 * (static_cast<std::size_t>(y0 + py) * w + x0));
+    ImageLabel l;
+    l.text = frames[f].label;
+    l.x = x0 + m.fieldX0 + std::max(4, tileFont / 3);
+    l.y = yTop - std::max(3, tileFont / 4);
+    l.top = true;
+    l.fontSize = tileFont;
+    l.colour = {0.05, 0.05, 0.05};
+    labels.push_back(l);
+    if (m.scaleBarUm > 0.0) {
+      ImageLabel bar;
+      bar.text = micrometres(m.scaleBarUm);
+      bar.x = x0 + m.barLabelX;
+      bar.y = y0 + m.barLabelY;
+      bar.align = ImageLabel::Align::Right;
+      bar.fontSize = tileFont;
+      bar.colour = {0.05, 0.05, 0.05};
+      labels.push_back(bar);
+    }
+  }
+  ImageLabel title;
+  if (options.title.empty()) {
+    char buf[160];
+    const double y0 = mo.windowStart, y1 = mo.windowStart + length;
+    std::snprintf(buf, sizeof buf, "capillary at y = %g - %g a0 (%g - %g \xC2\xB5m), flow -->", y0, y1, y0 * mo.umPerA0,
+                  y1 * mo.umPerA0);
+    title.text = buf;
+  } else {
+    title.text = options.title;
+  }
+  title.x = w / 2.0;
+  title.align = ImageLabel::Align::Centre;
+  title.y = h - std::max(3, h / 80);
+  title.top = true;
+  title.fontSize = font;
+  title.colour = {0.92, 0.92, 0.92};
+  labels.push_back(title);
+  LabelCanvas canvas(context);
+  return canvas.render(image, labels);
+}
+
+}  // namespace clogsim::render
