@@ -4,21 +4,29 @@
 #include <vtkObject.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "DepositMap.h"
+#include "FlowView.h"
 #include "HeadlessGL.h"
 #include "ImageIO.h"
 #include "LinePlot.h"
+#include "MicroscopeView.h"
+#include "Montage.h"
 #include "MovieEncoder.h"
 #include "RenderBench.h"
+#include "RunFolder.h"
 #include "RunPlots.h"
 #include "io/CsvTable.h"
 #include "io/OutputFiles.h"
+#include "io/PvdIndex.h"
 
 namespace clogsim::render {
 namespace fs = std::filesystem;
@@ -28,6 +36,12 @@ struct RenderCommands::Options {
   CLI::App* plotSeries = nullptr;
   CLI::App* movie = nullptr;
   CLI::App* bench = nullptr;
+  CLI::App* render = nullptr;
+  std::string view = "flow";
+  std::int64_t step = -1;
+  bool all = false;
+  int montageFrames = 4;
+  MicroscopeOptions microscope;
   std::string input, output;
   int width = 1280, height = 720;
   SeriesPlotOptions series;
@@ -61,6 +75,103 @@ void writePlot(const PlotSpec& spec, const std::string& output, int width, int h
 }
 
 }  // namespace
+
+// clogsim render: every input is read and checked before the first PNG is written.
+int RenderCommands::renderRun(Options& o) {
+  const std::string& run = o.input;
+  const std::vector<std::string> views{"flow", "microscope", "deposits", "montage"};
+  if (std::find(views.begin(), views.end(), o.view) == views.end())
+    throw std::invalid_argument("unknown view '" + o.view + "' (choose flow, microscope, deposits or montage)");
+  if (!fs::is_directory(run)) throw IoError("run folder '" + run + "' does not exist");
+  const bool single = o.view == "deposits" || o.view == "montage";
+  if (single && (o.all || o.step >= 0))
+    throw std::invalid_argument("the " + o.view + " view covers the whole run: drop --step and --all");
+  const RunInfo info = readRunInfo(run);
+
+  auto outputFile = [&](const std::string& fallback) {
+    const std::string out = o.output.empty() ? (fs::path(run) / fallback).string() : o.output;
+    if (fs::path(out).has_parent_path()) prepareOutputDirectory(fs::path(out).parent_path().string());
+    return out;
+  };
+  if (o.view == "deposits") {
+    const CoverageHistory history = readCoverage(run, info);
+    const std::string out = outputFile("deposits.png");
+    OffscreenContext context(o.width, o.height);
+    writePng(renderDepositMap(context, history), out);
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+  }
+  const double length = o.microscope.windowLength > 0.0 ? o.microscope.windowLength : info.ly;
+  if (o.microscope.windowStart < 0.0 || o.microscope.windowStart + length > info.ly + 1e-9)
+    throw std::invalid_argument("the window " + std::to_string(o.microscope.windowStart) + " + " +
+                                std::to_string(length) + " a0 is not inside the capillary (0 - " +
+                                std::to_string(info.ly) + " a0)");
+  const double radius = 0.5 * info.diameter;
+  const std::string colloidNeed = "the " + o.view + " view needs the colloid series of a run with colloids";
+  if (o.view == "montage") {
+    const std::vector<SeriesEntry> series = readSeries(run, "colloids", colloidNeed);
+    const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(o.montageFrames), series.size());
+    std::vector<MontageFrame> frames;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = n == 1 ? series.size() - 1 : (k * (series.size() - 1) + (n - 1) / 2) / (n - 1);
+      frames.push_back({readDiscs(series[i].path, radius), timeLabel(series[i].time, info.secondsPerTime)});
+    }
+    MontageOptions mo;
+    mo.microscope = o.microscope;
+    const std::string out = outputFile("montage.png");
+    OffscreenContext context(o.width, o.height);
+    writePng(renderMontage(context, info.lx, info.ly, frames, mo), out);
+    std::printf("wrote %s: %zu times\n", out.c_str(), frames.size());
+    return 0;
+  }
+
+  // flow and microscope: one step, or every saved step.
+  const bool flow = o.view == "flow";
+  const std::vector<SeriesEntry> series =
+      flow ? readSeries(run, "fields", "the flow view needs the solvent field series (output.vtk_interval > 0)")
+           : readSeries(run, "colloids", colloidNeed);
+  // The flow view draws the colloids of the same step when the run saved them.
+  std::vector<SeriesEntry> colloids;
+  if (flow && fs::exists(fs::path(run) / "colloids.pvd")) colloids = readSeries(run, "colloids", colloidNeed);
+  std::vector<SeriesEntry> chosen;
+  if (o.all) chosen = series;
+  else chosen.push_back(o.step >= 0 ? entryAt(series, static_cast<std::uint64_t>(o.step), flow ? "fields" : "colloids")
+                                    : series.back());
+  std::string folder;
+  if (o.all) {
+    folder = o.output.empty() ? (fs::path(run) / ("frames_" + o.view)).string() : o.output;
+    prepareOutputDirectory(folder);
+  }
+  const std::string single_out = o.all ? "" : outputFile(o.view + ".png");
+  OffscreenContext context(o.width, o.height);
+  std::unique_ptr<FlowView> flowView;
+  std::unique_ptr<MicroscopeView> microscopeView;
+  if (flow) {
+    FlowViewOptions fo;
+    fo.wallThickness = std::max(1.5, 0.04 * info.lx);
+    flowView = std::make_unique<FlowView>(context, fo);
+  } else {
+    microscopeView = std::make_unique<MicroscopeView>(context, o.microscope);
+  }
+  for (const SeriesEntry& e : chosen) {
+    const std::string label = timeLabel(e.time, info.secondsPerTime);
+    vtkSmartPointer<vtkImageData> image;
+    if (flow) {
+      DiscSet discs;
+      for (const SeriesEntry& c : colloids)
+        if (c.step == e.step) discs = readDiscs(c.path, radius);
+      image = flowView->render(readSpeedField(e.path), discs, label + "   step " + std::to_string(e.step));
+    } else {
+      image = microscopeView->render(info.lx, info.ly, readDiscs(e.path, radius), label);
+    }
+    const std::string out = o.all ? (fs::path(folder) / (PvdIndex::fileName("frame", e.step, "png"))).string()
+                                  : single_out;
+    writePng(image, out);
+    if (!o.all) std::printf("wrote %s (step %llu)\n", out.c_str(), static_cast<unsigned long long>(e.step));
+  }
+  if (o.all) std::printf("wrote %zu frames to %s (encode them with: clogsim movie %s)\n", chosen.size(), folder.c_str(), folder.c_str());
+  return 0;
+}
 
 RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_unique<Options>()) {
   Options& o = *o_;
@@ -101,6 +212,35 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
                       "ffmpeg program (default: $CLOGSIM_FFMPEG, else ffmpeg on PATH)");
   o.movie->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
 
+  o.render = app.add_subcommand("render", "views of a run's saved series as PNG: flow, microscope, deposits, montage");
+  o.render->add_option("RUN_DIR", o.input, "run folder")->required();
+  o.render->add_option("--view", o.view,
+                       "flow: speed map with the discs; microscope: brightfield micrograph; deposits: wall "
+                       "coverage kymograph; montage: micrographs of a window at regular times")
+      ->capture_default_str();
+  o.render->add_option("-o,--output", o.output,
+                       "PNG file (default: RUN_DIR/<view>.png), or the frames' folder with --all "
+                       "(default: RUN_DIR/frames_<view>)");
+  CLI::Option* stepOption = o.render->add_option("--step", o.step, "the saved step to draw (default: the last)")
+                                ->check(CLI::NonNegativeNumber);
+  o.render->add_flag("--all", o.all, "one PNG per saved step, frame_<step>.png, for clogsim movie")
+      ->excludes(stepOption);
+  o.render->add_option("--frames", o.montageFrames, "montage: number of times shown")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  o.render->add_option("--window-start", o.microscope.windowStart, "microscope, montage: a0 along the capillary at the left edge")
+      ->capture_default_str();
+  o.render->add_option("--window-length", o.microscope.windowLength,
+                       "microscope, montage: a0 of capillary shown (default: all of it)")
+      ->check(CLI::NonNegativeNumber);
+  o.render->add_option("--um-per-a0", o.microscope.umPerA0, "micrometres per a0 (2: R = 3 um = 1.5 a0)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  o.render->add_option("--grain", o.microscope.grain, "microscope: grain, of full scale (e.g. 0.02; 0 = none)")
+      ->check(CLI::Range(0.0, 0.5));
+  o.render->add_option("--seed", o.microscope.grainSeed, "microscope: seed of the grain")->capture_default_str();
+  addSizeOptions(o.render, o.width, o.height);
+
   o.bench = bench.add_subcommand("render", "frames per second of each view (flow, profile and series plots)");
   o.bench->add_option("-n,--frames", o.benchOptions.frames, "timed frames per view")->check(CLI::PositiveNumber);
   addSizeOptions(o.bench, o.benchOptions.width, o.benchOptions.height);
@@ -110,7 +250,7 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
 RenderCommands::~RenderCommands() = default;
 
 bool RenderCommands::chosen() const {
-  return *o_->plotProfile || *o_->plotSeries || *o_->movie || *o_->bench;
+  return *o_->plotProfile || *o_->plotSeries || *o_->movie || *o_->bench || *o_->render;
 }
 
 int RenderCommands::run() {
@@ -148,6 +288,7 @@ int RenderCommands::run() {
     return 0;
   }
   if (*o.bench) return benchRender(o.benchOptions);
+  if (*o.render) return renderRun(o);
   throw std::logic_error("RenderCommands::run without a chosen command");
 }
 

@@ -5,6 +5,7 @@
 //   clogsim plot series RUN_DIR|FILE.csv --y COL [--y COL ...] [--x time] [--overlay FILE --overlay-y COL]
 //   clogsim movie DIR [-o movie.mp4] [--fps 10] [--ffmpeg PATH]
 //   clogsim bench render [--frames 20]
+//   clogsim render RUN_DIR --view flow|microscope|deposits|montage [-o OUT] [--step N | --all]
 #include <memory>
 
 namespace CLI {
@@ -15,7 +16,7 @@ namespace clogsim::render {
 
 class RenderCommands {
  public:
-  /// Adds `plot` and `movie` to `app` and `render` to `bench`.
+  /// Adds `plot`, `movie` and `render` to `app` and `render` to `bench`.
   RenderCommands(CLI::App& app, CLI::App& bench);
   ~RenderCommands();
   RenderCommands(const RenderCommands&) = delete;
@@ -28,6 +29,7 @@ class RenderCommands {
 
  private:
   struct Options;
+  static int renderRun(Options& o);
   std::unique_ptr<Options> o_;
 };
 

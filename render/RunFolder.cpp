@@ -1,0 +1,222 @@
+#include "RunFolder.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "io/OutputFiles.h"
+#include "io/PvdIndex.h"
+
+namespace clogsim::render {
+namespace fs = std::filesystem;
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+double number(const std::string& text, const std::string& what, const std::string& file) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (trim(text.substr(used)).empty()) return v;
+  } catch (const std::exception&) {
+  }
+  throw IoError("'" + file + "': " + what + " '" + text + "' is not a number");
+}
+
+}  // namespace
+
+RunInfo readRunInfo(const std::string& runDir) {
+  const std::string path = (fs::path(runDir) / "config.toml").string();
+  std::ifstream in(path);
+  if (!in) throw IoError("'" + path + "': no such file (is '" + runDir + "' a clogsim run folder?)");
+  std::map<std::string, std::string> keys;
+  std::string line, section;
+  while (std::getline(in, line)) {
+    const auto hash = line.find('#');
+    line = trim(hash == std::string::npos ? line : line.substr(0, hash));
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      section = trim(line.substr(1, line.find(']') - 1));
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    keys[section + "." + trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
+  }
+  RunInfo r;
+  auto get = [&](const char* key, double& v, bool required) {
+    const auto it = keys.find(key);
+    if (it == keys.end()) {
+      if (required) throw IoError("'" + path + "' has no " + key);
+      return;
+    }
+    v = number(it->second, key, path);
+  };
+  get("box.lx", r.lx, true);
+  get("box.ly", r.ly, true);
+  get("colloids.diameter", r.diameter, false);
+  get("solvent.dt", r.dt, false);
+  get("output.seconds_per_time", r.secondsPerTime, false);
+  if (!(r.lx > 0.0) || !(r.ly > 0.0)) throw IoError("'" + path + "': box.lx and box.ly must be > 0");
+  return r;
+}
+
+std::vector<SeriesEntry> readSeries(const std::string& runDir, const std::string& name, const std::string& need) {
+  const fs::path index = fs::path(runDir) / (name + ".pvd");
+  if (!fs::exists(index))
+    throw IoError("'" + runDir + "' has no " + name + ".pvd (" + need + ")");
+  PvdIndex pvd(index.string());
+  pvd.loadUpTo(UINT64_MAX);
+  if (pvd.entries().empty()) throw IoError("'" + index.string() + "' lists no files (" + need + ")");
+  std::vector<SeriesEntry> out;
+  for (const auto& e : pvd.entries()) out.push_back({e.step, e.time, (fs::path(runDir) / e.file).string()});
+  std::sort(out.begin(), out.end(), [](const SeriesEntry& a, const SeriesEntry& b) { return a.step < b.step; });
+  return out;
+}
+
+const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t step, const std::string& name) {
+  for (const SeriesEntry& e : series)
+    if (e.step == step) return e;
+  std::ostringstream os;
+  os << "step " << step << " was not saved in " << name << ".pvd (saved: ";
+  const std::size_t n = series.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (n > 8 && i == 3) {
+      os << "..., ";
+      i = n - 3;
+    }
+    os << series[i].step << (i + 1 < n ? ", " : "");
+  }
+  os << ")";
+  throw IoError(os.str());
+}
+
+FlowField readSpeedField(const std::string& path) {
+  if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* img = reader->GetOutput();
+  if (reader->GetErrorCode() != 0 || !img) throw IoError("'" + path + "': not a readable VTK image file");
+  vtkDataArray* speed = img->GetCellData()->GetArray("speed");
+  if (!speed) throw IoError("'" + path + "' has no cell array 'speed'");
+  int dims[3];
+  img->GetDimensions(dims);
+  const int across = dims[0] - 1, along = dims[1] - 1;
+  if (across < 1 || along < 1 || speed->GetNumberOfTuples() != static_cast<vtkIdType>(across) * along)
+    throw IoError("'" + path + "': 'speed' does not match the image's cells");
+  FlowField f;
+  f.nx = along;
+  f.ny = across;
+  f.cellSize = img->GetSpacing()[0];
+  f.values.resize(static_cast<std::size_t>(along) * across);
+  for (int i = 0; i < along; ++i)
+    for (int j = 0; j < across; ++j)
+      f.values[static_cast<std::size_t>(i) + static_cast<std::size_t>(along) * j] =
+          speed->GetComponent(static_cast<vtkIdType>(j) + static_cast<vtkIdType>(across) * i, 0);
+  return f;
+}
+
+DiscSet readDiscs(const std::string& path, double defaultRadius) {
+  if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (reader->GetErrorCode() != 0 || !grid) throw IoError("'" + path + "': not a readable VTK unstructured grid");
+  vtkDataArray* radius = grid->GetPointData()->GetArray("radius");
+  vtkDataArray* state = grid->GetPointData()->GetArray("state");
+  DiscSet d;
+  const vtkIdType n = grid->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    grid->GetPoint(i, p);
+    const double r = radius ? radius->GetComponent(i, 0) : defaultRadius;
+    const int s = state ? static_cast<int>(std::lround(state->GetComponent(i, 0))) : 0;
+    d.x.push_back(p[0]);
+    d.y.push_back(p[1]);
+    d.radius.push_back(r > 0.0 ? r : defaultRadius);
+    d.state.push_back(s);
+  }
+  return d;
+}
+
+CoverageHistory readCoverage(const std::string& runDir, const RunInfo& info) {
+  const std::string path = (fs::path(runDir) / "coverage.csv").string();
+  std::ifstream in(path);
+  if (!in) throw IoError("'" + runDir + "' has no coverage.csv (the deposit map needs a run with colloids and walls)");
+  CoverageHistory h;
+  h.length = info.ly;
+  const bool hours = info.secondsPerTime > 0.0;
+  h.timeUnit = hours ? "h" : "t0";
+  std::map<std::uint64_t, std::vector<double>> rows[2];
+  std::string line;
+  int lineNo = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    line = trim(line);
+    if (line.empty() || line.front() == '#') continue;
+    if (!header) {  // "step,wall,coverage..."
+      header = true;
+      if (line.rfind("step", 0) == 0) continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(trim(c));
+    const std::string where = "line " + std::to_string(lineNo);
+    if (cells.size() < 3) throw IoError("'" + path + "' " + where + ": expected step,wall,coverage...");
+    const auto step = static_cast<std::uint64_t>(number(cells[0], where + " step", path));
+    const int wall = static_cast<int>(number(cells[1], where + " wall", path));
+    if (wall != 0 && wall != 1) throw IoError("'" + path + "' " + where + ": wall must be 0 or 1");
+    std::vector<double> v;
+    for (std::size_t k = 2; k < cells.size(); ++k) v.push_back(number(cells[k], where + " coverage", path));
+    rows[wall][step] = v;
+  }
+  if (rows[0].empty() && rows[1].empty()) throw IoError("'" + path + "' has no coverage rows yet");
+  for (const auto& [step, v0] : rows[0]) {
+    const auto it = rows[1].find(step);
+    if (it == rows[1].end()) continue;  // a half-written last pair
+    if (it->second.size() != v0.size() || (!h.wall[0].empty() && v0.size() != h.wall[0].front().size()))
+      throw IoError("'" + path + "': rows of step " + std::to_string(step) + " have a different segment count");
+    const double t = static_cast<double>(step) * info.dt;
+    h.times.push_back(hours ? t * info.secondsPerTime / 3600.0 : t);
+    h.wall[0].push_back(v0);
+    h.wall[1].push_back(it->second);
+  }
+  if (h.times.empty()) throw IoError("'" + path + "' has no step with rows for both walls");
+  return h;
+}
+
+std::string timeLabel(double time, double secondsPerTime) {
+  char buf[64];
+  if (secondsPerTime > 0.0) {
+    const double hours = time * secondsPerTime / 3600.0;
+    std::snprintf(buf, sizeof buf, "t = %.3g h", hours);
+  } else {
+    std::snprintf(buf, sizeof buf, "t = %.4g t0", time);
+  }
+  return buf;
+}
+
+}  // namespace clogsim::render

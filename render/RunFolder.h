@@ -1,0 +1,56 @@
+#pragma once
+// Reading a run folder's saved output for the views, after the fact:
+//   config.toml                 -> RunInfo (box, disc diameter, dt, s per t0)
+//   fields.pvd, fields/*.vti    -> FlowField of the solvent speed
+//   colloids.pvd, colloids/*.vtu -> DiscSet
+//   coverage.csv                -> CoverageHistory
+// Everything that is missing or malformed is an IoError naming the file and
+// what the view needed, in one line.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "DepositMap.h"
+#include "DiscSet.h"
+#include "FlowView.h"
+
+namespace clogsim::render {
+
+struct RunInfo {
+  double lx = 0.0, ly = 0.0;     ///< a0
+  double diameter = 3.0;         ///< a0, colloids.diameter (a disc without a radius array)
+  double dt = 0.1;               ///< t0 per collision step, solvent.dt
+  double secondsPerTime = 0.0;   ///< s per t0; 0 = not calibrated
+};
+
+/// Reads the few keys the views need from RUN_DIR/config.toml (a plain
+/// "[section]" / "key = value" reader: other keys are ignored).
+RunInfo readRunInfo(const std::string& runDir);
+
+struct SeriesEntry {
+  std::uint64_t step = 0;
+  double time = 0.0;   ///< t0, the .pvd's timestep
+  std::string path;    ///< the data file
+};
+
+/// The entries of RUN_DIR/<name>.pvd, in order. `need` says which view wanted
+/// it, for the message. Throws IoError if the index is missing or empty.
+std::vector<SeriesEntry> readSeries(const std::string& runDir, const std::string& name, const std::string& need);
+
+/// The entry of `step` (IoError listing the saved steps when it was not saved).
+const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t step, const std::string& name);
+
+/// The solvent speed of one fields_<step>.vti as a FlowField (axes swapped:
+/// the file's image x is across the channel, the view's is along).
+FlowField readSpeedField(const std::string& vtiPath);
+
+/// The discs of one colloids_<step>.vtu. `defaultRadius` for a file without a radius array.
+DiscSet readDiscs(const std::string& vtuPath, double defaultRadius);
+
+/// RUN_DIR/coverage.csv as a history, times in h when calibrated else t0.
+CoverageHistory readCoverage(const std::string& runDir, const RunInfo& info);
+
+/// "t = 1.25 h" when calibrated, else "t = 1200 t0".
+std::string timeLabel(double time, double secondsPerTime);
+
+}  // namespace clogsim::render

@@ -1,0 +1,192 @@
+// clogsim render end to end on a tiny hand-made run folder (written here with
+// VTK's XML writers, in the simulator's format: fields.pvd + .vti, colloids.pvd
+// + .vtu, coverage.csv, config.toml), and its errors: one line each.
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "ImageIO.h"
+#include "RenderViewScene.h"
+#include "TestSupport.h"
+#include "io/PvdIndex.h"
+
+using namespace clogsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+void addTime(vtkFieldData* fd, double t, double spt) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName("TimeValue");
+  a->InsertNextValue(t);
+  fd->AddArray(a);
+  vtkNew<vtkDoubleArray> p;
+  p->SetName("PhysicalTime_s");
+  p->InsertNextValue(t * spt);
+  fd->AddArray(p);
+}
+
+// Fields as VtkFieldWriter writes them: image x across (20 cells), image y along (80).
+void writeField(const fs::path& path, double t) {
+  const render::FlowField f = test::sceneField();
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(f.ny + 1, f.nx + 1, 1);
+  vtkNew<vtkFloatArray> speed, vel, density;
+  speed->SetName("speed");
+  vel->SetName("velocity");
+  vel->SetNumberOfComponents(3);
+  density->SetName("density");
+  for (int i = 0; i < f.nx; ++i)      // along: image y
+    for (int j = 0; j < f.ny; ++j) {  // across: image x
+      const double v = f.values[static_cast<std::size_t>(i + f.nx * j)];
+      speed->InsertNextValue(static_cast<float>(v));
+      vel->InsertNextTuple3(0.0, v, 0.0);
+      density->InsertNextValue(5.0f);
+    }
+  img->GetCellData()->AddArray(vel);
+  img->GetCellData()->AddArray(speed);
+  img->GetCellData()->AddArray(density);
+  addTime(img->GetFieldData(), t, 0.5);
+  vtkNew<vtkXMLImageDataWriter> w;
+  w->SetFileName(path.string().c_str());
+  w->SetInputData(img);
+  REQUIRE(w->Write() == 1);
+}
+
+void writeColloids(const fs::path& path, double t, double shift) {
+  const render::DiscSet d = test::sceneDiscs();
+  vtkNew<vtkUnstructuredGrid> g;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkDoubleArray> radius;
+  vtkNew<vtkIntArray> state, id;
+  radius->SetName("radius");
+  state->SetName("state");
+  id->SetName("id");
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const bool free = d.state[i] == 0;
+    double y = d.y[i] + (free ? shift : 0.0);
+    y -= test::kSceneLy * std::floor(y / test::kSceneLy);
+    const vtkIdType p = pts->InsertNextPoint(d.x[i], y, 0.0);
+    g->InsertNextCell(VTK_VERTEX, 1, &p);
+    radius->InsertNextValue(d.radius[i]);
+    state->InsertNextValue(d.state[i]);
+    id->InsertNextValue(static_cast<int>(i));
+  }
+  g->SetPoints(pts);
+  g->GetPointData()->AddArray(radius);
+  g->GetPointData()->AddArray(state);
+  g->GetPointData()->AddArray(id);
+  addTime(g->GetFieldData(), t, 0.5);
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetFileName(path.string().c_str());
+  w->SetInputData(g);
+  REQUIRE(w->Write() == 1);
+}
+
+// Three saved steps (0, 1000, 2000; dt 0.1) of everything.
+fs::path makeRun(const std::string& name) {
+  const fs::path run = test::tempDir(name);
+  fs::create_directories(run / "fields");
+  fs::create_directories(run / "colloids");
+  std::ofstream(run / "config.toml") << "# program: test\n\n[box]\nlx = 20  # a0\nly = 80  # a0\n[solvent]\ndt = 0.1  # t0\n"
+                                        "[output]\nseconds_per_time = 0.5  # s/t0\n[colloids]\ndiameter = 3  # a0\n";
+  PvdIndex fields((run / "fields.pvd").string()), colloids((run / "colloids.pvd").string());
+  for (int k = 0; k < 3; ++k) {
+    const std::uint64_t step = 1000u * k;
+    const double t = 100.0 * k;
+    const std::string fv = "fields/" + PvdIndex::fileName("fields", step, "vti");
+    const std::string cv = "colloids/" + PvdIndex::fileName("colloids", step, "vtu");
+    writeField(run / fv, t);
+    writeColloids(run / cv, t, 6.0 * k);
+    fields.add(step, t, fv);
+    colloids.add(step, t, cv);
+  }
+  std::ofstream cov(run / "coverage.csv");
+  cov << "# program: test\n# fraction of each of 16 segments along y covered\nstep,wall,coverage...\n";
+  const render::CoverageHistory h = test::sceneCoverage();
+  for (std::size_t k = 0; k < h.times.size(); ++k)
+    for (int w = 0; w < 2; ++w) {
+      cov << 5000 * k << "," << w;
+      for (double v : h.wall[w][k]) cov << "," << v;
+      cov << "\n";
+    }
+  return run;
+}
+
+int width(const fs::path& png) {
+  int dims[3];
+  render::readPng(png.string())->GetDimensions(dims);
+  return dims[0];
+}
+
+}  // namespace
+
+TEST_CASE("clogsim render draws every view of a run folder", "[render][cli][views]") {
+  const fs::path run = makeRun("render-views");
+  std::string out, err;
+  for (const char* view : {"flow", "microscope", "deposits", "montage"}) {
+    INFO(view);
+    REQUIRE(test::runClogsim("render " + run.string() + " --view " + view + " --width 640 --height 360", &out, &err) == 0);
+    CHECK(width(run / (std::string(view) + ".png")) == 640);
+  }
+  CHECK(out.find("montage.png: 3 times") != std::string::npos);
+  REQUIRE(test::runClogsim("render " + run.string() + " --view microscope --step 1000 --window-start 10 --window-length 40 "
+                           "--grain 0.02 -o " + (run / "m1000.png").string(), &out, &err) == 0);
+  CHECK(out.find("step 1000") != std::string::npos);
+  CHECK(fs::exists(run / "m1000.png"));
+  REQUIRE(test::runClogsim("render " + run.string() + " --view flow --all --width 320 --height 180", &out, &err) == 0);
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(run / "frames_flow")) frames += e.path().extension() == ".png";
+  CHECK(frames == 3);
+  CHECK(fs::exists(run / "frames_flow" / "frame_000000002000.png"));
+  CHECK(test::runClogsim("render --help", &out) == 0);
+  CHECK(out.find("--view") != std::string::npos);
+}
+
+TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step are one line each", "[render][cli][views]") {
+  const fs::path run = makeRun("render-errors");
+  std::string err;
+  auto fails = [&](const std::string& args, const std::string& expected) {
+    INFO(args);
+    CHECK(test::runClogsim("render " + args, nullptr, &err) != 0);
+    INFO(err);
+    CHECK(lines(err) == 1);
+    CHECK(err.find("clogsim: error: ") == 0);
+    CHECK(err.find(expected) != std::string::npos);
+  };
+  fails(run.string() + " --view tomography", "unknown view 'tomography' (choose flow, microscope, deposits or montage)");
+  fails(run.string() + " --view microscope --step 1500", "step 1500 was not saved in colloids.pvd (saved: 0, 1000, 2000)");
+  fails(run.string() + " --view deposits --all", "covers the whole run");
+  fails(run.string() + " --view montage --window-start 70 --window-length 20", "is not inside the capillary");
+  fails((run / "nowhere").string(), "does not exist");
+
+  // A solvent-only run: no colloid series, no coverage.
+  const fs::path bare = test::tempDir("render-bare");
+  fs::copy_file(run / "config.toml", bare / "config.toml");
+  fails(bare.string() + " --view microscope", "has no colloids.pvd (the microscope view needs the colloid series");
+  fails(bare.string() + " --view montage", "has no colloids.pvd");
+  fails(bare.string() + " --view deposits", "has no coverage.csv");
+  fails(bare.string() + " --view flow", "has no fields.pvd (the flow view needs the solvent field series");
+  fs::remove(bare / "config.toml");
+  fails(bare.string(), "config.toml': no such file");
+  // A .pvd that names a file which is not there.
+  fs::remove(run / "colloids" / PvdIndex::fileName("colloids", 2000, "vtu"));
+  fails(run.string() + " --view microscope", "no such file");
+  CHECK_FALSE(fs::exists(run / "microscope.png"));
+}
