@@ -164,8 +164,9 @@ Micrograph micrograph(double lx, double ly, const DiscSet& discs, const Microsco
         const std::size_t k = static_cast<std::size_t>(py) * width + px;
         out[3 * k] = out[3 * k + 1] = out[3 * k + 2] = 20;
       }
-    m.barLabelX = xr;  // the label ends with the bar: clear of the picture's edge however short the bar
-    m.barLabelY = yb + thick + std::max(2, height / 120);
+    // The label left of the bar, on its baseline: both stay in the glass strip under the channel.
+    m.barLabelX = xl - std::max(4, height / 60);
+    m.barLabelY = yb - std::max(1, height / 240);
   }
   return m;
 }

@@ -58,7 +58,7 @@ struct Micrograph {
   double pixelsPerA0 = 0.0;
   int fieldX0 = 0, fieldWidth = 0;      ///< pixel columns showing the capillary window
   double scaleBarUm = 0.0;              ///< 0: no bar drawn
-  double barLabelX = 0.0, barLabelY = 0.0;  ///< pixels: the bar label's bottom-right corner, above the bar's right end
+  double barLabelX = 0.0, barLabelY = 0.0;  ///< pixels: the bar label's bottom-right corner, left of the bar
 };
 
 /// The pixels of a micrograph of `discs` in a capillary of lx x ly a0.

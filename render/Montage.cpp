@@ -71,6 +71,7 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
     l.top = true;
     l.fontSize = tileFont;
     l.colour = {0.05, 0.05, 0.05};
+    l.backdrop = true;  // tiles are small: the label may sit on the wall line or a disc
     labels.push_back(l);
     if (m.scaleBarUm > 0.0) {
       ImageLabel bar;
@@ -80,6 +81,7 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
       bar.align = ImageLabel::Align::Right;
       bar.fontSize = tileFont;
       bar.colour = {0.05, 0.05, 0.05};
+      bar.backdrop = true;
       labels.push_back(bar);
     }
   }

@@ -5,13 +5,17 @@
 #include <vtkPNGWriter.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
 #include <string>
 
+#include "DepositMap.h"
 #include "FlowView.h"
+#include "MicroscopeView.h"
+#include "Montage.h"
 #include "ImageIO.h"
 #include "HeadlessGL.h"
 #include "LinePlot.h"
@@ -44,6 +48,43 @@ FlowField capillaryField(int step) {
     }
   }
   return f;
+}
+
+// 191 discs of radius 1.5 (4 % of 450 x 75), deterministic: a row on each
+// wall over the first third, mounds on it, the rest free in the stream.
+DiscSet capillaryDiscs(int step) {
+  DiscSet d;
+  const double r = 1.5;
+  int n = 0;
+  for (double y = 4.0; y < 150.0; y += 3.1, ++n) {
+    d.add(r, y, r, DiscState::OnWall);
+    d.add(75.0 - r, y + 1.5, r, DiscState::OnWall);
+    if (n % 5 < 3) d.add(r + 2.7, y + 1.5, r, DiscState::Deposit);
+  }
+  std::uint64_t z = 12345;
+  auto next = [&z] {  // a small LCG: the same scene every time
+    z = z * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(z >> 11) / 9007199254740992.0;
+  };
+  while (d.size() < 191) {
+    const double x = 6.0 + 63.0 * next(), y = 450.0 * next();
+    d.add(x, std::fmod(y + 0.8 * step, 450.0), r, DiscState::Free);
+  }
+  return d;
+}
+
+CoverageHistory capillaryCoverage() {
+  CoverageHistory h;
+  h.length = 450.0;
+  for (int k = 0; k < 100; ++k) {
+    h.times.push_back(1000.0 * k);
+    for (int w = 0; w < 2; ++w) {
+      std::vector<double> row;
+      for (int s = 0; s < 90; ++s) row.push_back(std::min(1.0, k / 100.0 * std::exp(-s / (30.0 + 10 * w))));
+      h.wall[w].push_back(row);
+    }
+  }
+  return h;
 }
 
 CsvTable profileTable() {
@@ -92,6 +133,40 @@ int benchRender(const RenderBenchOptions& o) {
     });
     std::printf("  PNG encoding of a flow frame               %7.1f frames/s\n", pngFps);
     save(o, last, "bench_flow.png");
+  }
+  {
+    FlowView view(context);
+    vtkSmartPointer<vtkImageData> last;
+    const double fps = framesPerSecond(o.frames, [&](int i) {
+      last = view.render(capillaryField(i), capillaryDiscs(i), "t = " + std::to_string(i) + " t0   k/k0 = 1.00");
+    });
+    std::printf("  flow view with 191 discs (kept window)     %7.1f frames/s\n", fps);
+    save(o, last, "bench_flow_discs.png");
+  }
+  {
+    MicroscopeView view(context);
+    vtkSmartPointer<vtkImageData> last;
+    const double fps = framesPerSecond(o.frames, [&](int i) {
+      last = view.render(75.0, 450.0, capillaryDiscs(i), "t = " + std::to_string(i) + " t0");
+    });
+    std::printf("  microscope view (191 discs, kept window)  %7.1f frames/s\n", fps);
+    save(o, last, "bench_microscope.png");
+  }
+  {
+    vtkSmartPointer<vtkImageData> last;
+    const CoverageHistory history = capillaryCoverage();
+    const double fps = framesPerSecond(o.frames, [&](int) { last = renderDepositMap(context, history); });
+    std::printf("  deposit map, 2 x 90 x 100 (new window)     %7.1f frames/s\n", fps);
+    save(o, last, "bench_deposits.png");
+    std::vector<MontageFrame> frames;
+    for (int k = 0; k < 4; ++k) frames.push_back({capillaryDiscs(40 * k), "t = " + std::to_string(40 * k) + " t0"});
+    MontageOptions mo;
+    mo.microscope.windowStart = 100.0;
+    mo.microscope.windowLength = 100.0;
+    const double montageFps =
+        framesPerSecond(o.frames, [&](int) { last = renderMontage(context, 75.0, 450.0, frames, mo); });
+    std::printf("  montage of 4 microscope tiles (new window) %7.1f frames/s\n", montageFps);
+    save(o, last, "bench_montage.png");
   }
   const CsvTable profile = profileTable();
   vtkSmartPointer<vtkImageData> last;

@@ -1,7 +1,8 @@
 #pragma once
 // `clogsim bench render`: frames per second of every view at a given size,
-// on synthetic data shaped like the default job (a 450 x 75-cell capillary,
-// a 76-point profile, a 120-row time series).
+// on synthetic data shaped like the default job (a 450 x 75-cell capillary
+// with 191 discs, a 76-point profile, a 120-row time series, a 100-row
+// coverage history of 90 segments).
 #include <string>
 
 namespace clogsim::render {

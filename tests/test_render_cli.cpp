@@ -166,6 +166,10 @@ TEST_CASE("clogsim plot draws a run's profile and series, bad input is one line"
   CHECK(out.find("flow view") != std::string::npos);
   CHECK(out.find("profile plot") != std::string::npos);
   CHECK(out.find("time-series plot") != std::string::npos);
+  CHECK(out.find("flow view with 191 discs") != std::string::npos);
+  CHECK(out.find("microscope view") != std::string::npos);
+  CHECK(out.find("deposit map") != std::string::npos);
+  CHECK(out.find("montage") != std::string::npos);
 
   for (const char* sub : {"plot", "plot profile", "plot series", "movie", "bench render"}) {
     INFO(sub);
