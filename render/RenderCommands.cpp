@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <filesystem>
@@ -137,6 +138,33 @@ int RenderCommands::renderRun(Options& o) {
   if (o.all) chosen = series;
   else chosen.push_back(o.step >= 0 ? entryAt(series, static_cast<std::uint64_t>(o.step), flow ? "fields" : "colloids")
                                     : series.back());
+  auto discsOf = [&](const SeriesEntry& e) {
+    if (!flow) return readDiscs(e.path, radius);
+    for (const SeriesEntry& c : colloids)
+      if (c.step == e.step) return readDiscs(c.path, radius);
+    return DiscSet{};
+  };
+  // Every file is read once before the first PNG is written (a damaged one
+  // stops the command with nothing half done); the flow view's colour range
+  // is 0 to the largest speed of all frames, so a movie's colours mean the same throughout.
+  double topSpeed = 0.0;
+  for (const SeriesEntry& e : chosen) {
+    if (flow)
+      for (double v : readSpeedField(e.path).values) topSpeed = std::max(topSpeed, v);
+    discsOf(e);
+  }
+  // k/k0 for the flow view's annotation, from timeseries.csv when it has it.
+  std::map<std::uint64_t, double> kOverK0;
+  if (flow && fs::exists(fs::path(run) / "timeseries.csv")) {
+    try {
+      const CsvTable ts = CsvTable::read((fs::path(run) / "timeseries.csv").string());
+      if (ts.has("step") && ts.has("k_over_k0"))
+        for (std::size_t i = 0; i < ts.rows(); ++i)
+          kOverK0[static_cast<std::uint64_t>(ts.column("step")[i])] = ts.column("k_over_k0")[i];
+    } catch (const IoError&) {
+      // a time series being written or damaged: the frames go without k/k0
+    }
+  }
   std::string folder;
   if (o.all) {
     folder = o.output.empty() ? (fs::path(run) / ("frames_" + o.view)).string() : o.output;
@@ -149,6 +177,8 @@ int RenderCommands::renderRun(Options& o) {
   if (flow) {
     FlowViewOptions fo;
     fo.wallThickness = std::max(1.5, 0.04 * info.lx);
+    fo.valueMin = 0.0;
+    fo.valueMax = topSpeed > 0.0 ? topSpeed : 1.0;
     flowView = std::make_unique<FlowView>(context, fo);
   } else {
     microscopeView = std::make_unique<MicroscopeView>(context, o.microscope);
@@ -157,12 +187,16 @@ int RenderCommands::renderRun(Options& o) {
     const std::string label = timeLabel(e.time, info.secondsPerTime);
     vtkSmartPointer<vtkImageData> image;
     if (flow) {
-      DiscSet discs;
-      for (const SeriesEntry& c : colloids)
-        if (c.step == e.step) discs = readDiscs(c.path, radius);
-      image = flowView->render(readSpeedField(e.path), discs, label + "   step " + std::to_string(e.step));
+      std::string annotation = label;
+      const auto k = kOverK0.find(e.step);
+      if (k != kOverK0.end() && std::isfinite(k->second)) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "   k/k0 = %.3f", k->second);
+        annotation += buf;
+      }
+      image = flowView->render(readSpeedField(e.path), discsOf(e), annotation + "   step " + std::to_string(e.step));
     } else {
-      image = microscopeView->render(info.lx, info.ly, readDiscs(e.path, radius), label);
+      image = microscopeView->render(info.lx, info.ly, discsOf(e), label);
     }
     const std::string out = o.all ? (fs::path(folder) / (PvdIndex::fileName("frame", e.step, "png"))).string()
                                   : single_out;

@@ -1,6 +1,9 @@
 #include "RunFolder.h"
 
 #include <vtkCellData.h>
+#include <vtkLogger.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -41,6 +44,62 @@ double number(const std::string& text, const std::string& what, const std::strin
   }
   throw IoError("'" + file + "': " + what + " '" + text + "' is not a number");
 }
+
+// VTK's XML readers report a damaged file through vtkErrorMacro (on the
+// reader or on its parser) and carry on with an empty or partial output.
+// While one is reading, this output window takes VTK's messages instead of
+// stderr, so the caller can throw the first error as one line.
+class CapturingOutputWindow : public vtkOutputWindow {
+ public:
+  static CapturingOutputWindow* New();
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
+  void DisplayErrorText(const char* text) override {
+    if (errors.empty() && text) errors = text;
+    failed = true;
+  }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+  void DisplayText(const char*) override {}
+  bool failed = false;
+  std::string errors;
+};
+vtkStandardNewMacro(CapturingOutputWindow);
+
+class ReaderErrors {
+ public:
+  ReaderErrors() : previous_(vtkOutputWindow::GetInstance()), display_(vtkObject::GetGlobalWarningDisplay()) {
+    previous_->Register(nullptr);  // keep it alive while ours is installed
+    vtkOutputWindow::SetInstance(window_);
+    vtkObject::GlobalWarningDisplayOn();
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);  // VTK also logs errors to stderr itself
+  }
+  ~ReaderErrors() {
+    vtkLogger::SetStderrVerbosity(verbosity_);
+    vtkObject::SetGlobalWarningDisplay(display_);
+    vtkOutputWindow::SetInstance(previous_);
+    previous_->UnRegister(nullptr);
+  }
+  ReaderErrors(const ReaderErrors&) = delete;
+  ReaderErrors& operator=(const ReaderErrors&) = delete;
+  // Throws IoError if VTK reported an error while this was installed.
+  void check(const std::string& path) const {
+    if (!window_->failed) return;
+    std::string why = window_->errors;
+    const auto colon = why.rfind(": ");  // VTK's text begins with the file, line and class
+    if (colon != std::string::npos) why = why.substr(colon + 2);
+    for (char& c : why)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!why.empty() && (why.back() == ' ' || why.back() == '.')) why.pop_back();
+    throw IoError("'" + path + "' is damaged or not a VTK XML file" + (why.empty() ? "" : " (" + why + ")"));
+  }
+
+ private:
+  vtkOutputWindow* previous_;
+  int display_;
+  vtkLogger::Verbosity verbosity_ = vtkLogger::GetCurrentVerbosityCutoff();
+  vtkNew<CapturingOutputWindow> window_;
+};
 
 }  // namespace
 
@@ -113,8 +172,10 @@ const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t
 FlowField readSpeedField(const std::string& path) {
   if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
   vtkNew<vtkXMLImageDataReader> reader;
+  ReaderErrors errors;
   reader->SetFileName(path.c_str());
   reader->Update();
+  errors.check(path);
   vtkImageData* img = reader->GetOutput();
   if (reader->GetErrorCode() != 0 || !img) throw IoError("'" + path + "': not a readable VTK image file");
   vtkDataArray* speed = img->GetCellData()->GetArray("speed");
@@ -139,8 +200,10 @@ FlowField readSpeedField(const std::string& path) {
 DiscSet readDiscs(const std::string& path, double defaultRadius) {
   if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
   vtkNew<vtkXMLUnstructuredGridReader> reader;
+  ReaderErrors errors;
   reader->SetFileName(path.c_str());
   reader->Update();
+  errors.check(path);
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (reader->GetErrorCode() != 0 || !grid) throw IoError("'" + path + "': not a readable VTK unstructured grid");
   vtkDataArray* radius = grid->GetPointData()->GetArray("radius");

@@ -18,6 +18,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "ImageIO.h"
 #include "RenderViewScene.h"
@@ -117,6 +118,8 @@ fs::path makeRun(const std::string& name) {
     fields.add(step, t, fv);
     colloids.add(step, t, cv);
   }
+  std::ofstream(run / "timeseries.csv") << "# time: t0\nstep,time,time_h,mean_vy,k_over_k0\n0,0,0,0.1,1\n"
+                                           "1000,100,0.0139,0.095,0.95\n2000,200,0.0278,0.09,0.9\n";
   std::ofstream cov(run / "coverage.csv");
   cov << "# program: test\n# fraction of each of 16 segments along y covered\nstep,wall,coverage...\n";
   const render::CoverageHistory h = test::sceneCoverage();
@@ -189,4 +192,17 @@ TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step ar
   fs::remove(run / "colloids" / PvdIndex::fileName("colloids", 2000, "vtu"));
   fails(run.string() + " --view microscope", "no such file");
   CHECK_FALSE(fs::exists(run / "microscope.png"));
+  // A damaged file (cut short, as by a full disc) or one that is not VTK at all.
+  const fs::path vtu = run / "colloids" / PvdIndex::fileName("colloids", 1000, "vtu");
+  std::string text;
+  {
+    std::ifstream in(vtu, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(vtu, std::ios::binary | std::ios::trunc) << text.substr(0, text.size() / 2);
+  fails(run.string() + " --view microscope --step 1000", "is damaged or not a VTK XML file");
+  std::ofstream(vtu, std::ios::trunc) << "not xml";
+  fails(run.string() + " --view flow --step 1000", "is damaged or not a VTK XML file");
+  std::ofstream(run / "fields" / PvdIndex::fileName("fields", 0, "vti"), std::ios::trunc) << "not xml";
+  fails(run.string() + " --view flow --step 0", "fields_000000000000.vti' is damaged");
 }
