@@ -72,8 +72,8 @@ void CoverageHistory::check() const {
   for (int w = 0; w < 2; ++w) {
     if (wall[w].size() != times.size())
       throw std::invalid_argument("coverage history: wall " + std::to_string(w) + " has " +
-                                  std::to_string(wall[w].size()) + " rows for " + std::to_string(times.size()) +
-                                  " times");
+                                  std::to_string(wall[w].size()) + " rows for " +
+                                  std::to_string(times.size()) + " times");
     for (const auto& row : wall[w])
       if (static_cast<int>(row.size()) != m || m < 1)
         throw std::invalid_argument("coverage history: rows of different segment counts");

@@ -16,9 +16,9 @@ namespace clogsim::render {
 class OffscreenContext;
 
 struct CoverageHistory {
-  double length = 0.0;                       ///< a0: the capillary length Ly the segments tile
-  std::vector<double> times;                 ///< one per row, increasing, in timeUnit
-  std::string timeUnit = "t0";               ///< "h" when calibrated
+  double length = 0.0;          ///< a0: the capillary length Ly the segments tile
+  std::vector<double> times;    ///< one per row, increasing, in timeUnit
+  std::string timeUnit = "t0";  ///< "h" when calibrated
   /// wall[w][k][s]: coverage of segment s of wall w at times[k], 0-1.
   std::vector<std::vector<double>> wall[2];
 

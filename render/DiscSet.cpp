@@ -8,12 +8,13 @@ namespace clogsim::render {
 void DiscSet::check() const {
   const std::size_t n = x.size();
   if (y.size() != n || radius.size() != n || state.size() != n)
-    throw std::invalid_argument("disc set: " + std::to_string(n) + " x, " + std::to_string(y.size()) + " y, " +
-                                std::to_string(radius.size()) + " radii and " + std::to_string(state.size()) +
-                                " states");
+    throw std::invalid_argument("disc set: " + std::to_string(n) + " x, " + std::to_string(y.size()) +
+                                " y, " + std::to_string(radius.size()) + " radii and " +
+                                std::to_string(state.size()) + " states");
   for (std::size_t i = 0; i < n; ++i)
     if (!(radius[i] > 0.0))
-      throw std::invalid_argument("disc set: disc " + std::to_string(i) + " has radius " + std::to_string(radius[i]));
+      throw std::invalid_argument("disc set: disc " + std::to_string(i) + " has radius " +
+                                  std::to_string(radius[i]));
 }
 
 }  // namespace clogsim::render

@@ -40,12 +40,13 @@ LabelCanvas::LabelCanvas(OffscreenContext& context) : context_(context) {
 
 LabelCanvas::~LabelCanvas() = default;
 
-vtkSmartPointer<vtkImageData> LabelCanvas::render(vtkImageData* image, const std::vector<ImageLabel>& labels) {
+vtkSmartPointer<vtkImageData> LabelCanvas::render(vtkImageData* image,
+                                                  const std::vector<ImageLabel>& labels) {
   int dims[3];
   image->GetDimensions(dims);
   if (dims[0] != context_.width() || dims[1] != context_.height())
-    throw std::invalid_argument("label canvas: image of " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
-                                " on a " + std::to_string(context_.width()) + "x" +
+    throw std::invalid_argument("label canvas: image of " + std::to_string(dims[0]) + "x" +
+                                std::to_string(dims[1]) + " on a " + std::to_string(context_.width()) + "x" +
                                 std::to_string(context_.height()) + " context");
   picture_->GetMapper()->SetInputData(image);
   std::vector<vtkSmartPointer<vtkTextActor>> texts;

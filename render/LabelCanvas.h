@@ -23,8 +23,8 @@ struct ImageLabel {
   std::string text;
   double x = 0.0, y = 0.0;  ///< pixels from the bottom-left corner: the anchor
   Align align = Align::Left;
-  bool top = false;         ///< the anchor is the text's top (else its baseline / bottom)
-  int fontSize = 20;        ///< pixels
+  bool top = false;   ///< the anchor is the text's top (else its baseline / bottom)
+  int fontSize = 20;  ///< pixels
   std::array<double, 3> colour{0.0, 0.0, 0.0};
   bool bold = false;
   /// A translucent box behind the text in the opposite grey, for labels over busy pixels.

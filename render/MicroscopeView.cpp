@@ -30,7 +30,8 @@ double uniform01(std::uint64_t seed, std::uint64_t index) {
 
 // Sum of three uniforms, rescaled: close enough to a unit Gaussian for grain.
 double grainNoise(std::uint64_t seed, std::uint64_t pixel) {
-  const double s = uniform01(seed, 3 * pixel) + uniform01(seed, 3 * pixel + 1) + uniform01(seed, 3 * pixel + 2);
+  const double s =
+      uniform01(seed, 3 * pixel) + uniform01(seed, 3 * pixel + 1) + uniform01(seed, 3 * pixel + 2);
   return (s - 1.5) * 2.0;  // variance 3/12 * 4 = 1
 }
 
@@ -54,13 +55,14 @@ std::string micrometres(double um) {
 Micrograph micrograph(double lx, double ly, const DiscSet& discs, const MicroscopeOptions& o, int width,
                       int height) {
   discs.check();
-  if (!(lx > 0.0) || !(ly > 0.0)) throw std::invalid_argument("micrograph: the capillary must be > 0 a0 each way");
+  if (!(lx > 0.0) || !(ly > 0.0))
+    throw std::invalid_argument("micrograph: the capillary must be > 0 a0 each way");
   if (width < 8 || height < 8) throw std::invalid_argument("micrograph: image too small");
   if (!(o.umPerA0 > 0.0)) throw std::invalid_argument("micrograph: micrometres per a0 must be > 0");
   const double length = o.windowLength > 0.0 ? o.windowLength : ly;
   if (length > ly + 1e-9)
-    throw std::invalid_argument("micrograph: a window of " + std::to_string(length) + " a0 is longer than the capillary (" +
-                                std::to_string(ly) + " a0)");
+    throw std::invalid_argument("micrograph: a window of " + std::to_string(length) +
+                                " a0 is longer than the capillary (" + std::to_string(ly) + " a0)");
   const double y0 = o.windowStart;
 
   // The window fills the width unless the channel and a little glass either

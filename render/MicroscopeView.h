@@ -35,20 +35,20 @@ class OffscreenContext;
 class LabelCanvas;
 
 struct MicroscopeOptions {
-  double umPerA0 = 2.0;        ///< micrometres per a0 (R = 3 um = 1.5 a0)
-  double windowStart = 0.0;    ///< a0: position along the capillary at the field's left edge
-  double windowLength = 0.0;   ///< a0: length of capillary in the field; 0 = all of it
-  double defocus = 0.35;       ///< a0: standard deviation of the Gaussian blur
-  double discDensity = 1.2;    ///< OD through a free disc (off its bright centre)
-  double depositFactor = 1.35; ///< OD multiplier for discs on the wall or in a deposit
-  double edgeWidth = 0.25;     ///< a0: width of a disc's soft edge
-  double glassDensity = 0.09;  ///< OD of the wall glass
-  double surfaceDensity = 0.35;///< extra OD of the line at each inner wall surface
-  double brightness = 0.94;    ///< I0, of full scale
-  double vignette = 0.28;      ///< darkening at the corners, of I0
-  double grain = 0.0;          ///< standard deviation of the grain, of full scale (0 = none)
+  double umPerA0 = 2.0;          ///< micrometres per a0 (R = 3 um = 1.5 a0)
+  double windowStart = 0.0;      ///< a0: position along the capillary at the field's left edge
+  double windowLength = 0.0;     ///< a0: length of capillary in the field; 0 = all of it
+  double defocus = 0.35;         ///< a0: standard deviation of the Gaussian blur
+  double discDensity = 1.2;      ///< OD through a free disc (off its bright centre)
+  double depositFactor = 1.35;   ///< OD multiplier for discs on the wall or in a deposit
+  double edgeWidth = 0.25;       ///< a0: width of a disc's soft edge
+  double glassDensity = 0.09;    ///< OD of the wall glass
+  double surfaceDensity = 0.35;  ///< extra OD of the line at each inner wall surface
+  double brightness = 0.94;      ///< I0, of full scale
+  double vignette = 0.28;        ///< darkening at the corners, of I0
+  double grain = 0.0;            ///< standard deviation of the grain, of full scale (0 = none)
   std::uint64_t grainSeed = 1;
-  double scaleBarUm = 0.0;     ///< um; 0 = a round length near a fifth of the field
+  double scaleBarUm = 0.0;  ///< um; 0 = a round length near a fifth of the field
   bool scaleBar = true;
 };
 
@@ -56,8 +56,8 @@ struct MicroscopeOptions {
 struct Micrograph {
   vtkSmartPointer<vtkImageData> image;  ///< RGB grey, width x height
   double pixelsPerA0 = 0.0;
-  int fieldX0 = 0, fieldWidth = 0;      ///< pixel columns showing the capillary window
-  double scaleBarUm = 0.0;              ///< 0: no bar drawn
+  int fieldX0 = 0, fieldWidth = 0;          ///< pixel columns showing the capillary window
+  double scaleBarUm = 0.0;                  ///< 0: no bar drawn
   double barLabelX = 0.0, barLabelY = 0.0;  ///< pixels: the bar label's bottom-right corner, left of the bar
 };
 
@@ -77,7 +77,8 @@ class MicroscopeView {
   MicroscopeView& operator=(const MicroscopeView&) = delete;
 
   /// The micrograph with its scale bar and `timeStamp` (top left), the context's size.
-  vtkSmartPointer<vtkImageData> render(double lx, double ly, const DiscSet& discs, const std::string& timeStamp);
+  vtkSmartPointer<vtkImageData> render(double lx, double ly, const DiscSet& discs,
+                                       const std::string& timeStamp);
 
   const MicroscopeOptions& options() const { return options_; }
 

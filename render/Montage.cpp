@@ -12,7 +12,8 @@
 
 namespace clogsim::render {
 
-MontageLayout montageLayout(int frames, double length, double lx, int width, int height, int titleHeight, int gap) {
+MontageLayout montageLayout(int frames, double length, double lx, int width, int height, int titleHeight,
+                            int gap) {
   MontageLayout best;
   double bestScale = -1.0;
   for (int cols = 1; cols <= frames; ++cols) {
@@ -27,12 +28,14 @@ MontageLayout montageLayout(int frames, double length, double lx, int width, int
       best = {cols, rows, std::min(tw, static_cast<int>(std::floor(length * scale))), th};
     }
   }
-  if (bestScale < 0.0) throw std::invalid_argument("montage: " + std::to_string(frames) + " tiles do not fit the image");
+  if (bestScale < 0.0)
+    throw std::invalid_argument("montage: " + std::to_string(frames) + " tiles do not fit the image");
   return best;
 }
 
 vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx, double ly,
-                                            const std::vector<MontageFrame>& frames, const MontageOptions& options) {
+                                            const std::vector<MontageFrame>& frames,
+                                            const MontageOptions& options) {
   if (frames.empty()) throw std::invalid_argument("montage: no frames");
   const int w = context.width(), h = context.height();
   const int font = std::max(11, static_cast<int>(std::lround(h / 22.0)));
@@ -40,7 +43,8 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
   const int gap = std::max(2, h / 120);
   const MicroscopeOptions& mo = options.microscope;
   const double length = mo.windowLength > 0.0 ? mo.windowLength : ly;
-  const MontageLayout lay = montageLayout(static_cast<int>(frames.size()), length, lx, w, h, titleHeight, gap);
+  const MontageLayout lay =
+      montageLayout(static_cast<int>(frames.size()), length, lx, w, h, titleHeight, gap);
 
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(w, h, 1);
@@ -89,8 +93,8 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
   if (options.title.empty()) {
     char buf[160];
     const double y0 = mo.windowStart, y1 = mo.windowStart + length;
-    std::snprintf(buf, sizeof buf, "capillary at y = %g - %g a0 (%g - %g \xC2\xB5m), flow -->", y0, y1, y0 * mo.umPerA0,
-                  y1 * mo.umPerA0);
+    std::snprintf(buf, sizeof buf, "capillary at y = %g - %g a0 (%g - %g \xC2\xB5m), flow -->", y0, y1,
+                  y0 * mo.umPerA0, y1 * mo.umPerA0);
     title.text = buf;
   } else {
     title.text = options.title;

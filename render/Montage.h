@@ -32,10 +32,12 @@ struct MontageLayout {
   int columns = 1, rows = 1;
   int tileWidth = 0, tileHeight = 0;
 };
-MontageLayout montageLayout(int frames, double length, double lx, int width, int height, int titleHeight, int gap);
+MontageLayout montageLayout(int frames, double length, double lx, int width, int height, int titleHeight,
+                            int gap);
 
 /// Throws std::invalid_argument without frames.
 vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx, double ly,
-                                            const std::vector<MontageFrame>& frames, const MontageOptions& options);
+                                            const std::vector<MontageFrame>& frames,
+                                            const MontageOptions& options);
 
 }  // namespace clogsim::render

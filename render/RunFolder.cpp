@@ -1,12 +1,12 @@
 #include "RunFolder.h"
 
 #include <vtkCellData.h>
-#include <vtkLogger.h>
-#include <vtkObjectFactory.h>
-#include <vtkOutputWindow.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
@@ -139,20 +139,22 @@ RunInfo readRunInfo(const std::string& runDir) {
   return r;
 }
 
-std::vector<SeriesEntry> readSeries(const std::string& runDir, const std::string& name, const std::string& need) {
+std::vector<SeriesEntry> readSeries(const std::string& runDir, const std::string& name,
+                                    const std::string& need) {
   const fs::path index = fs::path(runDir) / (name + ".pvd");
-  if (!fs::exists(index))
-    throw IoError("'" + runDir + "' has no " + name + ".pvd (" + need + ")");
+  if (!fs::exists(index)) throw IoError("'" + runDir + "' has no " + name + ".pvd (" + need + ")");
   PvdIndex pvd(index.string());
   pvd.loadUpTo(UINT64_MAX);
   if (pvd.entries().empty()) throw IoError("'" + index.string() + "' lists no files (" + need + ")");
   std::vector<SeriesEntry> out;
   for (const auto& e : pvd.entries()) out.push_back({e.step, e.time, (fs::path(runDir) / e.file).string()});
-  std::sort(out.begin(), out.end(), [](const SeriesEntry& a, const SeriesEntry& b) { return a.step < b.step; });
+  std::sort(out.begin(), out.end(),
+            [](const SeriesEntry& a, const SeriesEntry& b) { return a.step < b.step; });
   return out;
 }
 
-const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t step, const std::string& name) {
+const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t step,
+                           const std::string& name) {
   for (const SeriesEntry& e : series)
     if (e.step == step) return e;
   std::ostringstream os;
@@ -205,7 +207,8 @@ DiscSet readDiscs(const std::string& path, double defaultRadius) {
   reader->Update();
   errors.check(path);
   vtkUnstructuredGrid* grid = reader->GetOutput();
-  if (reader->GetErrorCode() != 0 || !grid) throw IoError("'" + path + "': not a readable VTK unstructured grid");
+  if (reader->GetErrorCode() != 0 || !grid)
+    throw IoError("'" + path + "': not a readable VTK unstructured grid");
   vtkDataArray* radius = grid->GetPointData()->GetArray("radius");
   vtkDataArray* state = grid->GetPointData()->GetArray("state");
   DiscSet d;
@@ -226,7 +229,9 @@ DiscSet readDiscs(const std::string& path, double defaultRadius) {
 CoverageHistory readCoverage(const std::string& runDir, const RunInfo& info) {
   const std::string path = (fs::path(runDir) / "coverage.csv").string();
   std::ifstream in(path);
-  if (!in) throw IoError("'" + runDir + "' has no coverage.csv (the deposit map needs a run with colloids and walls)");
+  if (!in)
+    throw IoError("'" + runDir +
+                  "' has no coverage.csv (the deposit map needs a run with colloids and walls)");
   CoverageHistory h;
   h.length = info.ly;
   const bool hours = info.secondsPerTime > 0.0;
@@ -261,7 +266,8 @@ CoverageHistory readCoverage(const std::string& runDir, const RunInfo& info) {
     const auto it = rows[1].find(step);
     if (it == rows[1].end()) continue;  // a half-written last pair
     if (it->second.size() != v0.size() || (!h.wall[0].empty() && v0.size() != h.wall[0].front().size()))
-      throw IoError("'" + path + "': rows of step " + std::to_string(step) + " have a different segment count");
+      throw IoError("'" + path + "': rows of step " + std::to_string(step) +
+                    " have a different segment count");
     const double t = static_cast<double>(step) * info.dt;
     h.times.push_back(hours ? t * info.secondsPerTime / 3600.0 : t);
     h.wall[0].push_back(v0);

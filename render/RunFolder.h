@@ -17,10 +17,10 @@
 namespace clogsim::render {
 
 struct RunInfo {
-  double lx = 0.0, ly = 0.0;     ///< a0
-  double diameter = 3.0;         ///< a0, colloids.diameter (a disc without a radius array)
-  double dt = 0.1;               ///< t0 per collision step, solvent.dt
-  double secondsPerTime = 0.0;   ///< s per t0; 0 = not calibrated
+  double lx = 0.0, ly = 0.0;    ///< a0
+  double diameter = 3.0;        ///< a0, colloids.diameter (a disc without a radius array)
+  double dt = 0.1;              ///< t0 per collision step, solvent.dt
+  double secondsPerTime = 0.0;  ///< s per t0; 0 = not calibrated
 };
 
 /// Reads the few keys the views need from RUN_DIR/config.toml (a plain
@@ -29,16 +29,18 @@ RunInfo readRunInfo(const std::string& runDir);
 
 struct SeriesEntry {
   std::uint64_t step = 0;
-  double time = 0.0;   ///< t0, the .pvd's timestep
-  std::string path;    ///< the data file
+  double time = 0.0;  ///< t0, the .pvd's timestep
+  std::string path;   ///< the data file
 };
 
 /// The entries of RUN_DIR/<name>.pvd, in order. `need` says which view wanted
 /// it, for the message. Throws IoError if the index is missing or empty.
-std::vector<SeriesEntry> readSeries(const std::string& runDir, const std::string& name, const std::string& need);
+std::vector<SeriesEntry> readSeries(const std::string& runDir, const std::string& name,
+                                    const std::string& need);
 
 /// The entry of `step` (IoError listing the saved steps when it was not saved).
-const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t step, const std::string& name);
+const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t step,
+                           const std::string& name);
 
 /// The solvent speed of one fields_<step>.vti as a FlowField (axes swapped:
 /// the file's image x is across the channel, the view's is along).

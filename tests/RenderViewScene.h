@@ -62,7 +62,8 @@ inline render::CoverageHistory sceneCoverage() {
     for (int s = 0; s < 16; ++s) {
       const double y = 5.0 * (s + 0.5);
       const double grow = k / 11.0;
-      w0.push_back(std::min(1.0, grow * (0.9 * std::exp(-std::pow((y - 26.0) / 9.0, 2)) + 0.25 * std::exp(-y / 30.0))));
+      w0.push_back(std::min(
+          1.0, grow * (0.9 * std::exp(-std::pow((y - 26.0) / 9.0, 2)) + 0.25 * std::exp(-y / 30.0))));
       w1.push_back(std::min(1.0, grow * grow * 0.5 * std::exp(-std::pow((y - 62.0) / 7.0, 2))));
     }
     h.wall[0].push_back(w0);

@@ -38,7 +38,8 @@ double grey(vtkImageData* im, int x, int y) {
 
 }  // namespace
 
-TEST_CASE("flow view with discs matches its baseline - a disc moved by its radius does not", "[render][views][image]") {
+TEST_CASE("flow view with discs matches its baseline - a disc moved by its radius does not",
+          "[render][views][image]") {
   ::unsetenv("DISPLAY");
   OffscreenContext context(test::kBaselineWidth, test::kBaselineHeight);
   FlowView view(context, flowOptions());
@@ -47,14 +48,16 @@ TEST_CASE("flow view with discs matches its baseline - a disc moved by its radiu
   INFO(r.message);
   CHECK(r.passed);
   const double maxError = test::baselines().maxError;
-  const ImageComparison again = compareImages(view.render(test::sceneField(), test::sceneDiscs(), "t = 2500 t0   k/k0 = 0.91"), image);
+  const ImageComparison again =
+      compareImages(view.render(test::sceneField(), test::sceneDiscs(), "t = 2500 t0   k/k0 = 0.91"), image);
   CHECK(again.within(maxError));
-  const ImageComparison moved =
-      compareImages(view.render(test::sceneField(), test::sceneDiscs(test::kSceneR), "t = 2500 t0   k/k0 = 0.91"), image);
+  const ImageComparison moved = compareImages(
+      view.render(test::sceneField(), test::sceneDiscs(test::kSceneR), "t = 2500 t0   k/k0 = 0.91"), image);
   INFO("one disc moved by its radius: error " << moved.error);
   CHECK_FALSE(moved.within(maxError));
   // Without discs the view is the plain flow view again (no legend, no discs).
-  const ImageComparison none = compareImages(view.render(test::sceneField(), "t = 2500 t0   k/k0 = 0.91"), image);
+  const ImageComparison none =
+      compareImages(view.render(test::sceneField(), "t = 2500 t0   k/k0 = 0.91"), image);
   CHECK_FALSE(none.within(maxError));
 }
 
@@ -70,7 +73,8 @@ TEST_CASE("flow view refuses a malformed disc set", "[render][views]") {
   CHECK_THROWS_WITH(view.render(test::sceneField(), d, ""), Contains("radius"));
 }
 
-TEST_CASE("microscope view matches its baseline - a disc moved by its radius does not", "[render][views][image]") {
+TEST_CASE("microscope view matches its baseline - a disc moved by its radius does not",
+          "[render][views][image]") {
   ::unsetenv("DISPLAY");
   OffscreenContext context(test::kBaselineWidth, test::kBaselineHeight);
   MicroscopeView view(context);
@@ -79,9 +83,10 @@ TEST_CASE("microscope view matches its baseline - a disc moved by its radius doe
   INFO(r.message);
   CHECK(r.passed);
   const double maxError = test::baselines().maxError;
-  CHECK(compareImages(view.render(test::kSceneLx, test::kSceneLy, test::sceneDiscs(), "t = 2500 t0"), image).error == 0.0);
-  const ImageComparison moved =
-      compareImages(view.render(test::kSceneLx, test::kSceneLy, test::sceneDiscs(test::kSceneR), "t = 2500 t0"), image);
+  CHECK(compareImages(view.render(test::kSceneLx, test::kSceneLy, test::sceneDiscs(), "t = 2500 t0"), image)
+            .error == 0.0);
+  const ImageComparison moved = compareImages(
+      view.render(test::kSceneLx, test::kSceneLy, test::sceneDiscs(test::kSceneR), "t = 2500 t0"), image);
   INFO("one disc moved by its radius: error " << moved.error);
   CHECK_FALSE(moved.within(maxError));
 }
@@ -97,8 +102,8 @@ TEST_CASE("microscope view reads as a micrograph: dark discs on a bright field",
   auto at = [&](double x, double y) {  // simulation coordinates
     return grey(m.image, static_cast<int>(y * 8.0), static_cast<int>(y0 + x * 8.0));
   };
-  const double field = at(10.0, 38.0);        // open channel
-  const double glass = at(-3.0, 38.0);        // the wall glass
+  const double field = at(10.0, 38.0);           // open channel
+  const double glass = at(-3.0, 38.0);           // the wall glass
   const double rim = at(1.5 + 0.8 * 1.5, 40.0);  // in a disc on the wall, off its centre
   const double deposit = at(1.5 + 5.2, 24.5);    // in the deposit
   INFO("field " << field << " glass " << glass << " disc " << rim << " deposit " << deposit);
@@ -126,7 +131,8 @@ TEST_CASE("microscope view reads as a micrograph: dark discs on a bright field",
   CHECK(same13 < w * h / 2);
   // A window longer than the capillary is refused.
   o.windowLength = 100.0;
-  CHECK_THROWS_WITH(micrograph(test::kSceneLx, test::kSceneLy, test::sceneDiscs(), o, w, h), Contains("longer than"));
+  CHECK_THROWS_WITH(micrograph(test::kSceneLx, test::kSceneLy, test::sceneDiscs(), o, w, h),
+                    Contains("longer than"));
 }
 
 TEST_CASE("deposit kymograph matches its baseline", "[render][views][image]") {
@@ -151,7 +157,8 @@ TEST_CASE("montage of a window at four times matches its baseline", "[render][vi
     for (std::size_t i = 0; i < all.size(); ++i) {
       const double layer = std::round((all.x[i] - test::kSceneR) / 2.6);
       if (all.state[i] == 2 && layer > k) continue;
-      d.add(all.x[i], all.y[i] + (all.state[i] == 0 ? 4.0 * k : 0.0), all.radius[i], static_cast<DiscState>(all.state[i]));
+      d.add(all.x[i], all.y[i] + (all.state[i] == 0 ? 4.0 * k : 0.0), all.radius[i],
+            static_cast<DiscState>(all.state[i]));
     }
     frames.push_back({d, "t = " + std::to_string(1000 * k) + " t0"});
   }

@@ -105,8 +105,9 @@ fs::path makeRun(const std::string& name) {
   const fs::path run = test::tempDir(name);
   fs::create_directories(run / "fields");
   fs::create_directories(run / "colloids");
-  std::ofstream(run / "config.toml") << "# program: test\n\n[box]\nlx = 20  # a0\nly = 80  # a0\n[solvent]\ndt = 0.1  # t0\n"
-                                        "[output]\nseconds_per_time = 0.5  # s/t0\n[colloids]\ndiameter = 3  # a0\n";
+  std::ofstream(run / "config.toml")
+      << "# program: test\n\n[box]\nlx = 20  # a0\nly = 80  # a0\n[solvent]\ndt = 0.1  # t0\n"
+         "[output]\nseconds_per_time = 0.5  # s/t0\n[colloids]\ndiameter = 3  # a0\n";
   PvdIndex fields((run / "fields.pvd").string()), colloids((run / "colloids.pvd").string());
   for (int k = 0; k < 3; ++k) {
     const std::uint64_t step = 1000u * k;
@@ -145,15 +146,20 @@ TEST_CASE("clogsim render draws every view of a run folder", "[render][cli][view
   std::string out, err;
   for (const char* view : {"flow", "microscope", "deposits", "montage"}) {
     INFO(view);
-    REQUIRE(test::runClogsim("render " + run.string() + " --view " + view + " --width 640 --height 360", &out, &err) == 0);
+    REQUIRE(test::runClogsim("render " + run.string() + " --view " + view + " --width 640 --height 360", &out,
+                             &err) == 0);
     CHECK(width(run / (std::string(view) + ".png")) == 640);
   }
   CHECK(out.find("montage.png: 3 times") != std::string::npos);
-  REQUIRE(test::runClogsim("render " + run.string() + " --view microscope --step 1000 --window-start 10 --window-length 40 "
-                           "--grain 0.02 -o " + (run / "m1000.png").string(), &out, &err) == 0);
+  REQUIRE(test::runClogsim("render " + run.string() +
+                               " --view microscope --step 1000 --window-start 10 --window-length 40 "
+                               "--grain 0.02 -o " +
+                               (run / "m1000.png").string(),
+                           &out, &err) == 0);
   CHECK(out.find("step 1000") != std::string::npos);
   CHECK(fs::exists(run / "m1000.png"));
-  REQUIRE(test::runClogsim("render " + run.string() + " --view flow --all --width 320 --height 180", &out, &err) == 0);
+  REQUIRE(test::runClogsim("render " + run.string() + " --view flow --all --width 320 --height 180", &out,
+                           &err) == 0);
   int frames = 0;
   for (const auto& e : fs::directory_iterator(run / "frames_flow")) frames += e.path().extension() == ".png";
   CHECK(frames == 3);
@@ -162,7 +168,8 @@ TEST_CASE("clogsim render draws every view of a run folder", "[render][cli][view
   CHECK(out.find("--view") != std::string::npos);
 }
 
-TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step are one line each", "[render][cli][views]") {
+TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step are one line each",
+          "[render][cli][views]") {
   const fs::path run = makeRun("render-errors");
   std::string err;
   auto fails = [&](const std::string& args, const std::string& expected) {
@@ -173,8 +180,10 @@ TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step ar
     CHECK(err.find("clogsim: error: ") == 0);
     CHECK(err.find(expected) != std::string::npos);
   };
-  fails(run.string() + " --view tomography", "unknown view 'tomography' (choose flow, microscope, deposits or montage)");
-  fails(run.string() + " --view microscope --step 1500", "step 1500 was not saved in colloids.pvd (saved: 0, 1000, 2000)");
+  fails(run.string() + " --view tomography",
+        "unknown view 'tomography' (choose flow, microscope, deposits or montage)");
+  fails(run.string() + " --view microscope --step 1500",
+        "step 1500 was not saved in colloids.pvd (saved: 0, 1000, 2000)");
   fails(run.string() + " --view deposits --all", "covers the whole run");
   fails(run.string() + " --view montage --window-start 70 --window-length 20", "is not inside the capillary");
   fails((run / "nowhere").string(), "does not exist");
@@ -182,7 +191,8 @@ TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step ar
   // A solvent-only run: no colloid series, no coverage.
   const fs::path bare = test::tempDir("render-bare");
   fs::copy_file(run / "config.toml", bare / "config.toml");
-  fails(bare.string() + " --view microscope", "has no colloids.pvd (the microscope view needs the colloid series");
+  fails(bare.string() + " --view microscope",
+        "has no colloids.pvd (the microscope view needs the colloid series");
   fails(bare.string() + " --view montage", "has no colloids.pvd");
   fails(bare.string() + " --view deposits", "has no coverage.csv");
   fails(bare.string() + " --view flow", "has no fields.pvd (the flow view needs the solvent field series");
