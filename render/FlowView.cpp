@@ -244,7 +244,7 @@ FlowView::~FlowView() = default;
 
 void FlowView::setDiscs(const DiscSet& discs, double length) {
   // Screen x = the simulation's y (along), screen y = its x (across). A disc
-  // cut by the periodic end of the capillary is drawn at both ends.
+  // cut by the periodic end of the capillary is drawn at both ends, clipped.
   constexpr int kSides = 40;
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> polys;
@@ -254,8 +254,10 @@ void FlowView::setDiscs(const DiscSet& discs, double length) {
   auto addDisc = [&](double cx, double cy, double r, const std::array<double, 3>& rgb) {
     std::vector<vtkIdType> ids(kSides);
     for (int k = 0; k < kSides; ++k) {
+      // Clamping x to the capillary clips a disc (convex) at its ends exactly.
       const double a = 2.0 * M_PI * k / kSides;
-      ids[k] = pts->InsertNextPoint(cx + r * std::cos(a), cy + r * std::sin(a), 0.0);
+      const double x = std::clamp(cx + r * std::cos(a), 0.0, length);
+      ids[k] = pts->InsertNextPoint(x, cy + r * std::sin(a), 0.0);
     }
     polys->InsertNextCell(kSides, ids.data());
     const unsigned char c[3] = {static_cast<unsigned char>(std::lround(255 * rgb[0])),
