@@ -164,6 +164,9 @@ TEST_CASE("clogsim render draws every view of a run folder", "[render][cli][view
   for (const auto& e : fs::directory_iterator(run / "frames_flow")) frames += e.path().extension() == ".png";
   CHECK(frames == 3);
   CHECK(fs::exists(run / "frames_flow" / "frame_000000002000.png"));
+  // The frames are what clogsim movie takes.
+  REQUIRE(test::runClogsim("movie -q " + (run / "frames_flow").string() + " --fps 3", &out, &err) == 0);
+  CHECK(out.find("3 frames, 320x180") != std::string::npos);
   CHECK(test::runClogsim("render --help", &out) == 0);
   CHECK(out.find("--view") != std::string::npos);
 }
