@@ -160,14 +160,17 @@ TEST_CASE("colloid restart is exact: solvent and colloids bitwise, series contin
 
 namespace {
 
-// A long run of `args` stopped by SIGTERM after 1.5 s, continued by 30 steps,
+// A long run of `args` stopped by SIGTERM half a second after it started
+// writing (not a fixed delay: a loaded machine starts slowly), continued by 30 steps,
 // against the same number of steps straight.
 void sigtermContinuesExactly(const std::string& name, const std::string& args) {
   const std::string dir = test::tempDir(name);
   const fs::path run = fs::path(dir) / "run";
   const std::string cmd = std::string(CLOGSIM_BINARY) + " run " + args + " --set run.steps=100000000 -o " +
                           run.string() + " 2>" + dir +
-                          "/err & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo $? >" + dir + "/rc";
+                          "/err & pid=$!; i=0; until [ -f " + run.string() +
+                          "/timeseries.csv ] || [ $i -gt 1200 ]; do sleep 0.05; i=$((i+1)); done; sleep 0.5; "
+                          "kill -TERM $pid; wait $pid; echo $? >" + dir + "/rc";
   REQUIRE(std::system(cmd.c_str()) == 0);
   CHECK(test::readText(fs::path(dir) / "rc") == "143\n");  // 128 + SIGTERM, after writing the checkpoint
   const std::string err = test::readText(fs::path(dir) / "err");
@@ -206,7 +209,9 @@ TEST_CASE("SIGKILL during checkpoint writes leaves the previous checkpoint loada
       std::string(CLOGSIM_BINARY) +
       " run -q --set box.lx=200 --set box.ly=200 "
       "--set output.vtk_interval=0 --set output.checkpoint_interval=1 --set run.steps=100000 -o " +
-      run.string() + " & pid=$!; sleep 2; kill -KILL $pid; wait $pid; true";
+      run.string() + " & pid=$!; i=0; until ls " + run.string() +
+      "/checkpoints/*.h5 >/dev/null 2>&1 || [ $i -gt 1200 ]; do sleep 0.05; i=$((i+1)); done; sleep 1; "
+      "kill -KILL $pid; wait $pid; true";
   REQUIRE(std::system(cmd.c_str()) == 0);
   bool tmpLeft = false;
   int complete = 0;

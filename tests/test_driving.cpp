@@ -65,7 +65,7 @@ TEST_CASE("Two drivings, Peclet without D, a supersonic drive: clear errors", "[
   p.set("flow.peclet=5");
   CHECK_THROWS_WITH(p.validate(), Catch::Contains("flow.colloid_diffusion"));
   Config m = smallConfig(30, 40, XBoundary::Walls);
-  m.set("flow.mean_velocity=1");
+  m.set("flow.mean_velocity=1");  // v_max 1.5 > c_s = 1.41
   CHECK_THROWS_WITH(m.validate(), Catch::Contains("Mach"));
   Config bulk = smallConfig(30, 40, XBoundary::Periodic);
   bulk.set("flow.mean_velocity=0.05");

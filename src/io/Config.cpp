@@ -377,10 +377,11 @@ void Config::validate() const {
   require(!(drive.stated != Driving::BodyForce && drive.stated != Driving::None && !box.walls()),
           "flow.mean_velocity and flow.peclet need walls (box.x_boundary = \"walls\"): the slit relations "
           "define them");
-  require(std::isfinite(drive.bodyForce) && drive.mach < 0.5,
+  require(std::isfinite(drive.bodyForce) && drive.mach < 1.0,
           "the driving gives a centre-line velocity of " + formatDouble(std::round(drive.maxVelocity * 1e3) / 1e3) +
               " a0/t0, Mach " + formatDouble(std::round(drive.mach * 1e3) / 1e3) +
-              ": SRD is compressible, keep Mach below 0.5 (lower the driving)");
+              ": the flow would be supersonic for the SRD gas (lower the driving; below Mach 0.3 it is nearly "
+              "incompressible)");
   require(flow.initialFlow == InitialFlow::Rest || box.walls(),
           "flow.initial_profile = \"poiseuille\" needs walls (box.x_boundary = \"walls\")");
   require(flow.k0 != K0Source::Given || flow.k0Value > 0.0, "flow.k0 = \"given\" needs flow.k0_value > 0");

@@ -32,7 +32,9 @@ std::string DrivingReport::text() const {
   else
     os << "  Peclet Pe             : unknown (flow.colloid_diffusion = 0)\n";
   os << "  Reynolds Re = v R / nu = " << reynolds << "\n"
-     << "  Mach v_max / c_s      = " << mach << " (c_s = sqrt(2 kT/m))\n"
+     << "  Mach v_max / c_s      = " << mach << " (c_s = sqrt(2 kT/m))"
+     << (mach > 0.3 ? "  WARNING: above 0.3 the SRD gas is noticeably compressed (density changes ~ Ma^2)" : "")
+     << "\n"
      << "  the paper's round-pipe relation g = 16 nu v / W^2 would give g = " << paperBodyForce << " a0/t0^2\n";
   return os.str();
 }
