@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "TestSupport.h"
+#include "io/CsvTable.h"
 #include "study/PhysicalUnits.h"
 
 using namespace clogsim;
@@ -113,6 +114,15 @@ TEST_CASE("clogsim compare ranks run folders against a log and writes the table"
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   CHECK(text.find("rank,run,eps_cc,distance,overlap_h,samples,time_source,k_source\n1,mid,10,") !=
         std::string::npos);
+
+  // The log as k/k0 over hours, for a plot overlay: dp rises e-fold in 4 h at constant Q.
+  REQUIRE(test::runClogsim("compare --log " + (dir / "lab.csv").string() + " " + runs + " --log-csv " +
+                           (dir / "lab_k.csv").string()) == 0);
+  const CsvTable lk = CsvTable::read((dir / "lab_k.csv").string());
+  REQUIRE(lk.rows() == 31);
+  CHECK(lk.column("time_h")[30] == Approx(5.0));
+  CHECK(lk.column("k_over_k0")[0] == Approx(1.0));
+  CHECK(lk.column("k_over_k0")[30] == Approx(std::exp(-5.0 / 4.0)).epsilon(1e-5));
 
   // No overlap: reported, non-zero exit.
   CHECK(test::runClogsim("compare --min-overlap 100 --log " + (dir / "lab.csv").string() + " " + runs, &out,

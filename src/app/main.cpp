@@ -154,7 +154,7 @@ int runUnits(const UnitsOptions& o) {
 
 struct CompareOptions {
   std::string log, secondsPerTime, referenceTime = "0", baselineSamples = "1", minOverlap = "1", minSamples = "3",
-      output;
+      output, logCsv;
   std::vector<std::string> runs;
 };
 
@@ -181,6 +181,16 @@ int runCompare(const CompareOptions& o) {
   for (const std::string& dir : o.runs) runs.push_back(study::SimulationRun::load(dir, spt, reference));
   const std::vector<study::MatchResult> ranking = study::rankRuns(log, runs, m);
   if (!o.output.empty()) writeFileAtomic(o.output, study::rankingCsv(log, ranking, runs, m));
+  if (!o.logCsv.empty()) {
+    // The log as k/k0 against hours, for `clogsim plot series RUN --x time_h --y k_over_k0 --overlay`.
+    std::ostringstream os;
+    os.precision(8);
+    os << provenanceComment() << "# k/k0 of the laboratory log '" << o.log
+       << "' (constant flow rate: (dP0/Q0) / (dP/Q), dP0/Q0 from the first " << log.baselineSamples
+       << " sample(s))\n# time_h: h; k_over_k0: 1\ntime_h,k_over_k0\n";
+    for (std::size_t i = 0; i < log.size(); ++i) os << log.time[i] / 3600.0 << "," << log.kOverK0[i] << "\n";
+    writeFileAtomic(o.logCsv, os.str());
+  }
   std::fputs(study::rankingText(log, ranking, runs, m).c_str(), stdout);
   if (!study::bestEps(ranking, runs)) {
     std::fprintf(stderr, "clogsim: error: no run overlaps '%s' by %g h with %d samples\n", o.log.c_str(),
@@ -345,6 +355,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->type_name("NUMBER");
   compareCmd->add_option("-o,--output", compareOpts.output, "also write the ranking as CSV to this file");
+  compareCmd->add_option("--log-csv", compareOpts.logCsv,
+                         "also write the log as time_h,k_over_k0 (an overlay for clogsim plot series)");
 
 #ifdef CLOGSIM_HAVE_RENDER
   render::RenderCommands renderCommands(app, *bench);
