@@ -147,11 +147,21 @@ int RenderCommands::renderRun(Options& o) {
   // Every file is read once before the first PNG is written (a damaged one
   // stops the command with nothing half done); the flow view's colour range
   // is 0 to the largest speed of all frames, so a movie's colours mean the same throughout.
+  // One colour range for every frame: up to the 99th percentile of the cell speeds of all of
+  // them (the few near-empty cells at the walls are noisy and would flatten the map).
   double topSpeed = 0.0;
+  std::vector<double> speeds;
   for (const SeriesEntry& e : chosen) {
-    if (flow)
-      for (double v : readSpeedField(e.path).values) topSpeed = std::max(topSpeed, v);
+    if (flow) {
+      const std::vector<double> v = readSpeedField(e.path).values;
+      speeds.insert(speeds.end(), v.begin(), v.end());
+    }
     discsOf(e);
+  }
+  if (!speeds.empty()) {
+    auto q = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(speeds.size() - 1));
+    std::nth_element(speeds.begin(), q, speeds.end());
+    topSpeed = *q;
   }
   // k/k0 for the flow view's annotation, from timeseries.csv when it has it.
   std::map<std::uint64_t, double> kOverK0;
