@@ -360,7 +360,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   if (kRows > 0) os << "mean k/k0 after warm-up: " << kSum / kRows << " over " << kRows << " rows\n";
   os << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
      << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";
-  if (profile.samples() > 0 && c.box.walls() && g != 0.0) {
+  if (profile.samples() > 0 && c.box.walls() && g != 0.0 && c.colloids.enabled())
+    os << "(no viscosity fit: with colloids the profile is not the clean-slit parabola; see profile.csv)\n";
+  if (profile.samples() > 0 && c.box.walls() && g != 0.0 && !c.colloids.enabled()) {
     const double tau = c.box.lx * c.box.lx / (units::pi * units::pi * sum.analyticViscosity);
     os << "fitted kinematic viscosity:   " << sum.fit.viscosity << " +- " << sum.viscosityError << " a0^2/t0 ("
        << 100.0 * (sum.fit.viscosity / sum.analyticViscosity - 1.0) << " % from analytic)\n"
