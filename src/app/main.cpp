@@ -21,6 +21,7 @@
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
 #ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
+#include "FrameWriter.h"
 #include "RenderCommands.h"
 #endif
 #include "sim/StopSignal.h"
@@ -54,10 +55,11 @@ void ensureSpinWait(char** argv) {
 }
 
 // ---- restart (issue 6) ----
-// Keys a restart may change: how long, how fast, how chatty, how often to checkpoint.
-// Anything else would make the continuation a different run.
+// Keys a restart may change: how long, how fast, how chatty, how often to
+// checkpoint, which frames to draw. Anything else would make the continuation a different run.
 bool restartMayChange(const std::string& key) {
-  return key == "run.steps" || key == "run.threads" || key == "run.progress" || key == "output.checkpoint_interval";
+  return key == "run.steps" || key == "run.threads" || key == "run.progress" || key == "output.checkpoint_interval" ||
+         key == "output.frame_interval" || key == "output.frame_view";
 }
 
 // "section.key = value" lines of a config, without unit comments.
@@ -91,7 +93,7 @@ Config restartConfig(const CheckpointData& d, const std::string& ckpt, const Com
     if (a[i].second != b[i].second && !restartMayChange(a[i].first))
       throw ConfigError("the command line sets " + b[i].first + " = " + b[i].second + " but checkpoint '" + ckpt +
                         "' was run with " + a[i].second + "; a restart may change only run.steps, run.threads, "
-                        "run.progress and output.checkpoint_interval");
+                        "run.progress, output.checkpoint_interval and output.frame_*");
   configureThreads(c.run.threads);
   return c;
 }
@@ -400,7 +402,7 @@ int main(int argc, char** argv) {
         // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
         for (const char* old :
              {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits", "deposits.pvd",
-              "units.toml"})
+              "units.toml", "frames_flow", "frames_microscope"})
           std::filesystem::remove_all(std::filesystem::path(outputDir) / old);
         writeRunUnits(config, outputDir);
       }
@@ -411,6 +413,13 @@ int main(int argc, char** argv) {
           sim.addHook(std::make_unique<VtkColloidWriter>(config));
           sim.addHook(std::make_unique<VtkDepositWriter>(config));
         }
+      }
+      if (config.output.frameInterval > 0) {
+#ifdef CLOGSIM_HAVE_RENDER
+        sim.addHook(std::make_unique<render::FrameWriter>(config));
+#else
+        throw ConfigError("output.frame_interval needs a build with rendering (CLOGSIM_RENDER=ON)");
+#endif
       }
       const bool showProgress =
           !quiet && (config.run.progress == ProgressMode::Always || progressFlag ||

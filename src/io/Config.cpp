@@ -84,6 +84,9 @@ const std::vector<std::pair<std::string, InitialFlow>> kInitialFlow{{"rest", Ini
 const std::vector<std::pair<std::string, ProgressMode>> kProgress{
     {"auto", ProgressMode::Auto}, {"always", ProgressMode::Always}, {"never", ProgressMode::Never}};
 
+const std::vector<std::pair<std::string, FrameView>> kFrameView{{"flow", FrameView::Flow},
+                                                                {"microscope", FrameView::Microscope}};
+
 // ---- the key table: the one place that lists every parameter ---------------------
 
 enum class Kind { Number, Integer, Bool, Choice };
@@ -199,6 +202,12 @@ const std::vector<Key>& keys() {
                       "steps between HDF5 checkpoints, the last two kept (0 = only at the end and on a signal)"),
       CLOGSIM_NUMBER("output.seconds_per_time", output.secondsPerTime, "s/t0",
                      "physical seconds per time unit t0, for PhysicalTime in VTK files (0 = not calibrated)"),
+      // ---- frames rendered during the run (issue 5) ----
+      CLOGSIM_INTEGER("output.frame_interval", output.frameInterval, "steps",
+                      "steps between PNG frames frames_<view>/frame_<step>.png rendered during the run (0 = off; "
+                      "needs a build with rendering)"),
+      CLOGSIM_CHOICE("output.frame_view", output.frameView, kFrameView,
+                     "view of the in-run frames: microscope (brightfield micrograph) or flow (speed map + discs)"),
       // ---- driving and k/k0 (issue 4) ----
       CLOGSIM_NUMBER("flow.mean_velocity", flow.meanVelocity, "a0/t0",
                      "drive by the clean-slit mean velocity v; g = 12 nu v / W^2 (0 = not stated)"),
@@ -367,6 +376,8 @@ void Config::validate() const {
               " must be a multiple of output.field_sample_interval = " + std::to_string(output.fieldSampleInterval) +
               " (every field file averages the same number of samples)");
   require(output.checkpointInterval >= 0, "output.checkpoint_interval must be >= 0 (0 = only at the end)");
+  // Frames need not fall on VTK steps: they are rendered from the live state.
+  require(output.frameInterval >= 0, "output.frame_interval must be >= 0 (0 = off)");
   require(output.secondsPerTime >= 0.0, "output.seconds_per_time must be >= 0 (0 = not calibrated)");
   // ---- driving and k/k0 (issue 4)
   const DrivingReport drive = driving();  // throws on two drivings at once

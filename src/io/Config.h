@@ -32,6 +32,9 @@ struct RunParams {
   ProgressMode progress = ProgressMode::Auto;  ///< auto: only when stderr is a terminal
 };
 
+/// The view of the frames rendered during a run (output.frame_view).
+enum class FrameView { Flow, Microscope };
+
 struct OutputParams {
   std::int64_t interval = 100;       ///< steps between time-series rows
   std::int64_t sampleInterval = 10;  ///< steps between profile samples
@@ -41,6 +44,9 @@ struct OutputParams {
   std::int64_t fieldSampleInterval = 50;   ///< steps between samples of the averaged VTK fields
   std::int64_t checkpointInterval = 10000; ///< steps between HDF5 checkpoints; 0 = only at the end / on a signal
   double secondsPerTime = 0.0;             ///< s per t0, for the physical time in VTK files; 0 = not calibrated
+  // ---- frames rendered during the run (issue 5; written by render/FrameWriter) ----
+  std::int64_t frameInterval = 0;          ///< steps between frames_<view>/frame_<step>.png; 0 = off
+  FrameView frameView = FrameView::Microscope;  ///< which view the in-run frames show
 };
 
 /// Where k0, the clean-channel mean velocity at the same gradient, comes from.
