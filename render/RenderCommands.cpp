@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <memory>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@
 #include "HeadlessGL.h"
 #include "ImageIO.h"
 #include "LinePlot.h"
+#include "MicrographCompare.h"
 #include "MicroscopeView.h"
 #include "Montage.h"
 #include "MovieEncoder.h"
@@ -38,6 +41,9 @@ struct RenderCommands::Options {
   CLI::App* movie = nullptr;
   CLI::App* bench = nullptr;
   CLI::App* render = nullptr;
+  CLI::App* compareImage = nullptr;
+  std::string image;
+  double timeH = std::numeric_limits<double>::quiet_NaN();
   std::string view = "flow";
   std::int64_t step = -1;
   bool all = false;
@@ -207,6 +213,95 @@ int RenderCommands::renderRun(Options& o) {
   return 0;
 }
 
+// clogsim compare-image: every input is checked before anything is written.
+int RenderCommands::compareImageRun(Options& o) {
+  const std::string& run = o.input;
+  if (!fs::is_directory(run)) throw IoError("run folder '" + run + "' does not exist");
+  const GreyImage experiment = readMicrograph(o.image);
+  const RunInfo info = readRunInfo(run);
+  const std::vector<SeriesEntry> series =
+      readSeries(run, "colloids", "compare-image needs the colloid series of a run with colloids");
+  const SeriesEntry* entry = &series.back();
+  if (o.step >= 0) {
+    entry = &entryAt(series, static_cast<std::uint64_t>(o.step), "colloids");
+  } else if (!std::isnan(o.timeH)) {
+    if (info.secondsPerTime <= 0.0)
+      throw std::invalid_argument("--time-h needs a calibrated run (output.seconds_per_time in its config.toml); "
+                                  "use --step");
+    const double hoursPerT0 = info.secondsPerTime / 3600.0;
+    // Inside the run: from 0 to the last saved time plus half a saving interval.
+    const double last = series.back().time;
+    const double half = series.size() > 1 ? 0.5 * (last - series[series.size() - 2].time) : 0.0;
+    const double t = o.timeH / hoursPerT0;
+    if (o.timeH < 0.0 || t > last + half + 1e-9 * std::max(1.0, last)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "--time-h %g is outside the run: its saved colloid steps span %.4g to %.4g h",
+                    o.timeH, series.front().time * hoursPerT0, last * hoursPerT0);
+      throw std::invalid_argument(buf);
+    }
+    for (const SeriesEntry& e : series)
+      if (std::fabs(e.time - t) < std::fabs(entry->time - t)) entry = &e;
+  }
+  const double length = o.microscope.windowLength > 0.0 ? o.microscope.windowLength : info.ly;
+  if (o.microscope.windowStart < 0.0 || o.microscope.windowStart + length > info.ly + 1e-9)
+    throw std::invalid_argument("the window " + std::to_string(o.microscope.windowStart) + " + " +
+                                std::to_string(length) + " a0 is not inside the capillary (0 - " +
+                                std::to_string(info.ly) + " a0)");
+  const DiscSet discs = readDiscs(entry->path, 0.5 * info.diameter);
+
+  // The simulation at the micrograph's own size (at most 4096 a side), no text, no bar.
+  const double shrink = std::min(1.0, 4096.0 / std::max(experiment.width, experiment.height));
+  const int sw = std::max(16, static_cast<int>(std::lround(experiment.width * shrink)));
+  const int sh = std::max(16, static_cast<int>(std::lround(experiment.height * shrink)));
+  MicroscopeOptions mo = o.microscope;
+  mo.scaleBar = false;
+  const GreyImage simulation = toGrey(micrograph(info.lx, info.ly, discs, mo, sw, sh).image);
+  const DarkFraction de = darkFraction(experiment), ds = darkFraction(simulation);
+
+  const std::string out =
+      o.output.empty() ? (fs::path(run) / ("compare_" + fs::path(o.image).stem().string() + ".png")).string()
+                       : o.output;
+  if (fs::path(out).has_parent_path()) prepareOutputDirectory(fs::path(out).parent_path().string());
+  const std::string csv = fs::path(out).replace_extension(".csv").string();
+  const std::string label = timeLabel(entry->time, info.secondsPerTime);
+  char note[2][96];
+  std::snprintf(note[0], sizeof note[0], "dark fraction (Otsu) %.3f", de.fraction);
+  std::snprintf(note[1], sizeof note[1], "dark fraction (Otsu) %.3f", ds.fraction);
+  SideBySideText text;
+  text.leftTitle = "experiment: " + fs::path(o.image).filename().string();
+  text.rightTitle = "simulation: " + label + " (step " + std::to_string(entry->step) + ")";
+  text.leftNote = note[0];
+  text.rightNote = note[1];
+  {
+    OffscreenContext context(o.width, o.height);
+    writePng(sideBySide(context, experiment, simulation, text), out);
+  }
+  const double hours = info.secondsPerTime > 0.0 ? entry->time * info.secondsPerTime / 3600.0 : std::nan("");
+  std::ostringstream os;
+  os << provenanceComment()
+     << "# dark_fraction: share of pixels darker than the image's own Otsu threshold (grey 0..1, 256 bins);"
+        " 0 when the two classes differ by less than 0.1 (uniform image)\n"
+     << "# row 0: experiment " << o.image << "; row 1: simulation " << run << "\n"
+     << "# simulation: 0 the micrograph, 1 the run; step -1 and times NaN for the micrograph; time_t0 t0, time_h h "
+        "(NaN when the run is not calibrated); width, height pixels measured; threshold grey 0..1\n"
+     << "simulation,step,time_t0,time_h,width,height,threshold,dark_fraction,uniform\n";
+  auto row = [&](int simulated, long long step, double t, double th, const GreyImage& g, const DarkFraction& d) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%d,%lld,%.10g,%.10g,%d,%d,%.6f,%.6f,%d\n", simulated, step, t, th, g.width,
+                  g.height, d.threshold, d.fraction, d.uniform ? 1 : 0);
+    os << buf;
+  };
+  row(0, -1, std::nan(""), std::nan(""), experiment, de);
+  row(1, static_cast<long long>(entry->step), entry->time, hours, simulation, ds);
+  writeFileAtomic(csv, os.str());
+  std::printf("experiment %s: dark fraction %.4f (Otsu threshold %.3f)\n", o.image.c_str(), de.fraction,
+              de.threshold);
+  std::printf("simulation step %llu (%s): dark fraction %.4f (Otsu threshold %.3f)\n",
+              static_cast<unsigned long long>(entry->step), label.c_str(), ds.fraction, ds.threshold);
+  std::printf("wrote %s and %s\n", out.c_str(), csv.c_str());
+  return 0;
+}
+
 RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_unique<Options>()) {
   Options& o = *o_;
   CLI::App* plot = app.add_subcommand("plot", "plots of a run folder as PNG (drawn off-screen with VTK)");
@@ -275,6 +370,30 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
   o.render->add_option("--seed", o.microscope.grainSeed, "microscope: seed of the grain")->capture_default_str();
   addSizeOptions(o.render, o.width, o.height);
 
+  o.compareImage = app.add_subcommand(
+      "compare-image", "a micrograph beside the run's microscope view at the same time, with the dark fraction of each");
+  o.compareImage->add_option("--image", o.image, "the laboratory micrograph: PNG or JPEG, grey or colour")
+      ->required();
+  o.compareImage->add_option("RUN_DIR", o.input, "run folder with the colloid series")->required();
+  CLI::Option* timeOption =
+      o.compareImage->add_option("--time-h", o.timeH, "physical time, h: the nearest saved step (needs "
+                                                      "output.seconds_per_time)");
+  o.compareImage->add_option("--step", o.step, "the saved step (default: the last)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(timeOption);
+  o.compareImage->add_option("-o,--output", o.output,
+                             "side-by-side PNG (default: RUN_DIR/compare_<image name>.png); the CSV goes "
+                             "next to it with .csv");
+  o.compareImage->add_option("--window-start", o.microscope.windowStart, "a0 along the capillary at the left edge")
+      ->capture_default_str();
+  o.compareImage->add_option("--window-length", o.microscope.windowLength,
+                             "a0 of capillary shown (default: all of it)")
+      ->check(CLI::NonNegativeNumber);
+  o.compareImage->add_option("--um-per-a0", o.microscope.umPerA0, "micrometres per a0")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  addSizeOptions(o.compareImage, o.width, o.height);
+
   o.bench = bench.add_subcommand("render", "frames per second of each view (flow, profile and series plots)");
   o.bench->add_option("-n,--frames", o.benchOptions.frames, "timed frames per view")->check(CLI::PositiveNumber);
   addSizeOptions(o.bench, o.benchOptions.width, o.benchOptions.height);
@@ -284,7 +403,7 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
 RenderCommands::~RenderCommands() = default;
 
 bool RenderCommands::chosen() const {
-  return *o_->plotProfile || *o_->plotSeries || *o_->movie || *o_->bench || *o_->render;
+  return *o_->plotProfile || *o_->plotSeries || *o_->movie || *o_->bench || *o_->render || *o_->compareImage;
 }
 
 int RenderCommands::run() {
@@ -323,6 +442,7 @@ int RenderCommands::run() {
   }
   if (*o.bench) return benchRender(o.benchOptions);
   if (*o.render) return renderRun(o);
+  if (*o.compareImage) return compareImageRun(o);
   throw std::logic_error("RenderCommands::run without a chosen command");
 }
 

@@ -6,6 +6,7 @@
 //   clogsim movie DIR [-o movie.mp4] [--fps 10] [--ffmpeg PATH]
 //   clogsim bench render [--frames 20]
 //   clogsim render RUN_DIR --view flow|microscope|deposits|montage [-o OUT] [--step N | --all]
+//   clogsim compare-image --image MICROGRAPH RUN_DIR [--time-h H | --step N] [-o OUT.png]
 #include <memory>
 
 namespace CLI {
@@ -16,7 +17,7 @@ namespace clogsim::render {
 
 class RenderCommands {
  public:
-  /// Adds `plot`, `movie` and `render` to `app` and `render` to `bench`.
+  /// Adds `plot`, `movie`, `render` and `compare-image` to `app` and `render` to `bench`.
   RenderCommands(CLI::App& app, CLI::App& bench);
   ~RenderCommands();
   RenderCommands(const RenderCommands&) = delete;
@@ -30,6 +31,7 @@ class RenderCommands {
  private:
   struct Options;
   static int renderRun(Options& o);
+  static int compareImageRun(Options& o);
   std::unique_ptr<Options> o_;
 };
 
