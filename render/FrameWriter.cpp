@@ -44,7 +44,8 @@ void FrameWriter::begin(const State& /*s*/, const std::string& dir, bool /*resta
   prepareOutputDirectory(folder_);
   context_ = std::make_unique<OffscreenContext>(width_, height_);
   // The flow view is made at the first frame, when its colour range is known.
-  if (view_ == FrameView::Microscope) microscope_ = std::make_unique<MicroscopeView>(*context_, MicroscopeOptions{});
+  if (view_ == FrameView::Microscope)
+    microscope_ = std::make_unique<MicroscopeView>(*context_, MicroscopeOptions{});
 }
 
 DiscSet FrameWriter::discsOf(const State& s, const DepositAnalysis& analysis) {
@@ -60,7 +61,8 @@ DiscSet FrameWriter::discsOf(const State& s, const DepositAnalysis& analysis) {
 void FrameWriter::afterStep(const State& s) {
   const auto step = static_cast<std::int64_t>(s.step);
   const bool frame = step % interval_ == 0;
-  if (averager_ && (step % sampleInterval_ == 0 || (frame && averager_->samples() == 0))) averager_->sample(s);
+  if (averager_ && (step % sampleInterval_ == 0 || (frame && averager_->samples() == 0)))
+    averager_->sample(s);
   if (frame) writeFrame(s);
 }
 

@@ -1,10 +1,10 @@
 #include "MicrographCompare.h"
 
+#include <vtkDataArray.h>
 #include <vtkImageReader2.h>
 #include <vtkImageReader2Factory.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkDataArray.h>
 
 #include <algorithm>
 #include <array>
@@ -27,16 +27,22 @@ GreyImage toGrey(vtkImageData* image) {
   if (dims[0] < 1 || dims[1] < 1 || !scalars) throw std::invalid_argument("toGrey: empty image");
   double full = 0.0;
   switch (image->GetScalarType()) {
-    case VTK_UNSIGNED_CHAR: full = 255.0; break;
-    case VTK_UNSIGNED_SHORT: full = 65535.0; break;
-    default: throw std::invalid_argument("toGrey: not an 8- or 16-bit image");
+    case VTK_UNSIGNED_CHAR:
+      full = 255.0;
+      break;
+    case VTK_UNSIGNED_SHORT:
+      full = 65535.0;
+      break;
+    default:
+      throw std::invalid_argument("toGrey: not an 8- or 16-bit image");
   }
   const int comps = scalars->GetNumberOfComponents();
   GreyImage g;
   g.width = dims[0];
   g.height = dims[1];
   const vtkIdType n = static_cast<vtkIdType>(g.width) * g.height;
-  if (scalars->GetNumberOfTuples() < n) throw std::invalid_argument("toGrey: fewer pixels than the image's size");
+  if (scalars->GetNumberOfTuples() < n)
+    throw std::invalid_argument("toGrey: fewer pixels than the image's size");
   g.value.resize(static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i) {
     double v;
@@ -78,7 +84,8 @@ namespace {
 // array: van Herk / Gil-Werman, O(1) per element whatever r.
 void runningExtreme(const std::vector<double>& in, std::vector<double>& out, int r, bool takeMax) {
   const int n = static_cast<int>(in.size()), w = 2 * r + 1;
-  const double pad = takeMax ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  const double pad =
+      takeMax ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   const int m = ((n + 2 * r + w - 1) / w) * w;  // padded length, whole blocks
   std::vector<double> a(static_cast<std::size_t>(m), pad), g(a.size()), h(a.size());
   for (int i = 0; i < n; ++i) a[static_cast<std::size_t>(i + r)] = in[static_cast<std::size_t>(i)];
@@ -86,14 +93,17 @@ void runningExtreme(const std::vector<double>& in, std::vector<double>& out, int
   for (int b = 0; b < m; b += w) {
     g[static_cast<std::size_t>(b)] = a[static_cast<std::size_t>(b)];
     for (int i = b + 1; i < b + w; ++i)
-      g[static_cast<std::size_t>(i)] = pick(g[static_cast<std::size_t>(i - 1)], a[static_cast<std::size_t>(i)]);
+      g[static_cast<std::size_t>(i)] =
+          pick(g[static_cast<std::size_t>(i - 1)], a[static_cast<std::size_t>(i)]);
     h[static_cast<std::size_t>(b + w - 1)] = a[static_cast<std::size_t>(b + w - 1)];
     for (int i = b + w - 2; i >= b; --i)
-      h[static_cast<std::size_t>(i)] = pick(h[static_cast<std::size_t>(i + 1)], a[static_cast<std::size_t>(i)]);
+      h[static_cast<std::size_t>(i)] =
+          pick(h[static_cast<std::size_t>(i + 1)], a[static_cast<std::size_t>(i)]);
   }
   out.resize(in.size());
   for (int i = 0; i < n; ++i)  // the window [i, i + w - 1] of the padded array is centred on i
-    out[static_cast<std::size_t>(i)] = pick(h[static_cast<std::size_t>(i)], g[static_cast<std::size_t>(i + w - 1)]);
+    out[static_cast<std::size_t>(i)] =
+        pick(h[static_cast<std::size_t>(i)], g[static_cast<std::size_t>(i + w - 1)]);
 }
 
 // A square max (or min) filter of half-width r, separable.
@@ -108,9 +118,11 @@ GreyImage squareExtreme(const GreyImage& in, int r, bool takeMax) {
   }
   line.resize(static_cast<std::size_t>(in.height));
   for (int x = 0; x < in.width; ++x) {
-    for (int y = 0; y < in.height; ++y) line[static_cast<std::size_t>(y)] = out.value[static_cast<std::size_t>(x + in.width * y)];
+    for (int y = 0; y < in.height; ++y)
+      line[static_cast<std::size_t>(y)] = out.value[static_cast<std::size_t>(x + in.width * y)];
     runningExtreme(line, result, r, takeMax);
-    for (int y = 0; y < in.height; ++y) out.value[static_cast<std::size_t>(x + in.width * y)] = result[static_cast<std::size_t>(y)];
+    for (int y = 0; y < in.height; ++y)
+      out.value[static_cast<std::size_t>(x + in.width * y)] = result[static_cast<std::size_t>(y)];
   }
   return out;
 }
@@ -119,7 +131,8 @@ GreyImage squareExtreme(const GreyImage& in, int r, bool takeMax) {
 
 GreyImage flatField(const GreyImage& image) {
   if (image.value.empty()) throw std::invalid_argument("flatField: empty image");
-  const int r = std::max(7, std::min(image.width, image.height) / 8);  // window 2r+1: a quarter of the shorter side
+  const int r =
+      std::max(7, std::min(image.width, image.height) / 8);  // window 2r+1: a quarter of the shorter side
   const GreyImage background = squareExtreme(squareExtreme(image, r, true), r, false);  // grey closing
   GreyImage out = image;
   for (std::size_t i = 0; i < out.value.size(); ++i) {
@@ -134,7 +147,8 @@ DarkFraction darkFraction(const GreyImage& raw) {
   const GreyImage image = flatField(raw);
   constexpr int kBins = 256;
   std::array<double, kBins> hist{};
-  for (double v : image.value) hist[static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>(v * kBins)))] += 1.0;
+  for (double v : image.value)
+    hist[static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>(v * kBins)))] += 1.0;
   const double total = static_cast<double>(image.value.size());
   double sumAll = 0.0;
   for (int b = 0; b < kBins; ++b) sumAll += (b + 0.5) * hist[static_cast<std::size_t>(b)];
@@ -183,14 +197,17 @@ double sample(const GreyImage& g, double x, double y) {
   const int x0 = std::min(static_cast<int>(x), g.width - 1), y0 = std::min(static_cast<int>(y), g.height - 1);
   const int x1 = std::min(x0 + 1, g.width - 1), y1 = std::min(y0 + 1, g.height - 1);
   const double fx = x - x0, fy = y - y0;
-  auto at = [&](int i, int j) { return g.value[static_cast<std::size_t>(i) + static_cast<std::size_t>(g.width) * j]; };
-  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x1, y0)) + fy * ((1 - fx) * at(x0, y1) + fx * at(x1, y1));
+  auto at = [&](int i, int j) {
+    return g.value[static_cast<std::size_t>(i) + static_cast<std::size_t>(g.width) * j];
+  };
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x1, y0)) +
+         fy * ((1 - fx) * at(x0, y1) + fx * at(x1, y1));
 }
 
 }  // namespace
 
-vtkSmartPointer<vtkImageData> sideBySide(OffscreenContext& context, const GreyImage& left, const GreyImage& right,
-                                         const SideBySideText& text) {
+vtkSmartPointer<vtkImageData> sideBySide(OffscreenContext& context, const GreyImage& left,
+                                         const GreyImage& right, const SideBySideText& text) {
   if (left.value.empty() || right.value.empty()) throw std::invalid_argument("sideBySide: an empty image");
   const int w = context.width(), h = context.height();
   const int font = std::max(11, static_cast<int>(std::lround(h / 24.0)));
@@ -208,7 +225,8 @@ vtkSmartPointer<vtkImageData> sideBySide(OffscreenContext& context, const GreyIm
   const std::string* notes[2] = {&text.leftNote, &text.rightNote};
   for (int p = 0; p < 2; ++p) {
     const GreyImage& g = *images[p];
-    const double scale = std::min(static_cast<double>(panelW) / g.width, static_cast<double>(panelH) / g.height);
+    const double scale =
+        std::min(static_cast<double>(panelW) / g.width, static_cast<double>(panelH) / g.height);
     const int fw = std::max(1, static_cast<int>(std::lround(g.width * scale)));
     const int fh = std::max(1, static_cast<int>(std::lround(g.height * scale)));
     const int x0 = gap + p * (panelW + gap) + (panelW - fw) / 2, y0 = bottom + (panelH - fh) / 2;
@@ -216,7 +234,8 @@ vtkSmartPointer<vtkImageData> sideBySide(OffscreenContext& context, const GreyIm
       for (int i = 0; i < fw; ++i) {
         const double v = sample(g, (i + 0.5) / scale - 0.5, (j + 0.5) / scale - 0.5);
         const auto c = static_cast<unsigned char>(std::lround(255.0 * std::clamp(v, 0.0, 1.0)));
-        unsigned char* q = px + 3 * (static_cast<std::size_t>(x0 + i) + static_cast<std::size_t>(w) * (y0 + j));
+        unsigned char* q =
+            px + 3 * (static_cast<std::size_t>(x0 + i) + static_cast<std::size_t>(w) * (y0 + j));
         q[0] = q[1] = q[2] = c;
       }
     const double cx = gap + p * (panelW + gap) + panelW / 2.0;

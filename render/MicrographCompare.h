@@ -56,10 +56,10 @@ GreyImage toGrey(vtkImageData* image);
 inline constexpr double kUniformContrast = 0.1;
 
 struct DarkFraction {
-  double threshold = 0.0;  ///< flat-field corrected level of the split, 0..1
-  double fraction = 0.0;   ///< pixels below it / all pixels
+  double threshold = 0.0;                   ///< flat-field corrected level of the split, 0..1
+  double fraction = 0.0;                    ///< pixels below it / all pixels
   double darkMean = 0.0, brightMean = 0.0;  ///< mean grey of the two classes
-  bool uniform = false;    ///< the classes differ by < kUniformContrast: fraction set to 0
+  bool uniform = false;                     ///< the classes differ by < kUniformContrast: fraction set to 0
 };
 
 /// `image` divided by its background (a grey closing, see above), clamped to 1.
@@ -78,7 +78,7 @@ struct SideBySideText {
 /// `left` and `right` each fitted (bilinear, aspect kept) into one half of
 /// the context's frame, titles above, notes below, on a dark grey ground.
 /// Returns RGB of the context's size.
-vtkSmartPointer<vtkImageData> sideBySide(OffscreenContext& context, const GreyImage& left, const GreyImage& right,
-                                         const SideBySideText& text);
+vtkSmartPointer<vtkImageData> sideBySide(OffscreenContext& context, const GreyImage& left,
+                                         const GreyImage& right, const SideBySideText& text);
 
 }  // namespace clogsim::render

@@ -75,9 +75,10 @@ TEST_CASE("compare-image side by side matches its baseline", "[render][compare][
   lab.scaleBar = false;
   MicroscopeOptions sim;
   sim.scaleBar = false;
-  const GreyImage left = toGrey(micrograph(test::kSceneLx, test::kSceneLy, test::sceneDiscs(), lab, 400, 300).image);
-  const GreyImage right =
-      toGrey(micrograph(test::kSceneLx, test::kSceneLy, test::sceneDiscs(test::kSceneR), sim, 400, 300).image);
+  const GreyImage left =
+      toGrey(micrograph(test::kSceneLx, test::kSceneLy, test::sceneDiscs(), lab, 400, 300).image);
+  const GreyImage right = toGrey(
+      micrograph(test::kSceneLx, test::kSceneLy, test::sceneDiscs(test::kSceneR), sim, 400, 300).image);
   OffscreenContext context(test::kBaselineWidth, test::kBaselineHeight);
   SideBySideText text;
   text.leftTitle = "experiment: scene.png";
@@ -95,7 +96,8 @@ namespace {
 // 20 x 40 capillary, 10 discs, 1 t0 = 36 s (0.01 h): 100 steps = 10 t0 = 0.1 h.
 const std::string kRun =
     "run -q --set box.lx=20 --set box.ly=40 --set solvent.body_force=0.001 --set colloids.count=10 "
-    "--set colloids.insert_gap=0.05 --set output.vtk_interval=50 --set output.seconds_per_time=36 --set run.steps=100 ";
+    "--set colloids.insert_gap=0.05 --set output.vtk_interval=50 --set output.seconds_per_time=36 --set "
+    "run.steps=100 ";
 
 const fs::path& colloidRun() {
   static const fs::path run = [] {
@@ -117,12 +119,12 @@ TEST_CASE("compare-image: the run's own micrograph with grain gives the run's da
   std::string out, err;
   // The "micrograph": the microscope view of step 100 with film grain (and its labels).
   const fs::path synth = dir / "synthetic.png";
-  REQUIRE(test::runClogsim("render " + run.string() + " --view microscope --step 100 --grain 0.03 --seed 7 -o " +
-                               synth.string(),
+  REQUIRE(test::runClogsim("render " + run.string() +
+                               " --view microscope --step 100 --grain 0.03 --seed 7 -o " + synth.string(),
                            &out, &err) == 0);
   const fs::path cmp = dir / "side.png";
-  REQUIRE(test::runClogsim("compare-image --image " + synth.string() + " " + run.string() + " --time-h 0.09 -o " +
-                               cmp.string() + " --width 640 --height 360",
+  REQUIRE(test::runClogsim("compare-image --image " + synth.string() + " " + run.string() +
+                               " --time-h 0.09 -o " + cmp.string() + " --width 640 --height 360",
                            &out, &err) == 0);
   INFO(out << err);
   CHECK(out.find("simulation step 100") != std::string::npos);  // 0.09 h is nearest to 0.1 h, not 0.05 h
@@ -149,7 +151,8 @@ TEST_CASE("compare-image: bad input is one line and a non-zero exit", "[render][
   const fs::path dir = run.parent_path();
   std::string out, err;
   const fs::path synth = dir / "bad-input.png";
-  REQUIRE(test::runClogsim("render " + run.string() + " --view microscope -o " + synth.string(), &out, &err) == 0);
+  REQUIRE(test::runClogsim("render " + run.string() + " --view microscope -o " + synth.string(), &out,
+                           &err) == 0);
   auto fails = [&](const std::string& args, const std::string& what) {
     INFO(args);
     CHECK(test::runClogsim("compare-image " + args, &out, &err) != 0);
@@ -165,8 +168,10 @@ TEST_CASE("compare-image: bad input is one line and a non-zero exit", "[render][
   fails("--image " + synth.string() + " " + (dir / "nowhere").string(), "does not exist");
   // A run without colloids has no colloid series.
   const fs::path solvent = dir / "solvent";
-  REQUIRE(test::runClogsim("run -q --set box.lx=10 --set box.ly=12 --set run.steps=20 --set output.vtk_interval=10 --set output.field_sample_interval=5 "
-                           "--overwrite -o " + solvent.string(),
+  REQUIRE(test::runClogsim("run -q --set box.lx=10 --set box.ly=12 --set run.steps=20 --set "
+                           "output.vtk_interval=10 --set output.field_sample_interval=5 "
+                           "--overwrite -o " +
+                               solvent.string(),
                            &out, &err) == 0);
   fails("--image " + synth.string() + " " + solvent.string(), "colloid series");
   CHECK_FALSE(fs::exists(run / "compare_missing.png"));

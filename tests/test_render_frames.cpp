@@ -38,12 +38,13 @@ int pngCount(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("output.frame_interval writes microscope frames equal to clogsim render --step", "[render][cli][frames]") {
+TEST_CASE("output.frame_interval writes microscope frames equal to clogsim render --step",
+          "[render][cli][frames]") {
   const fs::path run = test::tempDir("frames-microscope");
   std::string out, err;
-  REQUIRE(test::runClogsim(kSmallRun + "--set run.steps=100 --set output.frame_interval=25 --overwrite -o " +
-                               run.string(),
-                           &out, &err) == 0);
+  REQUIRE(test::runClogsim(
+              kSmallRun + "--set run.steps=100 --set output.frame_interval=25 --overwrite -o " + run.string(),
+              &out, &err) == 0);
   const fs::path frames = run / "frames_microscope";
   CHECK(pngCount(frames) == 4);  // steps 25, 50, 75, 100 (none at step 0, as the VTK series)
   for (const char* f : {"frame_000000000025.png", "frame_000000000050.png", "frame_000000000100.png"})
@@ -55,8 +56,9 @@ TEST_CASE("output.frame_interval writes microscope frames equal to clogsim rende
   // The same picture as the saved colloid series gives after the fact.
   for (const char* step : {"50", "100"}) {
     const fs::path after = run / (std::string("render_") + step + ".png");
-    REQUIRE(test::runClogsim("render " + run.string() + " --view microscope --step " + step + " -o " + after.string(),
-                             &out, &err) == 0);
+    REQUIRE(test::runClogsim(
+                "render " + run.string() + " --view microscope --step " + step + " -o " + after.string(),
+                &out, &err) == 0);
   }
   CHECK(samePixels((run / "render_50.png").string(), (frames / "frame_000000000050.png").string()));
   CHECK(samePixels((run / "render_100.png").string(), (frames / "frame_000000000100.png").string()));
@@ -78,13 +80,21 @@ TEST_CASE("output.frame_interval writes microscope frames equal to clogsim rende
 TEST_CASE("output.frame_view = flow writes flow frames, also between VTK steps", "[render][cli][frames]") {
   const fs::path run = test::tempDir("frames-flow");
   std::string out, err;
-  REQUIRE(test::runClogsim(kSmallRun + "--set run.steps=80 --set output.frame_interval=40 "
-                                       "--set output.frame_view=flow --overwrite -o " + run.string(),
+  REQUIRE(test::runClogsim(kSmallRun +
+                               "--set run.steps=80 --set output.frame_interval=40 "
+                               "--set output.frame_view=flow --overwrite -o " +
+                               run.string(),
                            &out, &err) == 0);
   CHECK(pngCount(run / "frames_flow") == 2);
   CHECK(fs::exists(run / "frames_flow" / "frame_000000000040.png"));
   CHECK_FALSE(fs::exists(run / "frames_microscope"));
   CHECK(test::readText((run / "summary.txt").string()).find("series frames_flow") != std::string::npos);
+  // A restart may change the frame keys: it draws the microscope from now on, the flow frames stay.
+  REQUIRE(test::runClogsim(
+              "run -q --restart " + run.string() + " --set run.steps=120 --set output.frame_view=microscope",
+              &out, &err) == 0);
+  CHECK(fs::exists(run / "frames_microscope" / "frame_000000000120.png"));
+  CHECK(pngCount(run / "frames_flow") == 2);
   // A replaced run takes its frames with it.
   REQUIRE(test::runClogsim(kSmallRun + "--set run.steps=10 --overwrite -o " + run.string(), &out, &err) == 0);
   CHECK_FALSE(fs::exists(run / "frames_flow"));
@@ -93,12 +103,12 @@ TEST_CASE("output.frame_view = flow writes flow frames, also between VTK steps",
 TEST_CASE("bad output.frame_interval and output.frame_view are one line each", "[render][cli][frames]") {
   const fs::path run = test::tempDir("frames-bad");
   std::string out, err;
-  CHECK(test::runClogsim(kSmallRun + "--set run.steps=10 --set output.frame_interval=-5 -o " + run.string(), &out,
-                         &err) != 0);
+  CHECK(test::runClogsim(kSmallRun + "--set run.steps=10 --set output.frame_interval=-5 -o " + run.string(),
+                         &out, &err) != 0);
   CHECK(err.find("output.frame_interval must be >= 0") != std::string::npos);
   CHECK(test::lineCount(err) == 1);
-  CHECK(test::runClogsim(kSmallRun + "--set run.steps=10 --set output.frame_view=side -o " + run.string(), &out,
-                         &err) != 0);
+  CHECK(test::runClogsim(kSmallRun + "--set run.steps=10 --set output.frame_view=side -o " + run.string(),
+                         &out, &err) != 0);
   CHECK(err.find("output.frame_view") != std::string::npos);
   CHECK(test::lineCount(err) == 1);
   CHECK_FALSE(fs::exists(run / "config.toml"));

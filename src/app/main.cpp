@@ -98,6 +98,16 @@ Config restartConfig(const CheckpointData& d, const std::string& ckpt, const Com
   return c;
 }
 
+// Frames during the run are drawn by the render library (issue 5).
+void requireFrameRendering(const Config& c) {
+#ifndef CLOGSIM_HAVE_RENDER
+  if (c.output.frameInterval > 0)
+    throw ConfigError("output.frame_interval needs a build with rendering (CLOGSIM_RENDER=ON); set it to 0");
+#else
+  (void)c;
+#endif
+}
+
 // ---- units and compare (issue 4) ----
 // Numbers are taken as text and checked here, so that a bad one is a single
 // "clogsim: error:" line like every other input error.
@@ -390,9 +400,11 @@ int main(int argc, char** argv) {
         outputDir = runDir;
         CheckpointData data = Checkpoint::read(ckpt);
         config = restartConfig(data, ckpt, runOpts);
+        requireFrameRendering(config);
         simPtr = std::make_unique<Simulation>(config, std::move(data));
       } else {
         config = resolveConfig(runOpts);
+        requireFrameRendering(config);
         if (outputDir.empty()) outputDir = defaultOutputDir(runOpts.configFiles);
         if (!overwrite && std::filesystem::exists(std::filesystem::path(outputDir) / "config.toml"))
           throw IoError("output folder '" + outputDir +
@@ -414,13 +426,9 @@ int main(int argc, char** argv) {
           sim.addHook(std::make_unique<VtkDepositWriter>(config));
         }
       }
-      if (config.output.frameInterval > 0) {
 #ifdef CLOGSIM_HAVE_RENDER
-        sim.addHook(std::make_unique<render::FrameWriter>(config));
-#else
-        throw ConfigError("output.frame_interval needs a build with rendering (CLOGSIM_RENDER=ON)");
+      if (config.output.frameInterval > 0) sim.addHook(std::make_unique<render::FrameWriter>(config));
 #endif
-      }
       const bool showProgress =
           !quiet && (config.run.progress == ProgressMode::Always || progressFlag ||
                      (config.run.progress == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
