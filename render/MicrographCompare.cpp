@@ -134,11 +134,11 @@ GreyImage flatField(const GreyImage& image) {
   const int r =
       std::max(7, std::min(image.width, image.height) / 8);  // window 2r+1: a quarter of the shorter side
   const GreyImage background = squareExtreme(squareExtreme(image, r, true), r, false);  // grey closing
+  // Subtracted, not divided: a ratio would blow up the noise of dark regions
+  // (the view's margins, a dim camera edge) into false coverage.
   GreyImage out = image;
-  for (std::size_t i = 0; i < out.value.size(); ++i) {
-    const double b = background.value[i];
-    out.value[i] = b > 1e-6 ? std::min(1.0, image.value[i] / b) : 1.0;
-  }
+  for (std::size_t i = 0; i < out.value.size(); ++i)
+    out.value[i] = std::clamp(1.0 - (background.value[i] - image.value[i]), 0.0, 1.0);
   return out;
 }
 

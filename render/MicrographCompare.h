@@ -7,20 +7,22 @@
 //                  threshold, after a flat-field correction:
 //                  1. grey level g = luminance 0.299 R + 0.587 G + 0.114 B,
 //                     scaled to 0..1;
-//                  2. flat field: g / b, b the background, a grey closing
+//                  2. flat field: 1 - (b - g), the darkening below the
+//                     background b subtracted from white; b is a grey closing
 //                     (max filter, then min filter) over a square a quarter
 //                     of the shorter side wide; this removes the vignette,
 //                     uneven light and the glass walls (a uniform band is its
 //                     own background), and keeps what is darker than its
 //                     surroundings and smaller than the square: the discs and
-//                     deposits (a dark region wider than half the square
-//                     counts partly as background);
+//                     deposits, and also thin dark lines such as the
+//                     capillary's inner surfaces (a dark region wider than
+//                     half the square counts partly as background);
 //                  3. the corrected levels in 256 bins are split where the
 //                     between-class variance is largest (Otsu 1979), and the
 //                     pixels strictly below the split are counted.
-//                  Each image is thresholded on its own, so exposure and
-//                  contrast do not matter. An image whose two classes' mean
-//                  corrected levels differ by less than kUniformContrast has
+//                  Each image is thresholded on its own, so exposure and a
+//                  moderate contrast change do not matter. An image whose two
+//                  classes' mean levels differ by less than kUniformContrast has
 //                  nothing dark on it: the fraction is 0 (Otsu would
 //                  otherwise split the noise).
 //
@@ -62,7 +64,7 @@ struct DarkFraction {
   bool uniform = false;                     ///< the classes differ by < kUniformContrast: fraction set to 0
 };
 
-/// `image` divided by its background (a grey closing, see above), clamped to 1.
+/// 1 - (background - image), the background a grey closing (see above), clamped to 0..1.
 GreyImage flatField(const GreyImage& image);
 
 /// Otsu's threshold of flatField(image) and the fraction of its pixels below it.

@@ -4,6 +4,8 @@
 // and bad input.
 #include <unistd.h>
 #include <vtkImageData.h>
+#include <vtkJPEGWriter.h>
+#include <vtkNew.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <sstream>
 
 #include "HeadlessGL.h"
+#include "ImageIO.h"
 #include "MicrographCompare.h"
 #include "MicroscopeView.h"
 #include "RenderTestSupport.h"
@@ -144,6 +147,26 @@ TEST_CASE("compare-image: the run's own micrograph with grain gives the run's da
                                (dir / "side50.png").string() + " --width 640 --height 360",
                            &out, &err) == 0);
   CHECK(out.find("simulation step 50") != std::string::npos);
+  // A grey JPEG of the same picture measures the same within the tolerance.
+  const GreyImage g = toGrey(readPng(synth.string()));
+  vtkNew<vtkImageData> grey;
+  grey->SetDimensions(g.width, g.height, 1);
+  grey->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* p = static_cast<unsigned char*>(grey->GetScalarPointer());
+  for (std::size_t i = 0; i < g.value.size(); ++i)
+    p[i] = static_cast<unsigned char>(std::lround(255.0 * g.value[i]));
+  vtkNew<vtkJPEGWriter> jpeg;
+  jpeg->SetInputData(grey);
+  jpeg->SetQuality(85);
+  jpeg->SetFileName((dir / "synthetic.jpg").string().c_str());
+  jpeg->Write();
+  REQUIRE(test::runClogsim("compare-image --image " + (dir / "synthetic.jpg").string() + " " + run.string() +
+                               " --step 100 --width 640 --height 360",
+                           &out, &err) == 0);
+  const CsvTable j = CsvTable::read((run / "compare_synthetic.csv").string());
+  INFO("grey JPEG " << j.column("dark_fraction")[0]);
+  CHECK(std::fabs(j.column("dark_fraction")[0] - s) < 0.01);
+  CHECK(fs::exists(run / "compare_synthetic.png"));
 }
 
 TEST_CASE("compare-image: bad input is one line and a non-zero exit", "[render][compare][cli]") {
