@@ -21,6 +21,7 @@
 #include "io/OutputFiles.h"
 #include "sim/Simulation.h"
 #ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
+#include "FrameWriter.h"
 #include "RenderCommands.h"
 #endif
 #include "sim/StopSignal.h"
@@ -54,10 +55,11 @@ void ensureSpinWait(char** argv) {
 }
 
 // ---- restart (issue 6) ----
-// Keys a restart may change: how long, how fast, how chatty, how often to checkpoint.
-// Anything else would make the continuation a different run.
+// Keys a restart may change: how long, how fast, how chatty, how often to
+// checkpoint, which frames to draw. Anything else would make the continuation a different run.
 bool restartMayChange(const std::string& key) {
-  return key == "run.steps" || key == "run.threads" || key == "run.progress" || key == "output.checkpoint_interval";
+  return key == "run.steps" || key == "run.threads" || key == "run.progress" || key == "output.checkpoint_interval" ||
+         key == "output.frame_interval" || key == "output.frame_view";
 }
 
 // "section.key = value" lines of a config, without unit comments.
@@ -91,9 +93,19 @@ Config restartConfig(const CheckpointData& d, const std::string& ckpt, const Com
     if (a[i].second != b[i].second && !restartMayChange(a[i].first))
       throw ConfigError("the command line sets " + b[i].first + " = " + b[i].second + " but checkpoint '" + ckpt +
                         "' was run with " + a[i].second + "; a restart may change only run.steps, run.threads, "
-                        "run.progress and output.checkpoint_interval");
+                        "run.progress, output.checkpoint_interval and output.frame_*");
   configureThreads(c.run.threads);
   return c;
+}
+
+// Frames during the run are drawn by the render library (issue 5).
+void requireFrameRendering(const Config& c) {
+#ifndef CLOGSIM_HAVE_RENDER
+  if (c.output.frameInterval > 0)
+    throw ConfigError("output.frame_interval needs a build with rendering (CLOGSIM_RENDER=ON); set it to 0");
+#else
+  (void)c;
+#endif
 }
 
 // ---- units and compare (issue 4) ----
@@ -400,9 +412,11 @@ int main(int argc, char** argv) {
         outputDir = runDir;
         CheckpointData data = Checkpoint::read(ckpt);
         config = restartConfig(data, ckpt, runOpts);
+        requireFrameRendering(config);
         simPtr = std::make_unique<Simulation>(config, std::move(data));
       } else {
         config = resolveConfig(runOpts);
+        requireFrameRendering(config);
         if (outputDir.empty()) outputDir = defaultOutputDir(runOpts.configFiles);
         if (!overwrite && std::filesystem::exists(std::filesystem::path(outputDir) / "config.toml"))
           throw IoError("output folder '" + outputDir +
@@ -412,7 +426,7 @@ int main(int argc, char** argv) {
         // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
         for (const char* old :
              {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits", "deposits.pvd",
-              "units.toml"})
+              "units.toml", "frames_flow", "frames_microscope"})
           std::filesystem::remove_all(std::filesystem::path(outputDir) / old);
         writeRunUnits(config, outputDir);
       }
@@ -424,6 +438,9 @@ int main(int argc, char** argv) {
           sim.addHook(std::make_unique<VtkDepositWriter>(config));
         }
       }
+#ifdef CLOGSIM_HAVE_RENDER
+      if (config.output.frameInterval > 0) sim.addHook(std::make_unique<render::FrameWriter>(config));
+#endif
       const bool showProgress =
           !quiet && (config.run.progress == ProgressMode::Always || progressFlag ||
                      (config.run.progress == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
