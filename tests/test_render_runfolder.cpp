@@ -67,7 +67,7 @@ TEST_CASE("run folder: discs keep position, radius and state, a file without rad
   for (int i = 0; i < 3; ++i) {
     const vtkIdType p = pts->InsertNextPoint(xy[i][0], xy[i][1], 0.0);
     g->InsertNextCell(VTK_VERTEX, 1, &p);
-    radius->InsertNextValue(1.5f + i);
+    radius->InsertNextValue(1.5f + static_cast<float>(i));
     state->InsertNextValue((i + 1) % 3);
   }
   g->SetPoints(pts);
