@@ -6,8 +6,8 @@
 
 Opens RUN_DIR/fields.pvd, colours the cells by speed, draws the averaged
 velocity as arrows (Glyph on the cell centres) and, with --save, writes one
-PNG per time step into OUT_DIR (flow_<step>.png). Colloids and the deposit
-map join this view when those series exist; the k/k0 plot comes with them.
+PNG per time step into OUT_DIR (flow_<step>.png). For a run with colloids,
+study_views.py builds the flow with the discs, the deposit map and k/k0.
 """
 import argparse
 import os
