@@ -8,7 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -289,19 +291,45 @@ int darcy(const std::vector<std::string>& runs, const std::string& output) {
     const CsvTable t = CsvTable::read((fs::path(dir) / "timeseries.csv").string());
     const auto& step = t.column("step");
     const auto& flux = t.column("flux");
+    // Mean flux after run.warmup, and its error from blocks of two slowest-mode lifetimes
+    // (sim/CleanReference.h: the flux stays correlated for about tau).
+    const double tauSteps = slowestModeLifetime(c) / c.solvent.dt;
+    const auto block = static_cast<std::int64_t>(std::ceil(2.0 * tauSteps));
+    std::map<std::int64_t, std::pair<double, int>> blocks;
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < t.rows(); ++i)
       if (step[i] > static_cast<double>(c.run.warmup)) {
         sum += flux[i];
         ++n;
+        auto& b = blocks[(static_cast<std::int64_t>(step[i]) - c.run.warmup - 1) / block];
+        b.first += flux[i];
+        ++b.second;
       }
     if (n == 0) throw IoError("'" + dir + "': no time-series row after run.warmup = " + std::to_string(c.run.warmup));
-    const double span = static_cast<double>(c.run.steps - c.run.warmup) * c.solvent.dt;
-    const double tau = slowestModeLifetime(c);
-    // Thermal noise of <v_y>, correlated over tau (sim/CleanReference.h), times Lx for the flux.
-    const double thermal = std::sqrt(c.solvent.kT / (c.solvent.mass * static_cast<double>(c.solventParticleCount())));
-    const double err = c.box.lx * thermal * std::sqrt(std::max(1.0, 2.0 * tau / std::max(span, 1e-9)));
+    // Complete blocks only (the last may be short); at least 3 for an error, else the thermal bound.
+    std::vector<double> means;
+    const int full = blocks.empty() ? 0 : std::max_element(blocks.begin(), blocks.end(), [](auto& a, auto& b) {
+                                            return a.second.second < b.second.second;
+                                          })->second.second;
+    for (const auto& [k, b] : blocks)
+      if (b.second == full) means.push_back(b.first / b.second);
+    double err = 0.0;
+    if (means.size() >= 3) {
+      double m = 0, m2 = 0;
+      for (double v : means) {
+        m += v;
+        m2 += v * v;
+      }
+      const double nb = static_cast<double>(means.size());
+      m /= nb;
+      err = std::sqrt(std::max(0.0, m2 / nb - m * m) / (nb - 1.0));
+    } else {
+      const double span = static_cast<double>(c.run.steps - c.run.warmup) * c.solvent.dt;
+      const double thermal =
+          std::sqrt(c.solvent.kT / (c.solvent.mass * static_cast<double>(c.solventParticleCount())));
+      err = c.box.lx * thermal * std::sqrt(std::max(1.0, 2.0 * tauSteps * c.solvent.dt / std::max(span, 1e-9)));
+    }
     const double gradient = c.solvent.density * c.solvent.mass * c.solvent.bodyForce;
     if (!(gradient > 0.0) || !(sum / static_cast<double>(n) > 0.0))
       throw IoError("'" + dir + "': the pressure gradient and the mean flux must be > 0 for a log-log fit");
@@ -346,7 +374,7 @@ int darcy(const std::vector<std::string>& runs, const std::string& output) {
                 p.flux / p.gradient);
     os << (&p - pts.data()) << "," << p.gradient << "," << p.flux << "," << p.error << "," << p.flux / p.gradient << "\n";
   }
-  std::printf("log-log slope: %.4f +- %.4f (Darcy: 1; chi2/dof %.3g; errors: thermal noise of the flux, sim/CleanReference.h)\n", slope, err, dof > 0 ? chi2 / dof : 0.0);
+  std::printf("log-log slope: %.4f +- %.4f (Darcy: 1; chi2/dof %.3g; flux errors from blocks of 2 tau)\n", slope, err, dof > 0 ? chi2 / dof : 0.0);
   if (!output.empty()) {
     writeFileAtomic(output, os.str());
     std::printf("wrote %s\n", output.c_str());
