@@ -21,26 +21,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ChartStyle.h"
 #include "HeadlessGL.h"
 #include "ImageIO.h"
 
 namespace clogsim::render {
 namespace {
 
-void styleText(vtkTextProperty* p, int size, bool bold = false) {
-  p->SetFontFamilyToArial();
-  p->SetFontSize(size);
-  p->SetColor(0.1, 0.1, 0.1);
-  p->SetBold(bold);
-  p->ItalicOff();
-  p->ShadowOff();
-}
-
 void styleAxis(vtkAxis* axis, const std::string& title, double scale) {
-  axis->SetTitle(title);
-  styleText(axis->GetTitleProperties(), static_cast<int>(20 * scale));
-  styleText(axis->GetLabelProperties(), static_cast<int>(17 * scale));
-  axis->GetPen()->SetWidth(1.5f * static_cast<float>(scale));
+  styleChartAxis(axis, title, scale, 20, 17);
 }
 
 // Clean glass to thick deposit: pale, then amber to dark brown, the colour
@@ -125,7 +114,7 @@ vtkSmartPointer<vtkImageData> renderDepositMap(OffscreenContext& context, const 
     const float left = w == 0 ? 0.0f : 0.44f * W;
     chart->SetSize(vtkRectf(left, 0.0f, (w == 0 ? 0.44f : 0.56f) * W, 0.93f * H));
     chart->SetTitle(w == 0 ? "wall at x = 0" : "wall at x = Lx");
-    styleText(chart->GetTitleProperties(), static_cast<int>(20 * scale), true);
+    styleChartText(chart->GetTitleProperties(), static_cast<int>(20 * scale), true);
     styleAxis(chart->GetAxis(vtkAxis::BOTTOM), "y along the capillary (a0), flow -->", scale);
     styleAxis(chart->GetAxis(vtkAxis::LEFT), "time (" + h.timeUnit + ")", scale);
     // The axes end where the data do (the chart would pad them to round numbers).
@@ -136,7 +125,7 @@ vtkSmartPointer<vtkImageData> renderDepositMap(OffscreenContext& context, const 
     chart->SetShowLegend(w == 1);
     if (auto* legend = vtkColorLegend::SafeDownCast(chart->GetLegend())) {
       legend->SetTitle("coverage");
-      styleText(legend->GetLabelProperties(), static_cast<int>(16 * scale));
+      styleChartText(legend->GetLabelProperties(), static_cast<int>(16 * scale));
       legend->SetVisible(w == 1);
     }
   }
@@ -145,7 +134,7 @@ vtkSmartPointer<vtkImageData> renderDepositMap(OffscreenContext& context, const 
   heading->SetInput(title.c_str());
   heading->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   heading->GetPositionCoordinate()->SetValue(0.5, 0.985);
-  styleText(heading->GetTextProperty(), static_cast<int>(24 * scale), true);
+  styleChartText(heading->GetTextProperty(), static_cast<int>(24 * scale), true);
   heading->GetTextProperty()->SetJustificationToCentered();
   heading->GetTextProperty()->SetVerticalJustificationToTop();
   view->GetRenderer()->AddViewProp(heading);

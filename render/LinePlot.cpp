@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "ChartStyle.h"
 #include "HeadlessGL.h"
 #include "ImageIO.h"
 
@@ -52,19 +53,8 @@ PlotSeries& PlotSpec::add(std::string label, std::vector<double> x, std::vector<
 
 namespace {
 
-void styleText(vtkTextProperty* p, int size, bool bold = false) {
-  p->SetFontFamilyToArial();
-  p->SetFontSize(size);
-  p->SetColor(0.1, 0.1, 0.1);
-  p->SetBold(bold);
-  p->ShadowOff();
-}
-
 void styleAxis(vtkAxis* axis, const std::string& title, double scale) {
-  axis->SetTitle(title);
-  styleText(axis->GetTitleProperties(), static_cast<int>(22 * scale));
-  styleText(axis->GetLabelProperties(), static_cast<int>(18 * scale));
-  axis->GetPen()->SetWidth(1.5f * static_cast<float>(scale));
+  styleChartAxis(axis, title, scale, 22, 18);
   axis->GetGridPen()->SetColor(220, 220, 220);
 }
 
@@ -104,7 +94,7 @@ vtkSmartPointer<vtkImageData> renderPlot(OffscreenContext& context, const PlotSp
   vtkNew<vtkChartXY> chart;
   view->GetScene()->AddItem(chart);
   chart->SetTitle(spec.title);
-  styleText(chart->GetTitleProperties(), static_cast<int>(26 * scale), true);
+  styleChartText(chart->GetTitleProperties(), static_cast<int>(26 * scale), true);
   styleAxis(chart->GetAxis(vtkAxis::BOTTOM), spec.xTitle, scale);
   styleAxis(chart->GetAxis(vtkAxis::LEFT), spec.yTitle, scale);
   chart->SetShowLegend(true);

@@ -24,19 +24,25 @@ from paraview.simple import (ColorBy, CreateView, CSVReader, GetAnimationScene, 
                              GetScalarBar, Glyph, PVDReader, Render, ResetCamera, SaveScreenshot, Show)
 
 
-def flow_view(run_dir):
-    fields = PVDReader(registrationName="fields", FileName=os.path.join(run_dir, "fields.pvd"))
-    discs = PVDReader(registrationName="colloids", FileName=os.path.join(run_dir, "colloids.pvd"))
+def cell_map(run_dir, series, array, preset, title):
+    """A 2-D render view of one cell array of RUN_DIR/<series>.pvd, with its scalar bar."""
+    reader = PVDReader(registrationName=series, FileName=os.path.join(run_dir, series + ".pvd"))
     view = CreateView("RenderView")
     view.InteractionMode = "2D"
     view.OrientationAxesVisibility = 0
-    shown = Show(fields, view)
+    shown = Show(reader, view)
     shown.SetRepresentationType("Surface")
-    ColorBy(shown, ("CELLS", "speed"))
-    GetColorTransferFunction("speed").ApplyPreset("Viridis (matplotlib)", True)
+    ColorBy(shown, ("CELLS", array))
+    lut = GetColorTransferFunction(array)
+    lut.ApplyPreset(preset, True)
     shown.SetScalarBarVisibility(view, True)
-    bar = GetScalarBar(GetColorTransferFunction("speed"), view)
-    bar.Title, bar.ComponentTitle = "speed", "(a0/t0)"
+    GetScalarBar(lut, view).Title = title
+    return view, lut
+
+
+def flow_view(run_dir):
+    view, _ = cell_map(run_dir, "fields", "speed", "Viridis (matplotlib)", "speed (a0/t0)")
+    discs = PVDReader(registrationName="colloids", FileName=os.path.join(run_dir, "colloids.pvd"))
     circles = Glyph(registrationName="discs", Input=discs, GlyphType="2D Glyph")
     circles.GlyphType.GlyphType = "Circle"
     circles.GlyphType.Filled = 1
@@ -52,22 +58,12 @@ def flow_view(run_dir):
     state.IndexedColors = [1.0, 1.0, 1.0, 1.0, 0.55, 0.0, 0.9, 0.15, 0.6]
     disc_shown.SetScalarBarVisibility(view, True)
     ResetCamera(view)
-    return view, fields
+    return view
 
 
 def deposit_view(run_dir):
-    deposits = PVDReader(registrationName="deposits", FileName=os.path.join(run_dir, "deposits.pvd"))
-    view = CreateView("RenderView")
-    view.InteractionMode = "2D"
-    view.OrientationAxesVisibility = 0
-    shown = Show(deposits, view)
-    shown.SetRepresentationType("Surface")
-    ColorBy(shown, ("CELLS", "occupancy"))
-    lut = GetColorTransferFunction("occupancy")
-    lut.ApplyPreset("Oranges", True)
+    view, lut = cell_map(run_dir, "deposits", "occupancy", "Oranges", "deposited area fraction")
     lut.RescaleTransferFunction(0.0, 1.0)
-    shown.SetScalarBarVisibility(view, True)
-    GetScalarBar(lut, view).Title = "deposited area fraction"
     ResetCamera(view)
     return view
 
@@ -103,7 +99,7 @@ def main():
             print(f"study_views.py: {args.run_dir} has no {name} (a run with colloids and VTK output is needed)",
                   file=sys.stderr)
             return 2
-    flow, fields = flow_view(args.run_dir)
+    flow = flow_view(args.run_dir)
     deposits = deposit_view(args.run_dir)
     k = k_view(args.run_dir)
     scene = GetAnimationScene()
