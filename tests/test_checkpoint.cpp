@@ -72,6 +72,27 @@ void requireSameState(const CheckpointData& a, const CheckpointData& b) {
     }
 }
 
+// `args` run for 220 steps straight into dir/straight<threads>, and for 110
+// steps, then continued by a restart to 220, into dir/split<threads>.
+struct SplitRun {
+  fs::path straight, split;
+  CheckpointData atEnd, splitAtEnd, splitAtHalf;
+};
+
+SplitRun runStraightAndSplit(const std::string& dir, const std::string& args, int threads) {
+  SplitRun r;
+  r.straight = fs::path(dir) / ("straight" + std::to_string(threads));
+  r.split = fs::path(dir) / ("split" + std::to_string(threads));
+  const std::string t = " --threads " + std::to_string(threads);
+  REQUIRE(test::runClogsim("run " + args + t + " --set run.steps=220 -o " + r.straight.string()) == 0);
+  REQUIRE(test::runClogsim("run " + args + t + " --set run.steps=110 -o " + r.split.string()) == 0);
+  r.splitAtHalf = Checkpoint::read(Checkpoint::pathFor(r.split.string(), 110));
+  REQUIRE(test::runClogsim("run -q --restart " + r.split.string() + t + " --set run.steps=220") == 0);
+  r.atEnd = Checkpoint::read(Checkpoint::pathFor(r.straight.string(), 220));
+  r.splitAtEnd = Checkpoint::read(Checkpoint::pathFor(r.split.string(), 220));
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("restart is exact: N straight == N/2 + checkpoint + restart + N/2, on 1 and 2 threads",
@@ -80,24 +101,16 @@ TEST_CASE("restart is exact: N straight == N/2 + checkpoint + restart + N/2, on 
   std::map<int, CheckpointData> straightByThreads;
   for (int threads : {1, 2}) {
     INFO("threads: " << threads);
-    const fs::path a = fs::path(dir) / ("straight" + std::to_string(threads));
-    const fs::path b = fs::path(dir) / ("split" + std::to_string(threads));
-    const std::string t = " --threads " + std::to_string(threads);
-    REQUIRE(test::runClogsim("run " + kArgs + t + " --set run.steps=220 -o " + a.string()) == 0);
-    REQUIRE(test::runClogsim("run " + kArgs + t + " --set run.steps=110 -o " + b.string()) == 0);
-    std::string err;
-    REQUIRE(test::runClogsim("run -q --restart " + b.string() + t + " --set run.steps=220", nullptr, &err) ==
-            0);
-    const CheckpointData ca = Checkpoint::read(Checkpoint::pathFor(a.string(), 220));
-    const CheckpointData cb = Checkpoint::read(Checkpoint::pathFor(b.string(), 220));
-    requireSameState(ca, cb);
+    const SplitRun r = runStraightAndSplit(dir, kArgs, threads);
+    const fs::path &a = r.straight, &b = r.split;
+    requireSameState(r.atEnd, r.splitAtEnd);
     // The outputs continue rather than restart: same rows, same files after the stop.
     CHECK(dataRows(a / "timeseries.csv") == dataRows(b / "timeseries.csv"));
     CHECK(test::readText(a / "profile.csv") == test::readText(b / "profile.csv"));
     CHECK(test::readText(a / "fields.pvd") == test::readText(b / "fields.pvd"));
     for (const char* f : {"fields/fields_000000000150.vti", "fields/fields_000000000200.vti"})
       CHECK(test::readText(a / f) == test::readText(b / f));
-    straightByThreads[threads] = ca;
+    straightByThreads[threads] = r.atEnd;
   }
   requireSameState(straightByThreads[1], straightByThreads[2]);
 }
@@ -126,19 +139,11 @@ TEST_CASE("colloid restart is exact: solvent and colloids bitwise, series contin
   std::map<int, CheckpointData> straightByThreads;
   for (int threads : {1, 2}) {
     INFO("threads: " << threads);
-    const fs::path a = fs::path(dir) / ("straight" + std::to_string(threads));
-    const fs::path b = fs::path(dir) / ("split" + std::to_string(threads));
-    const std::string t = " --threads " + std::to_string(threads);
-    REQUIRE(test::runClogsim("run " + kColloidArgs + t + " --set run.steps=220 -o " + a.string()) == 0);
-    REQUIRE(test::runClogsim("run " + kColloidArgs + t + " --set run.steps=110 -o " + b.string()) == 0);
-    const CheckpointData half = Checkpoint::read(Checkpoint::pathFor(b.string(), 110));
-    std::string err;
-    REQUIRE(test::runClogsim("run -q --restart " + b.string() + t + " --set run.steps=220", nullptr, &err) ==
-            0);
-    const CheckpointData ca = Checkpoint::read(Checkpoint::pathFor(a.string(), 220));
-    const CheckpointData cb = Checkpoint::read(Checkpoint::pathFor(b.string(), 220));
+    const SplitRun r = runStraightAndSplit(dir, kColloidArgs, threads);
+    const fs::path &a = r.straight, &b = r.split;
+    const CheckpointData &ca = r.atEnd, &half = r.splitAtHalf;
     REQUIRE(ca.colloids.size() == 12);
-    requireSameState(ca, cb);
+    requireSameState(ca, r.splitAtEnd);
     // Something happened in both halves: discs moved, and discs stuck to the walls.
     CHECK(half.colloids.x != ca.colloids.x);
     INFO("stuck at 110: " << stuck(half.colloids) << ", at 220: " << stuck(ca.colloids));
