@@ -63,6 +63,7 @@ def flow_view(run_dir):
 
 def deposit_view(run_dir):
     view, lut = cell_map(run_dir, "deposits", "occupancy", "Oranges", "deposited area fraction")
+    lut.InvertTransferFunction()  # empty capillary pale, deposits dark
     lut.RescaleTransferFunction(0.0, 1.0)
     ResetCamera(view)
     return view
