@@ -62,7 +62,7 @@ std::string fmt(double v, int digits = 4) {
 
 // ---- calibrate -------------------------------------------------------------------
 
-int calibrate(const StudyCommands& /*self*/, const CommonOptions& opts, const std::string& output, int colloids,
+int calibrate(const CommonOptions& opts, const std::string& output, int colloids,
               std::int64_t warmup, std::int64_t steps, std::int64_t lags, double tauDSeconds) {
   Config c;
   applyOptions(c, opts);
@@ -423,11 +423,11 @@ StudyCommands::~StudyCommands() = default;
 
 bool StudyCommands::chosen() const { return *o_->calibrate || *o_->study || *o_->darcy || *o_->k0; }
 
-int StudyCommands::run(char** /*argv*/) {
+int StudyCommands::run() {
   Options& o = *o_;
   if (*o.calibrate) {
     resolveConfig(o.calOpts);  // thread set-up and early errors
-    return calibrate(*this, o.calOpts, o.calOutput, o.calColloids, o.calWarmup, o.calSteps, o.calLags,
+    return calibrate(o.calOpts, o.calOutput, o.calColloids, o.calWarmup, o.calSteps, o.calLags,
                      o.tauDSeconds);
   }
   if (*o.study) return runStudy(o.studyFile, o.studyOutput, o.dryRun);

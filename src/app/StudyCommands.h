@@ -38,7 +38,7 @@ class StudyCommands {
 
   bool chosen() const;
   /// Runs the chosen subcommand; returns the exit code; throws ConfigError / IoError.
-  int run(char** argv);
+  int run();
 
  private:
   struct Options;

@@ -385,7 +385,7 @@ int main(int argc, char** argv) {
 #ifdef CLOGSIM_HAVE_RENDER
     if (renderCommands.chosen()) return renderCommands.run();
 #endif
-    if (studyCommands.chosen()) return studyCommands.run(argv);
+    if (studyCommands.chosen()) return studyCommands.run();
     if (*unitsCmd) return runUnits(unitsOpts);
     if (*compareCmd) return runCompare(compareOpts);
     if (*keys) {
