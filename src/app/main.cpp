@@ -19,6 +19,7 @@
 #include "io/Checkpoint.h"
 #include "io/Config.h"
 #include "io/OutputFiles.h"
+#include "io/StateDigest.h"
 #include "sim/Simulation.h"
 #ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
 #include "FrameWriter.h"
@@ -256,6 +257,13 @@ int main(int argc, char** argv) {
   // keys
   CLI::App* keys = app.add_subcommand("keys", "list every config key with its unit and default");
 
+  // inspect
+  std::string inspectArg;
+  CLI::App* inspectCmd = app.add_subcommand(
+      "inspect", "what a checkpoint holds: step, particle counts and the digest of the state");
+  inspectCmd->add_option("checkpoint", inspectArg, "checkpoint file, or a run folder (its newest checkpoint)")
+      ->required();
+
   // bench
   CLI::App* bench = app.add_subcommand("bench", "benchmarks that print speed and memory figures");
   bench->require_subcommand(1);
@@ -388,6 +396,15 @@ int main(int argc, char** argv) {
     if (studyCommands.chosen()) return studyCommands.run();
     if (*unitsCmd) return runUnits(unitsOpts);
     if (*compareCmd) return runCompare(compareOpts);
+    if (*inspectCmd) {
+      const std::string path = Checkpoint::find(inspectArg);
+      const CheckpointData d = Checkpoint::read(path);
+      std::printf("checkpoint: %s\nwritten by: %s\nstep: %llu\nsolvent particles: %zu\ncolloids: %zu\n"
+                  "state digest: %s\n",
+                  path.c_str(), d.program.c_str(), static_cast<unsigned long long>(d.step), d.solvent.size(),
+                  d.colloids.size(), digestHex(stateDigest(d.step, d.solvent, d.colloids)).c_str());
+      return 0;
+    }
     if (*keys) {
       for (const std::string& line : Config::describeKeys()) std::printf("%s\n", line.c_str());
       return 0;
