@@ -169,14 +169,18 @@ int RenderCommands::renderRun(Options& o) {
     std::nth_element(speeds.begin(), q, speeds.end());
     topSpeed = *q;
   }
-  // k/k0 for the flow view's annotation, from timeseries.csv when it has it.
-  std::map<std::uint64_t, double> kOverK0;
+  // k/k0 and the open width of the narrowest cross-section for the flow
+  // view's annotation, from timeseries.csv when it has them.
+  std::map<std::uint64_t, double> kOverK0, openWidth;
   if (flow && fs::exists(fs::path(run) / "timeseries.csv")) {
     try {
       const CsvTable ts = CsvTable::read((fs::path(run) / "timeseries.csv").string());
       if (ts.has("step") && ts.has("k_over_k0"))
         for (std::size_t i = 0; i < ts.rows(); ++i)
           kOverK0[static_cast<std::uint64_t>(ts.column("step")[i])] = ts.column("k_over_k0")[i];
+      if (ts.has("step") && ts.has("open_width") && fs::exists(fs::path(run) / "colloids.pvd"))
+        for (std::size_t i = 0; i < ts.rows(); ++i)
+          openWidth[static_cast<std::uint64_t>(ts.column("step")[i])] = ts.column("open_width")[i];
     } catch (const IoError&) {
       // a time series being written or damaged: the frames go without k/k0
     }
@@ -208,6 +212,12 @@ int RenderCommands::renderRun(Options& o) {
       if (k != kOverK0.end() && std::isfinite(k->second)) {
         char buf[48];
         std::snprintf(buf, sizeof buf, "   k/k0 = %.3f", k->second);
+        annotation += buf;
+      }
+      const auto w = openWidth.find(e.step);
+      if (w != openWidth.end() && std::isfinite(w->second)) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "   narrowest gap %.1f a0", w->second);
         annotation += buf;
       }
       image = flowView->render(readSpeedField(e.path), discsOf(e), annotation + "   step " + std::to_string(e.step));

@@ -303,8 +303,18 @@ TEST_CASE("deposit bookkeeping: bonds, clusters, deposits, coverage and blockage
   CHECK(d.coverageLow[5] == Approx(0.3).margin(0.01));
   CHECK(d.coverageLow[0] == 0.0);
   CHECK(d.coverageHigh[1] == Approx(0.3).margin(0.01));
+  // The chain leaves 0.1 a0 slits between its chords at y = 15 (3.0 to 3.1
+  // and 6.1 to 6.2; the last two overlap): the narrowest open width.
+  CHECK(d.openWidth == Approx(0.1).margin(1e-6));
   col.x[3] = 9.0;  // off the high wall: no longer blocked
-  CHECK_FALSE(DepositAnalysis(c).analyse(col).blocked);
+  const DepositSummary off = DepositAnalysis(c).analyse(col);
+  CHECK_FALSE(off.blocked);
+  // The moved disc is still bonded to the chain (1.3 from its neighbour),
+  // so still deposited: the gap runs from its chord's end at 10.5 to the wall.
+  CHECK(off.openWidth == Approx(1.5).margin(1e-6));
+  Colloids none;
+  none.add(6.0, 40.0, 35.0, 1.5);  // a free disc does not narrow the channel
+  CHECK(DepositAnalysis(c).analyse(none).openWidth == 12.0);
 }
 
 TEST_CASE("colloids: same seed on 1 and 2 threads gives a bitwise identical state after 100 steps",

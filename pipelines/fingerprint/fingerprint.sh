@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fingerprints of a few small runs: the digest of the final state (clogsim
-# inspect) and a hash of timeseries.csv and coverage.csv without their '#'
-# header lines (which name the revision). A change that must not move numbers
+# inspect) and a hash of timeseries.csv (its original columns) and
+# coverage.csv without their '#' header lines (which name the revision). A change that must not move numbers
 # (a refactor, a faster kernel that keeps the order of sums) leaves every
 # line identical:
 #   pipelines/fingerprint/fingerprint.sh > before.txt   (on the old revision)
@@ -50,11 +50,22 @@ run repulsive_reference "${colloids[@]}" --set colloids.wall=repulsive --set flo
 run restarted "${colloids[@]}" --set colloids.wall=sticky --set run.steps=150
 "$clogsim" run --restart "$work/restarted" -t "$threads" --set run.steps=300 -q
 
+# The time series by column name, the columns these fingerprints were first
+# taken with: a new column (a new observable) leaves the fingerprint alone,
+# a changed number in an old one does not.
+series_columns() {
+  awk -F, 'NR == 1 { n = split("step,time,time_h,mean_vx,mean_vy,flux,k_over_k0,temperature,px,py," \
+                               "kinetic_energy,deposited,free,largest_cluster,blocked,detachments", want, ",")
+                   for (i = 1; i <= NF; ++i) col[$i] = i }
+           { line = ""; for (k = 1; k <= n; ++k) if (want[k] in col) line = line (k > 1 ? "," : "") $(col[want[k]])
+             print line }'
+}
+
 out=$(mktemp)
 for name in srd_walls srd_periodic sticky coated repulsive_reference restarted; do
   d="$work/$name"
   digest=$("$clogsim" inspect "$d" | sed -n 's/^state digest: //p')
-  series=$(grep -v '^#' "$d/timeseries.csv" | sha256sum | cut -c1-16)
+  series=$(grep -v '^#' "$d/timeseries.csv" | series_columns | sha256sum | cut -c1-16)
   cov="-"
   [ -f "$d/coverage.csv" ] && cov=$(grep -v '^#' "$d/coverage.csv" | sha256sum | cut -c1-16)
   printf '%-20s state %s  timeseries %s  coverage %s\n' "$name" "$digest" "$series" "$cov" >> "$out"

@@ -25,6 +25,8 @@ ColloidDynamics::ColloidDynamics(const Config& config)
       pair_(config.makePairPotential()),
       cs_(config.colloids.epsCS, config.colloids.sigmaCS),
       wall_(config.colloids.wall, 0.5 * config.colloids.diameter, config.colloids.epsCS, pair_) {
+  sliding_ = walls_ && config.colloids.wall == WallMode::StickySliding;
+  externalForce_ = config.colloids.externalForce;
   subLength_ = config.colloids.sigmaCS / 48.0;  // sub-cycling: the repulsion's length scale
   gateSlack_ = 0.5 * std::fabs(g_) * h_ * h_ + subLength_;
   const double t = skinCap_ - 0.5 * std::fabs(g_) * dtc_ * dtc_;
@@ -155,6 +157,8 @@ void ColloidDynamics::computeFastForces(const Colloids& c) {
   fastX_.assign(n, 0.0);
   fastY_.assign(n, 0.0);
   colloidPairForces(c);
+  if (externalForce_ != 0.0)
+    for (std::size_t i = 0; i < n; ++i) fastY_[i] += externalForce_;
   if (walls_) {
     const double reach = wall_.reach();
     for (std::size_t i = 0; i < n; ++i) {
@@ -267,23 +271,30 @@ void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vec
   const double h = h_, hh = 0.5 * h_, invm = 1.0 / mSolvent_, gy = g_ * hh;
   const StreamParams drift{h, 0.0};
   const double lx = lx_, ly = ly_;
-  const bool sticky = walls_ && wall_.mode() == WallMode::Sticky;
+  const bool sticky = walls_ && (wall_.mode() == WallMode::Sticky || sliding_);
   const double touch = wall_.touchDistance();
   const double hIn = h_ / inner_, hhIn = 0.5 * hIn;
-  // Sticky capture: a free disc within the touch distance of a wall stops for good.
+  // Sticky capture: a free disc within the touch distance of a wall is bound
+  // for good. The wall takes its normal momentum; on the sliding reading it
+  // keeps its velocity along the wall.
   auto capture = [&](std::size_t i, std::int64_t when) {
     if (sticky && c.state[i] == ColloidState::Free && (c.x[i] < touch || lx - c.x[i] < touch)) {
       c.state[i] = ColloidState::Wall;
       c.attachStep[i] = when;
-      c.vx[i] = c.vy[i] = 0.0;
+      c.vx[i] = 0.0;
+      if (!sliding_) c.vy[i] = 0.0;
     }
   };
+  // A bound disc on the sliding reading moves along y only: the wall takes the x components.
   auto kick = [&](const std::vector<double>& fx, const std::vector<double>& fy, double dt) {
     for (std::size_t i = 0; i < n; ++i) {
-      if (c.state[i] != ColloidState::Free) continue;
       const double a = dt / c.mass[i];
-      c.vx[i] += a * fx[i];
-      c.vy[i] += a * fy[i];
+      if (c.state[i] == ColloidState::Free) {
+        c.vx[i] += a * fx[i];
+        c.vy[i] += a * fy[i];
+      } else if (sliding_) {
+        c.vy[i] += a * fy[i];
+      }
     }
   };
   // Half a substep of a particle sub-cycled k times (the same expression everywhere).
@@ -349,7 +360,10 @@ void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vec
     for (int q = 0; q < inner_; ++q) {  // the colloids' own stiff forces, in steps of dt_MD / pair_substeps
       kick(fastX_, fastY_, hhIn);
       for (std::size_t i = 0; i < n; ++i) {
-        if (c.state[i] != ColloidState::Free) continue;
+        if (c.state[i] != ColloidState::Free) {
+          if (sliding_) c.y[i] = Box::wrap(c.y[i] + hIn * c.vy[i], ly);
+          continue;
+        }
         c.x[i] += hIn * c.vx[i];
         c.y[i] = Box::wrap(c.y[i] + hIn * c.vy[i], ly);
         c.x[i] = walls_ ? std::clamp(c.x[i], 1e-9, lx - 1e-9) : Box::wrap(c.x[i], lx);
@@ -382,6 +396,8 @@ void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vec
       for (std::size_t i = 0; i < n; ++i) {
         if (c.state[i] == ColloidState::Free) {
           c.vx[i] += dpx_[i] / c.mass[i];
+          c.vy[i] += dpy_[i] / c.mass[i];
+        } else if (sliding_) {
           c.vy[i] += dpy_[i] / c.mass[i];
         }
         dpx_[i] = dpy_[i] = 0.0;

@@ -4,7 +4,12 @@
 //   V += F/M dt/2,  X += V dt,  F = F(X),  V += F/M dt/2
 // for every free colloid and every "near" solvent particle (which also
 // feels the body force g along y and is bounced back at the walls like the
-// free streamers). Forces: the double-Yukawa pair potential between colloids
+// free streamers). A sticky wall binds a disc that comes within its touch
+// distance for good; the wall takes the normal momentum. On the immobilised
+// reading (colloids.wall = sticky) a bound disc never moves again; on the
+// sliding reading (sticky_sliding: an infinitely deep well in x, nothing in
+// y) it keeps its x and moves along y under the y components of every force,
+// so bound discs drift with the flow until they meet a deposit. Forces: the double-Yukawa pair potential between colloids
 // (cell list), the wall potential, and the 48-24 colloid-solvent repulsion of
 // reach r_cs = 2^(1/24) s. Pair forces are applied with exactly opposite
 // signs, so momentum is exchanged exactly between colloids and solvent.
@@ -192,6 +197,8 @@ class ColloidDynamics {
   double dtc_, h_, g_, mSolvent_;
   int nmd_, inner_;
   double epsCC_;
+  bool sliding_ = false;        // sticky wall, sliding reading: bound discs move along y
+  double externalForce_ = 0.0;  // on every disc along +y, kT/a0
   DoubleYukawa pair_;
   SolventRepulsion cs_;
   WallPotential wall_;

@@ -9,6 +9,10 @@ namespace clogsim {
 /// How a colloid interacts with the walls at x = 0 and x = Lx.
 enum class WallMode {
   Sticky,     ///< touching the wall immobilises it for good (eps_cw = -infinity)
+  /// Touching the wall binds it for good in the normal direction (an
+  /// infinitely deep well) while it stays free to slide along the wall under
+  /// the solvent, pair and external forces.
+  StickySliding,
   Coated,     ///< mirror image of the pair well: phi_cw(x) = phi_cc(2x)
   Repulsive,  ///< steep 48-24 repulsion only (reference runs)
 };
@@ -30,8 +34,11 @@ struct ColloidParams {
   WallMode wall = WallMode::Sticky;
   int coverageSegments = 45;  ///< segments along y for the wall coverage
   double insertGap = 0.5;     ///< minimum surface gap between inserted discs and to the walls, a0
+  double externalForce = 0.0; ///< constant force on every disc along +y, kT/a0 (0 = none)
 
   bool enabled() const { return count > 0 || areaFraction > 0.0; }
+  /// Whether touching a wall binds a disc for good (both sticky readings).
+  bool stickyWall() const { return wall == WallMode::Sticky || wall == WallMode::StickySliding; }
 };
 
 }  // namespace clogsim

@@ -1,7 +1,8 @@
 #pragma once
 // The MD colloids as a structure of arrays: discs of diameter sigma and mass
-// M. `state` says whether a disc moves (Free) or was immobilised by a sticky
-// wall (Wall, since attachStep).
+// M. `state` says whether a disc moves freely (Free) or was bound by a sticky
+// wall (Wall, since attachStep): immobilised, or on the sliding reading of
+// the sticky wall held at its distance from the wall and free along it.
 #include <cstdint>
 #include <vector>
 

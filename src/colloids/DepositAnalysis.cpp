@@ -67,6 +67,7 @@ DepositSummary DepositAnalysis::analyse(const Colloids& c) const {
     }
   }
   s.free = static_cast<int>(n) - s.deposited;
+  s.openWidth = box_.walls() ? openWidth(c, s.state) : std::nan("");
   // Coverage: shadow of each on-wall disc's diameter on a fine 1-D grid.
   const int fine = std::max(segments_, static_cast<int>(std::ceil(box_.ly / 0.05)));
   const double ly = box_.ly, w = ly / fine;
@@ -92,6 +93,38 @@ DepositSummary DepositAnalysis::analyse(const Colloids& c) const {
     for (std::size_t k = 0; k < cov.size(); ++k) cov[k] = count[k] > 0 ? cov[k] / count[k] : 0.0;
   }
   return s;
+}
+
+double DepositAnalysis::openWidth(const Colloids& c, const std::vector<DepositState>& state) const {
+  // Chords [x - w, x + w] of the deposited discs on each sampled line y_k,
+  // w = sqrt(R^2 - (y_k - y)^2), then the widest uncovered stretch of [0, Lx]
+  // on each line; the narrowest line wins.
+  const int lines = box_.ly * kOpenWidthLinesPerA0;
+  const double dy = 1.0 / kOpenWidthLinesPerA0, lx = box_.lx;
+  std::vector<std::vector<std::pair<double, double>>> chords(static_cast<std::size_t>(lines));
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (state[i] == DepositState::Free) continue;
+    const double r = c.radius[i];
+    const int k0 = static_cast<int>(std::ceil((c.y[i] - r) / dy)), k1 = static_cast<int>(std::floor((c.y[i] + r) / dy));
+    for (int k = k0; k <= k1; ++k) {
+      const double d = k * dy - c.y[i], w2 = r * r - d * d;
+      if (w2 <= 0.0) continue;
+      const double w = std::sqrt(w2);
+      chords[static_cast<std::size_t>(((k % lines) + lines) % lines)].emplace_back(c.x[i] - w, c.x[i] + w);
+    }
+  }
+  double narrowest = lx;
+  for (auto& line : chords) {
+    std::sort(line.begin(), line.end());
+    double reached = 0.0, widest = 0.0;
+    for (const auto& [a, b] : line) {
+      widest = std::max(widest, a - reached);
+      reached = std::max(reached, b);
+    }
+    widest = std::max(widest, lx - reached);
+    narrowest = std::min(narrowest, widest);
+  }
+  return std::max(0.0, narrowest);
 }
 
 }  // namespace clogsim

@@ -9,7 +9,14 @@
 //   * deposited: on a wall, or in a cluster that holds a disc on a wall;
 //   * coverage: per wall and per segment along y, the fraction of the
 //     segment's length shadowed by the diameters of the discs on that wall;
-//   * blocked: one cluster holds discs on both walls.
+//   * blocked: one cluster holds discs on both walls;
+//   * open width: across every cross-section y = const (every 0.1 a0), the
+//     widest stretch of x not covered by the chord of a deposited disc (its
+//     diameter sigma_cc); the narrowest cross-section's value tells a throat
+//     (a gap of many a0 left between deposits) from a plug (bonded discs
+//     across the gap leave only the sub-a0 slits between neighbours, about
+//     0.3 a0 at the default bond length of 3.3 a0), which k/k0 alone cannot:
+//     solvent still seeps through a plug.
 #include <cstdint>
 #include <vector>
 
@@ -31,6 +38,7 @@ struct DepositSummary {
   int deposited = 0;       ///< on a wall or connected to one
   int free = 0;            ///< the rest
   bool blocked = false;    ///< a cluster touches both walls
+  double openWidth = 0.0;  ///< narrowest cross-section: its widest gap between deposits, a0 (box.lx if none)
   std::vector<DepositState> state;        ///< per colloid
   std::vector<int> cluster;               ///< per colloid: component label (smallest index in it)
   std::vector<double> coverageLow, coverageHigh;  ///< per segment, walls at x = 0 and x = Lx
@@ -41,7 +49,11 @@ class DepositAnalysis {
   explicit DepositAnalysis(const Config& config);
   DepositSummary analyse(const Colloids& c) const;
 
+  /// Cross-sections sampled per a0 along y for the open width.
+  static constexpr int kOpenWidthLinesPerA0 = 10;
+
  private:
+  double openWidth(const Colloids& c, const std::vector<DepositState>& state) const;
   Box box_;
   int segments_;
   double bondDistance_, touch_;

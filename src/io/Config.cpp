@@ -76,7 +76,10 @@ const std::vector<std::pair<std::string, WallFill>> kWallFill{{"mirror", WallFil
 const std::vector<std::pair<std::string, InitialVelocities>> kInitVel{
     {"maxwell", InitialVelocities::Maxwell}, {"equal_speed", InitialVelocities::EqualSpeed}};
 const std::vector<std::pair<std::string, WallMode>> kWallMode{
-    {"sticky", WallMode::Sticky}, {"coated", WallMode::Coated}, {"repulsive", WallMode::Repulsive}};
+    {"sticky", WallMode::Sticky},
+    {"sticky_sliding", WallMode::StickySliding},
+    {"coated", WallMode::Coated},
+    {"repulsive", WallMode::Repulsive}};
 const std::vector<std::pair<std::string, K0Source>> kK0Source{
     {"analytic", K0Source::Analytic}, {"reference", K0Source::Reference}, {"given", K0Source::Given}};
 const std::vector<std::pair<std::string, InitialFlow>> kInitialFlow{{"rest", InitialFlow::Rest},
@@ -168,6 +171,13 @@ const std::vector<Key>& keys() {
       CLOGSIM_INTEGER("run.warmup", run.warmup, "steps", "steps before the velocity profile is averaged"),
       CLOGSIM_CHOICE("run.progress", run.progress, kProgress,
                      "progress on stderr: auto (only on a terminal), always, never"),
+      CLOGSIM_BOOL("run.stop_when_settled", run.stopWhenSettled,
+                   "stop before run.steps once every disc is deposited and k/k0 is steady over run.settle_window, "
+                   "or a blockage has held over it"),
+      CLOGSIM_INTEGER("run.settle_window", run.settleWindow, "steps",
+                      "window over which a settled run must hold (whole time-series rows)"),
+      CLOGSIM_NUMBER("run.settle_tolerance", run.settleTolerance, "",
+                     "largest change of the window mean of k/k0 from the window before that counts as steady"),
       CLOGSIM_INTEGER("output.interval", output.interval, "steps", "steps between time-series rows"),
       CLOGSIM_INTEGER("output.sample_interval", output.sampleInterval, "steps",
                       "steps between samples of the velocity profile"),
@@ -190,11 +200,14 @@ const std::vector<Key>& keys() {
       CLOGSIM_INTEGER("colloids.pair_substeps", colloids.pairSubsteps, "",
                       "inner steps of the stiff colloid pair and wall forces per MD step (r-RESPA)"),
       CLOGSIM_CHOICE("colloids.wall", colloids.wall, kWallMode,
-                     "sticky: immobilised on contact; coated: mirror-image well; repulsive"),
+                     "sticky: immobilised on contact; sticky_sliding: bound on contact, free to slide along the "
+                     "wall; coated: mirror-image well; repulsive"),
       CLOGSIM_INTEGER("colloids.coverage_segments", colloids.coverageSegments, "",
                       "segments along y for the wall coverage"),
       CLOGSIM_NUMBER("colloids.insert_gap", colloids.insertGap, "a0",
                      "minimum surface gap at insertion, between discs and to the walls"),
+      CLOGSIM_NUMBER("colloids.external_force", colloids.externalForce, "kT/a0",
+                     "constant force on every disc along +y (0 = none; e.g. a mobility measurement)"),
       // ---- VTK fields and HDF5 checkpoints (issue 6) ----
       CLOGSIM_INTEGER("output.vtk_interval", output.vtkInterval, "steps",
                       "steps between solvent-field .vti files, averaged over the interval (0 = off)"),
@@ -368,6 +381,13 @@ void Config::validate() const {
   require(run.threads >= 0, "run.threads must be >= 0 (0 = automatic)");
   require(run.warmup >= 0, "run.warmup must be >= 0");
   require(output.interval >= 1, "output.interval must be >= 1 step");
+  require(run.settleWindow >= output.interval,
+          "run.settle_window = " + std::to_string(run.settleWindow) + " must hold at least one time-series row " +
+              "(output.interval = " + std::to_string(output.interval) + ")");
+  require(run.settleTolerance > 0.0 && run.settleTolerance < 1.0, "run.settle_tolerance must lie in (0, 1)");
+  require(!run.stopWhenSettled || colloids.enabled(),
+          "run.stop_when_settled needs colloids (it waits for them to deposit): set colloids.area_fraction or "
+          "colloids.count, or drop it");
   require(output.sampleInterval >= 1, "output.sample_interval must be >= 1 step");
   require(output.profileBins >= 0 && output.profileBins <= 100000, "output.profile_bins must be in [0, 100000]");
   // ---- VTK fields and HDF5 checkpoints (issue 6) ----

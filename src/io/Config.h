@@ -30,6 +30,9 @@ struct RunParams {
   int threads = 0;             ///< OpenMP threads; 0 = OMP_NUM_THREADS or all cores
   std::int64_t warmup = 0;     ///< steps before profile averaging starts
   ProgressMode progress = ProgressMode::Auto;  ///< auto: only when stderr is a terminal
+  bool stopWhenSettled = false;  ///< stop before run.steps once settled (sim/SettleDetector.h)
+  std::int64_t settleWindow = 20000;  ///< steps of the window a settled run must hold
+  double settleTolerance = 0.02;      ///< largest change of the window mean of k/k0 that counts as steady
 };
 
 /// The view of the frames rendered during a run (output.frame_view).

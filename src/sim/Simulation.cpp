@@ -14,6 +14,7 @@
 #include "io/OutputFiles.h"
 #include "sim/CleanReference.h"
 #include "sim/Progress.h"
+#include "sim/SettleDetector.h"
 #include "sim/StopSignal.h"
 #include "solvent/SrdTheory.h"
 
@@ -166,6 +167,19 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   } else {
     k0 = cleanChannelFlow(c, progressOn);
   }
+  // Early stop of a settled deposition run, fed with every row on the output grid.
+  std::unique_ptr<SettleDetector> settle;
+  if (c.run.stopWhenSettled) {
+    settle = std::make_unique<SettleDetector>((c.run.settleWindow + c.output.interval - 1) / c.output.interval,
+                                              c.run.settleTolerance);
+    if (restarted_) {
+      try {
+        settle->restore(restoredAccumulators_, "settle.");
+      } catch (const std::runtime_error& e) {
+        throw IoError(std::string("restart: ") + e.what());
+      }
+    }
+  }
   const double hoursPerTime = c.output.secondsPerTime / 3600.0;
   for (auto& h : hooks_) {
     h->begin(state_, outputDir, restarted_);
@@ -178,6 +192,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
     a["flow.k0"] = {k0.k0, k0.error};
     a["summary.k_over_k0"] = {kSum, static_cast<double>(kRows)};
     a["summary.detachments"] = {detachments};
+    if (settle) settle->save(a, "settle.");
     for (const auto& h : hooks_) h->save(a);
     return a;
   };
@@ -193,10 +208,12 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
                            "nan if not calibrated); mean_vx, mean_vy: a0/t0; flux: a0^2/t0 (<v_y> Lx); "
                            "k_over_k0: mean_vy / k0; temperature: kT; px, py: m a0/t0; kinetic_energy: kT\n"
                            "# deposited, free, largest_cluster: colloids; blocked: 1 if a deposit spans the gap; "
-                           "detachments: deposited discs found free at the next row, summed over the run\n" +
+                           "detachments: deposited discs found free at the next row, summed over the run; "
+                           "open_width: a0, the widest gap between deposits across the narrowest cross-section "
+                           "(colloids/DepositAnalysis.h; box.lx when nothing is deposited, nan without walls)\n" +
                            k0Comment(k0) +
                            "step,time,time_h,mean_vx,mean_vy,flux,k_over_k0,temperature,px,py,kinetic_energy,"
-                           "deposited,free,largest_cluster,blocked,detachments\n");
+                           "deposited,free,largest_cluster,blocked,detachments,open_width\n");
   CsvAppender& series = *seriesFile;
   // Deposit bookkeeping: a row per output interval, and the wall coverage per segment.
   std::unique_ptr<DepositAnalysis> deposits;
@@ -227,7 +244,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
     }
   };
   if (deposits && restarted_) trackDetachments(deposits->analyse(state_.colloids));
-  auto writeRow = [&](const FlowMoments& f) {
+  auto writeRow = [&](const FlowMoments& f) -> DepositSummary {
     DepositSummary d;
     if (deposits) {
       d = deposits->analyse(state_.colloids);
@@ -237,7 +254,8 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
     std::string line = row({static_cast<double>(state_.step), state_.time(), hours, f.meanVx, f.meanVy, f.flux,
                             k0.k0 != 0.0 ? f.meanVy / k0.k0 : std::nan(""), f.temperature, f.px, f.py, f.kinetic, static_cast<double>(d.deposited),
                             static_cast<double>(d.free), static_cast<double>(d.largestCluster),
-                            d.blocked ? 1.0 : 0.0, detachments});
+                            d.blocked ? 1.0 : 0.0, detachments,
+                            deposits ? d.openWidth : (c.box.walls() ? c.box.lx : std::nan(""))});
     series.write(line);
     if (coverage)
       for (int w = 0; w < 2; ++w) {
@@ -246,6 +264,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
         for (double v : w == 0 ? d.coverageLow : d.coverageHigh) os << "," << v;
         coverage->write(os.str() + "\n");
       }
+    return d;
   };
   RunSummary sum;
   std::vector<double> hookSeconds(hooks_.size(), 0.0);  // wall time of each hook, s
@@ -270,7 +289,9 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
     if (step > c.run.warmup && step % c.output.sampleInterval == 0) profile.sample(state_);
     if (step % c.output.interval == 0 || state_.step == total) {
       const FlowMoments f = measureFlow(state_);
-      writeRow(f);
+      const DepositSummary d = writeRow(f);
+      if (settle && step % c.output.interval == 0)
+        sum.settled = settle->add(k0.k0 != 0.0 ? f.meanVy / k0.k0 : std::nan(""), d.free, d.blocked);
       if (step > c.run.warmup) {
         tempSum += f.temperature;
         ++tempRows;
@@ -295,6 +316,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
       sum.stoppedBySignal = sig;
       break;
     }
+    if (!sum.settled.empty()) break;
   }
   // The last checkpoint: a finished run can be extended (--restart with a larger run.steps).
   outputStart = Clock::now();
@@ -356,6 +378,8 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   for (std::size_t k = 0; k < hooks_.size(); ++k)
     os << "  series " << hooks_[k]->name() << ": " << hooks_[k]->bytesWritten() << " bytes written in this run, "
        << hookSeconds[k] << " s\n";
+  if (!sum.settled.empty())
+    os << "stopped at step " << state_.step << " of " << total << ": settled (" << sum.settled << ")\n";
   os << c.driving().text() << k0Comment(k0).substr(2);
   if (kRows > 0) os << "mean k/k0 after warm-up: " << kSum / kRows << " over " << kRows << " rows\n";
   os << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"

@@ -48,6 +48,7 @@ struct RunSummary {
   double meanTemperature = 0.0;    ///< over the time-series rows after warm-up
   // ---- restart and output cost (issue 6) ----
   int stoppedBySignal = 0;      ///< SIGINT/SIGTERM number if the run stopped early, else 0
+  std::string settled;          ///< why the run stopped before run.steps (run.stop_when_settled), else ""
   std::string lastCheckpoint;   ///< path of the checkpoint written last
   double outputSeconds = 0.0;   ///< wall time spent in output (rows, hooks, checkpoints), s
   double hookSeconds = 0.0;        ///< of which output hooks (VTK series), s
