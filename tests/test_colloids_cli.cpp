@@ -29,7 +29,7 @@ TEST_CASE("bad colloid input is rejected with one clear line", "[colloids][cli]"
   expectRejected("--set colloids.area_fraction=0.04 --set colloids.k_attractive=12", "has no minimum");
   expectRejected("--set colloids.count=1 --set colloids.diameter=80", "does not fit in the channel");
   expectRejected("--set colloids.count=1 --set box.lx=10 --set colloids.diameter=9.5", "does not fit in the channel");
-  expectRejected("--set colloids.area_fraction=0.04 --set colloids.wall=glue", "must be one of sticky, coated, repulsive");
+  expectRejected("--set colloids.area_fraction=0.04 --set colloids.wall=glue", "must be one of sticky, sticky_sliding, coated, repulsive");
   expectRejected("--set colloids.area_fraction=0.04 --set colloids.md_steps=0", "colloids.md_steps");
 }
 
