@@ -10,7 +10,7 @@
 #include "ImageIO.h"
 #include "MicroscopeView.h"
 #include "RunFolder.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "io/PvdIndex.h"
 
 namespace clogsim::render {

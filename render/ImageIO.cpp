@@ -11,7 +11,7 @@
 
 #include <filesystem>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim::render {
 

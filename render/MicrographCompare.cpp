@@ -15,7 +15,7 @@
 
 #include "HeadlessGL.h"
 #include "LabelCanvas.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim::render {
 

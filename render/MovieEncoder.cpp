@@ -22,7 +22,7 @@
 #include <stdexcept>
 
 #include "ImageIO.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 extern char** environ;
 

@@ -20,7 +20,7 @@
 #include "HeadlessGL.h"
 #include "LinePlot.h"
 #include "RunPlots.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim::render {
 namespace {

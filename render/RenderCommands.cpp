@@ -28,8 +28,8 @@
 #include "RenderBench.h"
 #include "RunFolder.h"
 #include "RunPlots.h"
-#include "io/CsvTable.h"
-#include "io/OutputFiles.h"
+#include "core/CsvTable.h"
+#include "core/Files.h"
 #include "io/PvdIndex.h"
 
 namespace clogsim::render {

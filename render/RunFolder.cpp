@@ -21,7 +21,7 @@
 #include <map>
 #include <sstream>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "io/PvdIndex.h"
 
 namespace clogsim::render {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim::render {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "LinePlot.h"
-#include "io/CsvTable.h"
+#include "core/CsvTable.h"
 
 namespace clogsim::render {
 

@@ -11,7 +11,7 @@
 
 #include "TestSupport.h"
 #include "io/Checkpoint.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 using namespace clogsim;
 namespace fs = std::filesystem;

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "io/CsvTable.h"
-#include "io/OutputFiles.h"
+#include "core/CsvTable.h"
+#include "core/Files.h"
 
 using clogsim::CsvTable;
 using clogsim::IoError;

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "study/ExperimentLog.h"
 
 using namespace clogsim;

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "TestSupport.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "study/ExperimentLog.h"
 #include "study/Matching.h"
 

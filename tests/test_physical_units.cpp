@@ -6,7 +6,7 @@
 
 #include "TestSupport.h"
 #include "io/Config.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "study/PhysicalUnits.h"
 #include "study/UnitsReport.h"
 

@@ -19,7 +19,7 @@
 #include "RenderTestSupport.h"
 #include "RenderViewScene.h"
 #include "TestSupport.h"
-#include "io/CsvTable.h"
+#include "core/CsvTable.h"
 
 using namespace clogsim;
 using namespace clogsim::render;

@@ -11,7 +11,7 @@
 #include "LinePlot.h"
 #include "RenderTestSupport.h"
 #include "RunPlots.h"
-#include "io/CsvTable.h"
+#include "core/CsvTable.h"
 
 using namespace clogsim;
 using namespace clogsim::render;

@@ -19,7 +19,7 @@
 
 #include "RunFolder.h"
 #include "TestSupport.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 using namespace clogsim;
 using namespace clogsim::render;

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "TestSupport.h"
-#include "io/CsvTable.h"
+#include "core/CsvTable.h"
 
 using namespace clogsim;
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "TestSupport.h"
-#include "io/CsvTable.h"
+#include "core/CsvTable.h"
 #include "study/PhysicalUnits.h"
 
 using namespace clogsim;

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "sim/ColloidVacf.h"
 #include "sim/Simulation.h"
 

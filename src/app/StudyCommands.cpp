@@ -19,8 +19,8 @@
 
 #include "app/CliConfig.h"
 #include "io/Checkpoint.h"
-#include "io/CsvTable.h"
-#include "io/OutputFiles.h"
+#include "core/CsvTable.h"
+#include "core/Files.h"
 #include "sim/CleanReference.h"
 #include "sim/ColloidVacf.h"
 #include "sim/StopSignal.h"

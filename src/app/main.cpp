@@ -18,7 +18,7 @@
 #include "core/Threads.h"
 #include "io/Checkpoint.h"
 #include "io/Config.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "io/StateDigest.h"
 #include "sim/Simulation.h"
 #ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim {
 namespace fs = std::filesystem;

@@ -11,16 +11,11 @@
 #include "colloids/ColloidParams.h"
 #include "colloids/DoubleYukawa.h"
 #include "core/Box.h"
+#include "core/Errors.h"
 #include "solvent/FlowDriving.h"
 #include "solvent/SolventParams.h"
 
 namespace clogsim {
-
-/// A problem with the input; the message names the key and what to change.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 enum class ProgressMode { Auto, Always, Never };
 

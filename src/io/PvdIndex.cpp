@@ -6,7 +6,7 @@
 #include <regex>
 #include <sstream>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim {
 

@@ -11,7 +11,7 @@
 
 #include "colloids/DepositAnalysis.h"
 #include "core/Units.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 #include "sim/CleanReference.h"
 #include "sim/Progress.h"
 #include "sim/SettleDetector.h"

@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "io/CsvTable.h"
-#include "io/OutputFiles.h"
+#include "core/CsvTable.h"
+#include "core/Files.h"
 
 namespace clogsim::study {
 namespace {

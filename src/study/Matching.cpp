@@ -10,8 +10,8 @@
 #include <map>
 #include <sstream>
 
-#include "io/CsvTable.h"
-#include "io/OutputFiles.h"
+#include "core/CsvTable.h"
+#include "core/Files.h"
 #include "study/PhysicalUnits.h"
 
 namespace clogsim::study {

@@ -10,7 +10,7 @@
 
 #include "core/Units.h"
 #include "io/Config.h"
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim::study {
 namespace {

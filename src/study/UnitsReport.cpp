@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim::study {
 namespace {

@@ -8,7 +8,7 @@
 #include <vtkNew.h>
 #include <vtkXMLImageDataWriter.h>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim {
 namespace {

@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim {
 namespace fs = std::filesystem;

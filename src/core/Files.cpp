@@ -1,4 +1,4 @@
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 #include <unistd.h>
 

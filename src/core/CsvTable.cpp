@@ -1,4 +1,4 @@
-#include "io/CsvTable.h"
+#include "core/CsvTable.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/OutputFiles.h"
+#include "core/Files.h"
 
 namespace clogsim {
 namespace {

@@ -2,16 +2,11 @@
 // Small file helpers shared by every writer: atomic whole-file writes, an
 // output directory check done before a run writes anything, and the header
 // every output file carries (code version and revision).
-#include <stdexcept>
 #include <string>
 
-namespace clogsim {
+#include "core/Errors.h"
 
-/// A file or directory could not be read or written; the message says which and why.
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace clogsim {
 
 /// Writes `text` to `path` through a temporary file in the same directory and
 /// a rename, so readers see either the old file or the whole new one.
