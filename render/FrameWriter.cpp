@@ -25,8 +25,8 @@ FrameWriter::FrameWriter(const Config& config, int width, int height)
       lx_(static_cast<double>(config.box.lx)),
       ly_(static_cast<double>(config.box.ly)),
       secondsPerTime_(config.output.secondsPerTime),
-      topSpeed_(1.25 * config.driving().maxVelocity),
-      analysis_(config) {
+      topSpeed_(1.25 * driving(config).maxVelocity),
+      analysis_(config.box, config.colloids) {
   if (interval_ <= 0) throw std::invalid_argument("FrameWriter needs output.frame_interval > 0");
   if (view_ == FrameView::Flow) averager_ = std::make_unique<FieldAverager>(config);
 }

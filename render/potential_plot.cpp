@@ -23,7 +23,8 @@
 
 #include "HeadlessGL.h"
 #include "ImageIO.h"
-#include "io/Config.h"
+#include "colloids/DoubleYukawa.h"
+#include "sim/Config.h"
 
 using namespace clogsim;
 
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
     std::vector<DoubleYukawa> pots;
     for (double eps : depths) {
       config.colloids.epsCC = eps;
-      pots.push_back(config.makePairPotential());
+      pots.push_back(pairPotential(config.colloids));
       vtkNew<vtkDoubleArray> col;
       col->SetName(("eps_cc = " + std::to_string(static_cast<int>(eps)) + " kT").c_str());
       table->AddColumn(col);

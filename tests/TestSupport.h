@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "io/Config.h"
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
+#include "sim/Config.h"
 #include "sim/State.h"
 #include "solvent/SolventParticles.h"
 
@@ -19,7 +21,7 @@ inline Config smallConfig(int lx, int ly, XBoundary xb, double M = 5.0) {
   c.box.xBoundary = xb;
   c.solvent.density = M;
   c.run.progress = ProgressMode::Never;
-  c.validate();
+  validate(c);
   return c;
 }
 

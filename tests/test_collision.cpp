@@ -25,7 +25,7 @@ SolventParticles collideOneCell(const std::vector<double>& vx, const std::vector
     p.vx[i] = vx[i];
     p.vy[i] = vy[i];
   }
-  SrdCollision col(c.box, c.solvent);
+  SrdCollision col(Channel(c.box), c.solvent);
   const GridShift none{};
 #pragma omp parallel num_threads(1)
   {
@@ -95,7 +95,7 @@ TEST_CASE("cell sums are split into chunks and added in order", "[unit][collisio
     p.vy[i] = -0.5 * static_cast<double>(i) + 1.0;
   }
   q = p;
-  SrdCollision a(c.box, c.solvent), b(c.box, c.solvent);
+  SrdCollision a(Channel(c.box), c.solvent), b(Channel(c.box), c.solvent);
 #pragma omp parallel num_threads(1)
   {
     for (std::size_t i = 0; i < 6; ++i) {

@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "TestSupport.h"
 #include "colloids/ColloidDynamics.h"
 #include "colloids/ColloidInsertion.h"
@@ -27,7 +29,7 @@ Config colloidConfig(int lx, int ly, XBoundary xb, int count, double eps = 10.0)
   Config c = test::smallConfig(lx, ly, xb);
   c.colloids.count = count;
   c.colloids.epsCC = eps;
-  c.validate();
+  validate(c);
   return c;
 }
 
@@ -77,7 +79,7 @@ void place(State& s, std::size_t i, double x, double y, double vx, double vy) {
   s.colloids.vx[i] = vx;
   s.colloids.vy[i] = vy;
   const SolventRepulsion cs(s.config.colloids.epsCS, s.config.colloids.sigmaCS);
-  relocateSolvent(s.config, s.colloids, cs.reach(), s.solvent);
+  relocateSolvent(s.config.box, s.config.run.seed, s.colloids, cs.reach(), s.solvent);
 }
 
 }  // namespace
@@ -103,13 +105,13 @@ EnergyRun colloidsAlone(int nmd, int inner, int& bondedSamples) {
   Config c = colloidConfig(16, 16, XBoundary::Periodic, 10, 20.0);
   c.colloids.mdSteps = nmd;
   c.colloids.pairSubsteps = inner;
-  Colloids col = insertColloids(c);
-  ColloidDynamics md(c);
+  Colloids col = insertColloids(c.box, c.solvent, c.colloids, c.run.seed);
+  ColloidDynamics md(Channel(c.box), c.solvent, c.colloids, bodyForce(c));
   SolventParticles none;
   const std::vector<std::uint32_t> nobody;
   const double e0 = kinetic(col) + md.colloidEnergy(col);
   const double scale = kinetic(col) + std::fabs(md.colloidEnergy(col));
-  DepositAnalysis deposits(c);
+  DepositAnalysis deposits(c.box, c.colloids);
   EnergyRun r{0, 0, 0};
   bondedSamples = 0;
   const int intervals = 100000 / nmd;
@@ -179,7 +181,7 @@ TEST_CASE("colloids + solvent, periodic, no thermostat: momentum conserved to 1e
   // The colloids did exchange momentum with the solvent.
   double pc = 0;
   for (std::size_t i = 0; i < s.colloids.size(); ++i) pc += s.colloids.mass[i] * s.colloids.vx[i];
-  CHECK(std::fabs(pc - 0.2 * 6 * c.colloidMass()) > 1e-3);
+  CHECK(std::fabs(pc - 0.2 * 6 * discMass(c.colloids, c.solvent)) > 1e-3);
 }
 
 TEST_CASE("default system, 1e4 MD steps: no solvent inside 1.2 of a centre, no overlapping colloids",
@@ -187,9 +189,9 @@ TEST_CASE("default system, 1e4 MD steps: no solvent inside 1.2 of a centre, no o
   const OneThread one;  // 1000 steps take ~5 s on one core; a busy second core only slows it down
   Config c;  // the full default capillary, 4 % colloids, sticky walls, a weak flow
   c.colloids.areaFraction = 0.04;
-  c.solvent.bodyForce = 1e-4;
+  c.flow.bodyForce = 1e-4;
   c.run.progress = ProgressMode::Never;
-  c.validate();
+  validate(c);
   Simulation sim(c);
   REQUIRE(sim.state().colloids.size() == 191);
   sim.advance(1000);
@@ -220,8 +222,8 @@ TEST_CASE("one colloid in a periodic solvent: <M V_x^2> = <M V_y^2> = kT within 
     sumY += s.colloids.mass[0] * s.colloids.vy[0] * s.colloids.vy[0];
   }
   // Total momentum is conserved (zero): each component's share of kT is 1 - M / M_total.
-  const double mtot = static_cast<double>(s.solvent.size()) * c.solvent.mass + c.colloidMass();
-  const double expected = c.solvent.kT * (1.0 - c.colloidMass() / mtot);
+  const double mtot = static_cast<double>(s.solvent.size()) * c.solvent.mass + discMass(c.colloids, c.solvent);
+  const double expected = c.solvent.kT * (1.0 - discMass(c.colloids, c.solvent) / mtot);
   INFO("<M V_x^2> = " << sumX / samples << ", <M V_y^2> = " << sumY / samples << " kT (expected " << expected
                       << "), i.e. <M V^2/2> per degree of freedom " << 0.25 * (sumX + sumY) / samples << " kT");
   CHECK(std::fabs(sumX / samples / expected - 1.0) < 0.05);
@@ -235,7 +237,7 @@ TEST_CASE("two discs at contact with eps_cc = 50 stay bonded for 1e5 MD steps", 
   State& s = sim.state();
   place(s, 0, 8.45, 10.0, 0.0, 0.0);
   place(s, 1, 11.55, 10.0, 0.0, 0.0);
-  const double bond = c.makePairPotential().bondDistance();
+  const double bond = pairPotential(c.colloids).bondDistance();
   double widest = 0.0;
   for (int t = 0; t < 10000; ++t) {
     sim.advance(1);
@@ -271,7 +273,7 @@ TEST_CASE("a sticky wall immobilises a colloid that reaches it, for good", "[col
   CHECK(s.colloids.x[0] == x);
   CHECK(s.colloids.y[0] == y);
   CHECK(s.colloids.attachStep[0] == when);
-  const DepositSummary d = DepositAnalysis(c).analyse(s.colloids);
+  const DepositSummary d = DepositAnalysis(c.box, c.colloids).analyse(s.colloids);
   CHECK(d.state[0] == DepositState::OnWall);
   CHECK(d.deposited >= 1);
 }
@@ -287,7 +289,7 @@ TEST_CASE("deposit bookkeeping: bonds, clusters, deposits, coverage and blockage
   col.add(10.5, 15.0, 35.0, 1.5);  // 2.8 from its neighbour (bonded), 1.5 from the wall at 12
   col.add(6.0, 40.0, 35.0, 1.5);   // a free disc
   col.add(1.5, 55.0, 35.0, 1.5);   // alone on the low wall
-  const DepositSummary d = DepositAnalysis(c).analyse(col);
+  const DepositSummary d = DepositAnalysis(c.box, c.colloids).analyse(col);
   CHECK(d.bonds == 3);
   CHECK(d.clusters == 3);
   CHECK(d.largestCluster == 4);
@@ -307,20 +309,20 @@ TEST_CASE("deposit bookkeeping: bonds, clusters, deposits, coverage and blockage
   // and 6.1 to 6.2; the last two overlap): the narrowest open width.
   CHECK(d.openWidth == Approx(0.1).margin(1e-6));
   col.x[3] = 9.0;  // off the high wall: no longer blocked
-  const DepositSummary off = DepositAnalysis(c).analyse(col);
+  const DepositSummary off = DepositAnalysis(c.box, c.colloids).analyse(col);
   CHECK_FALSE(off.blocked);
   // The moved disc is still bonded to the chain (1.3 from its neighbour),
   // so still deposited: the gap runs from its chord's end at 10.5 to the wall.
   CHECK(off.openWidth == Approx(1.5).margin(1e-6));
   Colloids none;
   none.add(6.0, 40.0, 35.0, 1.5);  // a free disc does not narrow the channel
-  CHECK(DepositAnalysis(c).analyse(none).openWidth == 12.0);
+  CHECK(DepositAnalysis(c.box, c.colloids).analyse(none).openWidth == 12.0);
 }
 
 TEST_CASE("colloids: same seed on 1 and 2 threads gives a bitwise identical state after 100 steps",
           "[colloids][threads]") {
   Config c = colloidConfig(30, 40, XBoundary::Walls, 8);
-  c.solvent.bodyForce = 0.001;
+  c.flow.bodyForce = 0.001;
   c.solvent.sortInterval = 7;
   const State a = test::stateAfter(c, 100, 1), b = test::stateAfter(c, 100, 2);
   CHECK(a.solvent.x == b.solvent.x);
@@ -353,8 +355,8 @@ Shot fire(double speed, double dtc, int nmd, int maxSubsteps) {
   Config c = colloidConfig(20, 20, XBoundary::Periodic, 1);
   c.solvent.dt = dtc;
   c.colloids.mdSteps = nmd;
-  c.validate();
-  ColloidDynamics md(c);
+  validate(c);
+  ColloidDynamics md(Channel(c.box), c.solvent, c.colloids, bodyForce(c));
   md.setMaxSubsteps(maxSubsteps);
   const double m = c.solvent.mass, M = 1e6, rc = md.solventRepulsion().reach(), h = md.dtMd();
   Colloids col;

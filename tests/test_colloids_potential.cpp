@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "io/ConfigValidation.h"
 #include "TestSupport.h"
 #include "colloids/DoubleYukawa.h"
 #include "colloids/SolventRepulsion.h"
@@ -22,7 +23,7 @@ double minusDerivative(E energy, double r, double h) {
 DoubleYukawa defaultPair(double eps) {
   Config c;
   c.colloids.epsCC = eps;
-  return c.makePairPotential();
+  return pairPotential(c.colloids);
 }
 
 }  // namespace
@@ -55,7 +56,8 @@ TEST_CASE("double Yukawa: a shape without a minimum is refused", "[colloids][pot
   CHECK_THROWS_AS(DoubleYukawa(3.0, 4.6, 12.0, 6.0, 4.5, 10.0), std::invalid_argument);
   Config c;
   c.colloids.kRepulsive = 5.0;
-  CHECK_THROWS_AS(c.makePairPotential(), ConfigError);
+  CHECK_THROWS_AS(pairPotential(c.colloids), std::invalid_argument);
+  CHECK_THROWS_WITH(validate(c), Catch::Contains("colloids.k_repulsive = 5"));
 }
 
 TEST_CASE("every colloid force equals minus the derivative of its energy", "[colloids][potential]") {

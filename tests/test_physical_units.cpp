@@ -4,8 +4,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "TestSupport.h"
-#include "io/Config.h"
+#include "sim/Config.h"
 #include "core/Files.h"
 #include "study/PhysicalUnits.h"
 #include "study/UnitsReport.h"

@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "TestSupport.h"
 #include "core/Units.h"
 #include "sim/Observables.h"
@@ -63,8 +65,8 @@ PoiseuilleResult poiseuille(int W, int L, double alpha, WallFill wall, int sampl
   c.solvent.wallFill = wall;
   PoiseuilleResult r;
   r.nu = srd_theory::kinematicViscosity(5.0, 1.0, 1.0, 0.1, units::degToRad(alpha));
-  c.solvent.bodyForce = 8.0 * r.nu * 0.3 / (W * W);
-  c.validate();
+  c.flow.bodyForce = 8.0 * r.nu * 0.3 / (W * W);
+  validate(c);
   Simulation sim(c);
   const double tau = W * W / (M_PI * M_PI * r.nu) / c.solvent.dt;  // steps
   sim.advance(static_cast<std::int64_t>(8 * tau));
@@ -74,7 +76,7 @@ PoiseuilleResult poiseuille(int W, int L, double alpha, WallFill wall, int sampl
     prof.sample(sim.state());
     if (i % 50 == 0) r.temperature += measureFlow(sim.state()).temperature / ((samples + 49) / 50);
   }
-  r.fit = prof.fit(c.solvent.bodyForce);
+  r.fit = prof.fit(bodyForce(c));
   r.slipLength = 0.5 * (r.fit.at(0.0) / r.fit.c1 - r.fit.at(W) / (r.fit.c1 + 2 * r.fit.c2 * W));
   return r;
 }
@@ -143,7 +145,7 @@ TEST_CASE("self-diffusion from the mean-square displacement matches the molecula
   Config c = test::smallConfig(40, 40, XBoundary::Periodic);
   c.solvent.sortInterval = 0;  // keep particle identity
   c.solvent.dt = 1.0;
-  c.validate();
+  validate(c);
   const std::vector<double> msd = msdSeries(c, 30);
   const double D = (msd[29] - msd[9]) / (4.0 * 20.0 * c.solvent.dt);
   const double analytic = srd_theory::selfDiffusion(5.0, 1.0, 1.0, 1.0, units::degToRad(90.0));
@@ -196,7 +198,7 @@ TEST_CASE("self-diffusion at dt = 0.1: D(t) grows as B ln t with the 2-D long-ti
 
 TEST_CASE("same seed on 1 and 2 threads gives a bitwise identical state after 100 steps", "[physics][threads]") {
   Config c = test::smallConfig(40, 60, XBoundary::Walls);
-  c.solvent.bodyForce = 0.001;
+  c.flow.bodyForce = 0.001;
   c.solvent.sortInterval = 7;
   const SolventParticles a = test::stateAfter(c, 100, 1).solvent, b = test::stateAfter(c, 100, 2).solvent;
   REQUIRE(a.size() == b.size());

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "TestSupport.h"
 #include "colloids/ColloidInsertion.h"
 #include "colloids/DepositAnalysis.h"
@@ -27,21 +29,21 @@ Config slidingConfig(std::uint64_t seed, double force, int discs = 1) {
   c.colloids.wall = WallMode::StickySliding;
   c.colloids.externalForce = force;
   c.run.seed = seed;
-  c.validate();
+  validate(c);
   return c;
 }
 
 // Binds disc i at height y just inside the touch distance of a wall.
 void bind(State& s, std::size_t i, bool lowWall, double y) {
   const ColloidParams& p = s.config.colloids;
-  const WallPotential wall(p.wall, 0.5 * p.diameter, p.epsCS, s.config.makePairPotential());
+  const WallPotential wall(p.wall, 0.5 * p.diameter, p.epsCS, pairPotential(s.config.colloids));
   const double h = wall.touchDistance() - 0.01;
   s.colloids.x[i] = lowWall ? h : s.config.box.lx - h;
   s.colloids.y[i] = y;
   s.colloids.vx[i] = 0.0;
   s.colloids.state[i] = ColloidState::Wall;
   s.colloids.attachStep[i] = 0;
-  relocateSolvent(s.config, s.colloids, SolventRepulsion(p.epsCS, p.sigmaCS).reach(), s.solvent);
+  relocateSolvent(s.config.box, s.config.run.seed, s.colloids, SolventRepulsion(p.epsCS, p.sigmaCS).reach(), s.solvent);
 }
 
 struct Trajectory {
@@ -124,7 +126,7 @@ TEST_CASE("sliding sticky wall: a free disc that touches the wall is bound, keep
   s.colloids.vy[0] = 0.5;
   bind(s, 1, false, 18.0);
   s.colloids.state[0] = ColloidState::Free;  // bind() placed disc 1 only; disc 0 heads for the wall
-  relocateSolvent(s.config, s.colloids, SolventRepulsion(c.colloids.epsCS, c.colloids.sigmaCS).reach(), s.solvent);
+  relocateSolvent(s.config.box, s.config.run.seed, s.colloids, SolventRepulsion(c.colloids.epsCS, c.colloids.sigmaCS).reach(), s.solvent);
   for (int t = 0; t < 300 && s.colloids.state[0] == ColloidState::Free; ++t) sim.advance(1);
   REQUIRE(s.colloids.state[0] == ColloidState::Wall);
   CHECK(s.colloids.vx[0] == 0.0);
@@ -132,7 +134,7 @@ TEST_CASE("sliding sticky wall: a free disc that touches the wall is bound, keep
   sim.advance(300);
   CHECK(s.colloids.x[0] == x);
   CHECK(s.colloids.y[0] != y);  // it slides
-  const DepositSummary d = DepositAnalysis(c).analyse(s.colloids);
+  const DepositSummary d = DepositAnalysis(c.box, c.colloids).analyse(s.colloids);
   CHECK(d.state[0] == DepositState::OnWall);
   CHECK(d.state[1] == DepositState::OnWall);
 }

@@ -4,6 +4,7 @@
 
 #include "TestSupport.h"
 #include "sim/Integrator.h"
+#include "solvent/CellList.h"
 #include "solvent/Streaming.h"
 
 using namespace clogsim;
@@ -11,7 +12,7 @@ using namespace clogsim;
 TEST_CASE("free streaming with a body force follows r + v t + g t^2/2", "[unit][streaming]") {
   Box box{10, 10, XBoundary::Walls};
   double x = 5.0, y = 9.9, vx = 0.3, vy = 1.5;
-  streamParticle(x, y, vx, vy, box, {0.1, 2.0});
+  streamParticle(x, y, vx, vy, Channel(box), {0.1, 2.0});
   CHECK(x == Approx(5.03).margin(1e-15));
   CHECK(y == Approx(9.9 + 0.15 + 0.01 - 10.0).margin(1e-14));  // wrapped through y = Ly
   CHECK(vx == 0.3);
@@ -23,7 +24,7 @@ TEST_CASE("a particle crossing a wall is bounced back as the hand calculation sa
   SECTION("lower wall, no force") {
     // Reaches x = 0 after 0.04; reversed, it streams 0.06 back: x = 0.3 * 0.06.
     double x = 0.012, y = 5.0, vx = -0.3, vy = 0.5;
-    streamParticle(x, y, vx, vy, box, {0.1, 0.0});
+    streamParticle(x, y, vx, vy, Channel(box), {0.1, 0.0});
     CHECK(x == Approx(0.018).margin(1e-15));
     CHECK(y == Approx(5.0 + 0.5 * 0.04 - 0.5 * 0.06).margin(1e-15));
     CHECK(vx == 0.3);
@@ -33,7 +34,7 @@ TEST_CASE("a particle crossing a wall is bounced back as the hand calculation sa
     // tc = 0.05: y(tc) = 1 + 0.2*0.05 + 0.5*1*0.05^2, vy(tc) = 0.25; then v -> -v(tc).
     double x = 9.98, y = 1.0, vx = 0.4, vy = 0.2;
     const double g = 1.0, tc = 0.05, rest = 0.05;
-    streamParticle(x, y, vx, vy, box, {0.1, g});
+    streamParticle(x, y, vx, vy, Channel(box), {0.1, g});
     const double yc = 1.0 + 0.2 * tc + 0.5 * g * tc * tc, vyc = 0.2 + g * tc;
     CHECK(x == Approx(10.0 - 0.4 * rest).margin(1e-14));
     CHECK(y == Approx(yc - vyc * rest + 0.5 * g * rest * rest).margin(1e-14));
@@ -43,7 +44,7 @@ TEST_CASE("a particle crossing a wall is bounced back as the hand calculation sa
   SECTION("periodic x wraps instead") {
     Box bulk{10, 20, XBoundary::Periodic};
     double x = 0.012, y = 5.0, vx = -0.3, vy = 0.0;
-    streamParticle(x, y, vx, vy, bulk, {0.1, 0.0});
+    streamParticle(x, y, vx, vy, Channel(bulk), {0.1, 0.0});
     CHECK(x == Approx(10.0 - 0.018).margin(1e-14));
     CHECK(vx == -0.3);
   }
@@ -80,7 +81,7 @@ TEST_CASE("the grid shift covers 0 to 1 in each axis uniformly", "[unit][grid]")
 
 TEST_CASE("cells of the shifted grid: wall-cut columns and periodic wrap", "[unit][grid]") {
   const Box walls{5, 4, XBoundary::Walls}, bulk{5, 4, XBoundary::Periodic};
-  const CellGrid gw(walls), gp(bulk);
+  const CellList gw{Channel(walls)}, gp{Channel(bulk)};
   CHECK(gw.columns() == 6);
   CHECK(gp.columns() == 5);
   const GridShift s{0.25, 0.5};

@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <numeric>
 
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "TestSupport.h"
 #include "colloids/DepositMap.h"
 #include "vtkio/VtkColloidWriter.h"
@@ -41,7 +43,7 @@ State threeDiscs() {
   State s;
   s.config = test::smallConfig(20, 30, XBoundary::Walls);
   s.config.colloids.count = 3;
-  s.config.validate();
+  validate(s.config);
   s.step = 250;
   Colloids& c = s.colloids;
   c.add(1.6, 10.0, 30.0, 1.5);

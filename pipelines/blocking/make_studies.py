@@ -11,9 +11,17 @@ PECLET = [1, 2, 5, 10]     # flow Peclet number v R / D
 SEEDS = [1, 2]
 WALLS = {"immobilised": "sticky", "sliding": "sticky_sliding"}
 BOXES = {"": ("map.toml", "../study/calibration.toml"), "quick_": ("quick.toml", "calibration_quick.toml")}
+# k0 of each box at Pe = 10, measured once by a long clean run (clogsim measure k0
+# -c <preset> -c <calibration> --set flow.peclet=10 --set flow.k0_steps=100000);
+# the clean channel is linear in the driving (Re << 1), so k0 at Pe is
+# k0(10) Pe / 10, with the same relative error at every Pe.
+K0_AT_PE10 = {"": 0.3695144, "quick_": None}
 
 here = Path(__file__).resolve().parent
 for prefix, (preset, calibration) in BOXES.items():
+    if K0_AT_PE10[prefix] is None:
+        print(f"{prefix or 'full'}: k0 not measured yet, skipped")
+        continue
     for reading, wall in WALLS.items():
         name = f"{prefix}{reading}"
         lines = [
@@ -29,7 +37,9 @@ for prefix, (preset, calibration) in BOXES.items():
         for seed in SEEDS:
             for eps in EPS:
                 for pe in PECLET:
+                    k0 = K0_AT_PE10[prefix] * pe / 10
                     lines += ["", "[[run]]", f'name = "eps{eps:02d}_pe{pe:02d}_s{seed}"',
-                              f'set = ["colloids.eps_cc={eps}", "flow.peclet={pe}", "run.seed={seed}"]']
+                              f'set = ["colloids.eps_cc={eps}", "flow.peclet={pe}", "run.seed={seed}", '
+                              f'"flow.k0_value={k0:.7g}"]']
         (here / f"{name}.toml").write_text("\n".join(lines) + "\n")
         print(f"wrote {name}.toml")

@@ -1,3 +1,5 @@
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "app/Bench.h"
 
 #include <omp.h>
@@ -35,7 +37,7 @@ int benchSrd(const Config& config, const BenchOptions& options) {
 
 int benchColloids(Config config, const BenchOptions& options) {
   if (!config.colloids.enabled()) config.colloids.areaFraction = 0.04;
-  config.validate();
+  validate(config);
   Simulation sim(config);
   const State& st = sim.state();
   const std::size_t n = st.solvent.size(), nc = st.colloids.size();
@@ -73,7 +75,7 @@ int benchColloids(Config config, const BenchOptions& options) {
 
 int measureVacf(Config config, std::int64_t warmup, std::int64_t steps, std::int64_t lags) {
   if (!config.colloids.enabled()) config.colloids.count = 1;
-  config.validate();
+  validate(config);
   const VacfResult r = measureColloidVacf(config, warmup, steps, lags);
   const double dt = config.solvent.dt;
   std::printf("# %s\n# VACF of %zu colloid(s), %lld collision steps after %lld warm-up; time: t0, vacf: a0^2/t0^2\n",
@@ -93,7 +95,7 @@ int measurePotential(const Config& config) {
   for (double eps : depths) {
     Config c = config;
     c.colloids.epsCC = eps;
-    pots.push_back(c.makePairPotential());
+    pots.push_back(pairPotential(c.colloids));
   }
   const ColloidParams& p = config.colloids;
   std::printf("# %s\n# double-Yukawa pair potential phi(r), kT, r in a0: sigma = %g, r_m = %g, k_R = %g, k_A = %g, "

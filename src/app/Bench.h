@@ -1,6 +1,6 @@
 #pragma once
 // `clogsim bench srd`: the speed and memory figures of the SRD solvent.
-#include "io/Config.h"
+#include "sim/Config.h"
 
 namespace clogsim {
 

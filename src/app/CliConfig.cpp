@@ -1,3 +1,5 @@
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "app/CliConfig.h"
 
 #include <CLI/CLI.hpp>
@@ -15,15 +17,15 @@ void addConfigOptions(CLI::App* app, CommonOptions& o) {
 }
 
 void applyOptions(Config& c, const CommonOptions& o) {
-  for (const std::string& f : o.configFiles) c.loadFile(f);
-  for (const std::string& s : o.sets) c.set(s);
+  for (const std::string& f : o.configFiles) loadConfigFile(c, f);
+  for (const std::string& s : o.sets) applySetting(c, s);
   if (o.threads >= 0) c.run.threads = o.threads;
 }
 
 Config resolveConfig(const CommonOptions& o) {
   Config c;
   applyOptions(c, o);
-  c.validate();
+  validate(c);
   configureThreads(c.run.threads);
   return c;
 }

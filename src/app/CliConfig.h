@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "io/Config.h"
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
+#include "sim/Config.h"
 
 namespace CLI {
 class App;

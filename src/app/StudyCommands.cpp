@@ -1,3 +1,5 @@
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "app/StudyCommands.h"
 
 #include <signal.h>
@@ -70,8 +72,8 @@ int calibrate(const CommonOptions& opts, const std::string& output, int colloids
   if (!c.colloids.enabled()) c.colloids.count = colloids;
   c.colloids.wall = WallMode::Repulsive;
   c.flow.meanVelocity = c.flow.peclet = 0.0;
-  c.set("solvent.body_force=0");
-  c.validate();
+  applySetting(c, "solvent.body_force=0");
+  validate(c);
   if (tauDSeconds <= 0.0) throw ConfigError("--tau-d-seconds must be > 0");
   if (fs::exists(output) && fs::is_directory(output)) throw IoError("'" + output + "' is a folder, not a file");
   const VacfResult r = measureColloidVacf(c, warmup, steps, lags);
@@ -165,7 +167,7 @@ Study readStudy(const std::string& path) {
     o.sets.insert(o.sets.end(), r.sets.begin(), r.sets.end());
     try {
       applyOptions(c, o);
-      c.validate();
+      validate(c);
     } catch (const ConfigError& e) {
       throw ConfigError("study file '" + path + "', run '" + r.name + "': " + e.what());
     }
@@ -287,7 +289,7 @@ int darcy(const std::vector<std::string>& runs, const std::string& output) {
     const fs::path cfgPath = fs::path(dir) / "config.toml";
     if (!fs::is_regular_file(cfgPath)) throw IoError("'" + dir + "' is not a run folder (no config.toml)");
     Config c;
-    c.loadFile(cfgPath.string());
+    loadConfigFile(c, cfgPath.string());
     const CsvTable t = CsvTable::read((fs::path(dir) / "timeseries.csv").string());
     const auto& step = t.column("step");
     const auto& flux = t.column("flux");
@@ -327,10 +329,10 @@ int darcy(const std::vector<std::string>& runs, const std::string& output) {
     } else {
       const double span = static_cast<double>(c.run.steps - c.run.warmup) * c.solvent.dt;
       const double thermal =
-          std::sqrt(c.solvent.kT / (c.solvent.mass * static_cast<double>(c.solventParticleCount())));
+          std::sqrt(c.solvent.kT / (c.solvent.mass * static_cast<double>(solventParticleCount(c))));
       err = c.box.lx * thermal * std::sqrt(std::max(1.0, 2.0 * tauSteps * c.solvent.dt / std::max(span, 1e-9)));
     }
-    const double gradient = c.solvent.density * c.solvent.mass * c.solvent.bodyForce;
+    const double gradient = c.solvent.density * c.solvent.mass * bodyForce(c);
     if (!(gradient > 0.0) || !(sum / static_cast<double>(n) > 0.0))
       throw IoError("'" + dir + "': the pressure gradient and the mean flux must be > 0 for a log-log fit");
     pts.push_back({dir, gradient, sum / static_cast<double>(n), err});
@@ -435,10 +437,10 @@ int StudyCommands::run() {
   if (*o.k0) {
     Config c = resolveConfig(o.k0Opts);
     if (c.flow.k0 == K0Source::Analytic) c.flow.k0 = K0Source::Reference;
-    c.validate();
+    validate(c);
     const CleanFlow k = cleanChannelFlow(c, ::isatty(STDERR_FILENO));
     std::printf("k0 = %.6g +- %.2g a0/t0 (%s, %lld steps; analytic slit %.6g)\n", k.k0, k.error, k.source,
-                static_cast<long long>(k.steps), c.driving().meanVelocity);
+                static_cast<long long>(k.steps), driving(c).meanVelocity);
     std::printf("use: --set flow.k0=given --set flow.k0_value=%.8g\n", k.k0);
     return 0;
   }

@@ -12,12 +12,15 @@
 #include <optional>
 #include <sstream>
 
+#include "io/ConfigFile.h"
+#include "io/ConfigKeys.h"
+#include "io/ConfigValidation.h"
 #include "app/Bench.h"
 #include "app/CliConfig.h"
 #include "app/StudyCommands.h"
 #include "core/Threads.h"
 #include "io/Checkpoint.h"
-#include "io/Config.h"
+#include "sim/Config.h"
 #include "core/Files.h"
 #include "io/StateDigest.h"
 #include "sim/Simulation.h"
@@ -66,7 +69,7 @@ bool restartMayChange(const std::string& key) {
 // "section.key = value" lines of a config, without unit comments.
 std::vector<std::pair<std::string, std::string>> configLines(const Config& c) {
   std::vector<std::pair<std::string, std::string>> v;
-  std::istringstream in(c.toToml());
+  std::istringstream in(toToml(c));
   std::string line, section;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
@@ -85,10 +88,10 @@ std::vector<std::pair<std::string, std::string>> configLines(const Config& c) {
 // top; the command line may only change restartMayChange() keys.
 Config restartConfig(const CheckpointData& d, const std::string& ckpt, const CommonOptions& o) {
   Config saved;
-  saved.loadText(d.configToml, ckpt);
+  loadConfigText(saved, d.configToml, ckpt);
   Config c = saved;
   applyOptions(c, o);
-  c.validate();
+  validate(c);
   const auto a = configLines(saved), b = configLines(c);
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
     if (a[i].second != b[i].second && !restartMayChange(a[i].first))
@@ -406,7 +409,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*keys) {
-      for (const std::string& line : Config::describeKeys()) std::printf("%s\n", line.c_str());
+      for (const std::string& line : config::describeKeys()) std::printf("%s\n", line.c_str());
       return 0;
     }
     if (*benchColloidsCmd) return benchColloids(resolveConfig(benchOpts), benchParams);
@@ -472,7 +475,7 @@ int main(int argc, char** argv) {
         std::printf("%s: %lld steps of %zu particles in %.1f s (%.1f M particle-steps/s)\n", outputDir.c_str(),
                     static_cast<long long>(s.steps), sim.state().solvent.size(), s.seconds,
                     s.particleStepsPerSecond / 1e6);
-        if (config.box.walls() && config.solvent.bodyForce != 0.0 && s.steady)
+        if (config.box.walls() && bodyForce(config) != 0.0 && s.steady)
           std::printf("viscosity from the Poiseuille fit: %.4f +- %.4f (analytic %.4f, %+.2f %%), wall slip %.4f / %.4f +- %.4f\n",
                       s.fit.viscosity, s.viscosityError, s.analyticViscosity,
                       100.0 * (s.fit.viscosity / s.analyticViscosity - 1.0), s.fit.slipLow, s.fit.slipHigh, s.slipError);

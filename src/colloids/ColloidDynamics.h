@@ -9,9 +9,10 @@
 // reading (colloids.wall = sticky) a bound disc never moves again; on the
 // sliding reading (sticky_sliding: an infinitely deep well in x, nothing in
 // y) it keeps its x and moves along y under the y components of every force,
-// so bound discs drift with the flow until they meet a deposit. Forces: the double-Yukawa pair potential between colloids
-// (cell list), the wall potential, and the 48-24 colloid-solvent repulsion of
-// reach r_cs = 2^(1/24) s. Pair forces are applied with exactly opposite
+// so bound discs drift with the flow until they meet a deposit
+// (WallBinding.h). Forces: the double-Yukawa pair potential between colloids
+// and the wall potential (PairForces.h), and the 48-24 colloid-solvent
+// repulsion of reach r_cs = 2^(1/24) s. Pair forces are applied with exactly opposite
 // signs, so momentum is exchanged exactly between colloids and solvent.
 //
 // Two time scales (r-RESPA, Tuckerman-Berne-Martyna). The pair well and the
@@ -43,14 +44,15 @@
 // Nothing can then enter a colloid's shell unseen, and the 48-24 wall (400 kT
 // at r = 1.2) keeps solvent out of the core.
 //
-// The look-up uses a grid of unit cells listing every colloid whose disc of
-// radius r_cs + margin + skinCap overlaps the cell (skinCap = 1 a0, i.e. a
+// The look-up uses the fixed unit cells of the solvent's cell list, each
+// listing every colloid whose disc of radius r_cs + margin + skinCap overlaps
+// the cell (ReachList.h) (skinCap = 1 a0, i.e. a
 // speed of 10 a0/t0; faster particles, never seen in practice, are checked
 // against every colloid). The same lists serve the colloid-solvent forces
 // during the interval. Everything here runs on one thread in a fixed order,
 // so it is deterministic; it takes a few thousand particles per interval.
 //
-// Sub-cycling of fast solvent particles. The 48-24 wall has the length scale
+// Sub-cycling of fast solvent particles (SolventSubcycling.h). The 48-24 wall has the length scale
 // l = s/48 (0.027 a0): a particle meeting it at relative speed u oscillates
 // at omega ~ u / l, and velocity Verlet needs h omega < 2 (at dt_MD = 0.01,
 // u < ~5 a0/t0; beyond, the particle is shot into the core and the run blows
@@ -88,22 +90,30 @@
 // any point a near particle reaches, substep positions included (every
 // colloid within r_cs of it has moved at most `margin` from a start position
 // within r_cs + margin, so it is listed in that point's cell).
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "colloids/ColloidParams.h"
 #include "colloids/Colloids.h"
 #include "colloids/DoubleYukawa.h"
+#include "colloids/NearSolvent.h"
+#include "colloids/PairForces.h"
+#include "colloids/ReachList.h"
 #include "colloids/SolventRepulsion.h"
+#include "colloids/SolventSubcycling.h"
+#include "colloids/WallBinding.h"
 #include "colloids/WallPotential.h"
-#include "io/Config.h"
-#include "solvent/SolventParticles.h"
+#include "geometry/Channel.h"
+#include "solvent/CellList.h"
+#include "solvent/SolventParams.h"
 
 namespace clogsim {
 
 class ColloidDynamics {
  public:
-  explicit ColloidDynamics(const Config& config);
+  /// `bodyForce`: the acceleration g along +y that the near solvent feels, a0/t0^2.
+  ColloidDynamics(const Channel& channel, const SolventParams& solvent, const ColloidParams& colloids,
+                  double bodyForce);
 
   const DoubleYukawa& pair() const { return pair_; }
   const SolventRepulsion& solventRepulsion() const { return cs_; }
@@ -117,16 +127,15 @@ class ColloidDynamics {
   /// the interval (then it must be integrated by integrate()).
   bool isNear(double x, double y, double vx, double vy) const {
     const double v2 = vx * vx + vy * vy;
-    const std::size_t k = cellIndex(x, y);
-    if (cellStart_[k] == cellStart_[k + 1] && v2 * dtc_ * dtc_ <= fastTravel2_) return false;  // the common case
+    if (reach_.none(x, y) && v2 * dtc_ * dtc_ <= fastTravel2_) return false;  // the common case
     return isNearSlow(x, y, std::sqrt(v2));
   }
-  /// N_MD velocity-Verlet steps of the colloids and the near solvent
-  /// particles `near` (indices into p). `mdStep`: MD steps done before.
+  /// N_MD steps of the colloids and the near solvent particles `near`
+  /// (indices into p). `mdStep`: MD steps done before.
   void integrate(Colloids& c, SolventParticles& p, const std::vector<std::uint32_t>& near, std::int64_t mdStep);
 
   /// Potential energy of the colloids: pairs and walls, kT.
-  double colloidEnergy(const Colloids& c) const;
+  double colloidEnergy(const Colloids& c) const { return fast_.energy(c); }
   /// Colloid-solvent potential energy, all pairs (for tests), kT.
   double couplingEnergy(const Colloids& c, const SolventParticles& p) const;
 
@@ -136,94 +145,42 @@ class ColloidDynamics {
   double margin() const { return margin_; }
   /// Sub-cycled particle-steps (near solvent particles advanced in k > 1
   /// substeps in one MD step), the substeps they took, and the largest k.
-  std::int64_t substeppedParticles() const { return subParticleSteps_; }
-  std::int64_t substeps() const { return subSteps_; }
-  int maxSubstepsUsed() const { return maxK_; }
+  std::int64_t substeppedParticles() const { return subcycling_.particleSteps(); }
+  std::int64_t substeps() const { return subcycling_.totalSubsteps(); }
+  int maxSubstepsUsed() const { return subcycling_.largestK(); }
   /// Cap on k (default kMaxSubsteps); 1 switches sub-cycling off (for tests).
-  void setMaxSubsteps(int k) { maxSubsteps_ = k < 1 ? 1 : k; }
-  static constexpr int kMaxSubsteps = 64;
-  /// Substeps per repulsion length s/48 of travel, once sub-cycled.
-  static constexpr double kSubstepsPerLength = 2.0;
+  void setMaxSubsteps(int k) { subcycling_.setMaxSubsteps(k); }
+  static constexpr int kMaxSubsteps = SolventSubcycling::kMaxSubsteps;
 
  private:
-  /// |v|^2 above which a near solvent particle is taken as a numerical blow-up, (a0/t0)^2.
-  static constexpr double kBlowUpSpeed2 = 1.0e4;
-  [[noreturn]] void blowUp(const Colloids& c, std::uint32_t particle, double x, double y, double vx, double vy,
-                           std::int64_t mdStep) const;
-  std::size_t cellIndex(double x, double y) const {
-    int ix = static_cast<int>(x), iy = static_cast<int>(y);
-    ix = ix < 0 ? 0 : (ix >= lx_ ? lx_ - 1 : ix);
-    iy = iy < 0 ? 0 : (iy >= ly_ ? ly_ - 1 : iy);
-    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(lx_) + static_cast<std::size_t>(ix);
-  }
-  void separation(double x1, double y1, double x2, double y2, double& dx, double& dy) const {
-    dx = x1 - x2;
-    dy = Box::minimumImage(y1 - y2, ly_);
-    if (!walls_) dx = Box::minimumImage(dx, lx_);
-  }
   bool isNearSlow(double x, double y, double speed) const;
-  /// f(i, dx, dy, r2) for every colloid i in the reach list of the cell of
-  /// (x, y), with (dx, dy) the separation from colloid i to the point.
-  template <class F>
-  void forListedColloids(const Colloids& c, double x, double y, F&& f) const {
-    const std::size_t k = cellIndex(x, y);
-    for (std::uint32_t e = cellStart_[k]; e < cellStart_[k + 1]; ++e) {
-      const std::uint32_t i = entries_[e];
-      double dx, dy;
-      separation(x, y, c.x[i], c.y[i], dx, dy);
-      f(i, dx, dy, dx * dx + dy * dy);
-    }
-  }
-  /// Pair and wall forces on the colloids ("fast"), into fastX_, fastY_.
-  void computeFastForces(const Colloids& c);
-  /// Colloid-solvent forces: on the near solvent (sfx_, sfy_) and on the colloids (slowX_, slowY_).
+  // The steps of one MD step, in order (integrate() is the recipe).
+  void kickColloids(const std::vector<double>& fx, const std::vector<double>& fy, double dt, Colloids& c) const;
+  void innerSteps(Colloids& c, std::int64_t mdStep);
+  void advanceNearSolvent(const Colloids& c, const std::vector<std::uint32_t>& near, std::int64_t mdStep);
+  void applyImpulseCorrections(Colloids& c);
+  void halfKickNearSolvent();
+  /// Colloid-solvent forces: on the near solvent (into near_) and on the colloids (slowX_, slowY_).
   void computeSlowForces(const Colloids& c);
-  void colloidPairForces(const Colloids& c);
-  /// Force on a solvent particle at (x, y) from the colloids at their current
-  /// positions; adds w times each pair's force on the particle to dpx_, dpy_ of
-  /// that colloid.
-  void pairImpulse(const Colloids& c, double x, double y, double w, double& fx, double& fy);
-  /// k for a near particle at (x, y) about to take an MD step with velocity v in
-  /// the repulsion energy phi, meeting the colloids closer than sqrt(gate2) (the
-  /// rule in the header comment); 1 = an ordinary step.
-  int substepsFor(const Colloids& c, double x, double y, double vx, double vy, double phi, double gate2) const;
-  /// The sub-cycled MD step of gathered near particle j (ksub_[j] > 1), up to
-  /// its final half-kick.
-  void substep(const Colloids& c, std::size_t j, std::uint32_t particle, std::int64_t mdStep);
+  void checkMargin(const Colloids& c);
 
-  Box box_;
-  int lx_, ly_;
-  bool walls_;
+  Channel channel_;
   double dtc_, h_, g_, mSolvent_;
   int nmd_, inner_;
   double epsCC_;
-  bool sliding_ = false;        // sticky wall, sliding reading: bound discs move along y
-  double externalForce_ = 0.0;  // on every disc along +y, kT/a0
   DoubleYukawa pair_;
   SolventRepulsion cs_;
   WallPotential wall_;
+  WallBinding binding_;
+  PairForces fast_;
+  CellList cells_;
+  ReachList reach_;
+  SolventSubcycling subcycling_;
   double skinCap_ = 1.0, margin_ = 0.05, fastTravel2_ = 0.0;
-  std::vector<std::uint32_t> cellStart_, entries_, cellFill_;
   const Colloids* listed_ = nullptr;  // colloids of the reach lists
   std::vector<double> x0_, y0_;       // colloid positions at the start of the interval
   std::vector<double> fastX_, fastY_, slowX_, slowY_;  // colloid forces: pairs + walls, solvent
-  // near solvent, gathered
-  std::vector<double> sx_, sy_, svx_, svy_, sfx_, sfy_;
-  // at the last force evaluation: squared distance to the closest listed colloid, 48-24 energy
-  std::vector<double> srmin2_, sphi_;
-  // sub-cycling: k per near particle for the current MD step, the particles
-  // with k > 1, and the impulse corrections of the colloids for this step
-  std::vector<int> ksub_;
-  std::vector<std::uint8_t> cand_;
-  std::vector<std::uint32_t> fast_;
-  std::vector<double> dpx_, dpy_;
-  double subLength_ = 0.0, gateSlack_ = 0.0;
-  int maxSubsteps_ = kMaxSubsteps, maxK_ = 1;
-  std::int64_t subParticleSteps_ = 0, subSteps_ = 0;
-  // colloid cell list
-  int ccx_ = 1, ccy_ = 1;
-  bool brute_ = true;
-  std::vector<int> head_, next_;
+  NearSolvent near_;
   std::int64_t violations_ = 0, intervals_ = 0, nearSum_ = 0;
 };
 

@@ -8,15 +8,19 @@
 // again, elsewhere, so that the solvent count stays N_f and nobody starts
 // inside a repulsive shell.
 #include "colloids/Colloids.h"
-#include "io/Config.h"
+#include <cstdint>
+
+#include "colloids/ColloidParams.h"
+#include "core/Box.h"
 #include "solvent/SolventParticles.h"
 
 namespace clogsim {
 
-/// Inserts config.colloidCount() discs; throws ConfigError if they do not fit.
-Colloids insertColloids(const Config& config);
+/// Inserts discCount(p, box area) discs, their draws keyed by `seed`; throws
+/// ConfigError if they do not fit.
+Colloids insertColloids(const Box& box, const SolventParams& solvent, const ColloidParams& p, std::uint64_t seed);
 
 /// Re-draws solvent particles that lie within `reach` of a colloid centre.
-void relocateSolvent(const Config& config, const Colloids& colloids, double reach, SolventParticles& p);
+void relocateSolvent(const Box& box, std::uint64_t seed, const Colloids& colloids, double reach, SolventParticles& p);
 
 }  // namespace clogsim

@@ -2,7 +2,10 @@
 // Parameters of the MD colloids (SPEC section 3, "Colloids"). Units: a0 = m =
 // kT = 1, time t0 = a0 sqrt(m/kT). Colloids are off unless area_fraction or
 // count is set.
+#include <cstddef>
 #include <cstdint>
+
+#include "solvent/SolventParams.h"
 
 namespace clogsim {
 
@@ -40,5 +43,10 @@ struct ColloidParams {
   /// Whether touching a wall binds a disc for good (both sticky readings).
   bool stickyWall() const { return wall == WallMode::Sticky || wall == WallMode::StickySliding; }
 };
+
+/// colloids.count, else area_fraction * area / (pi sigma^2 / 4), rounded; area in a0^2.
+std::size_t discCount(const ColloidParams& p, double area);
+/// M: colloids.mass, else the mass of the displaced fluid, rho pi sigma^2 / 4 (rho = M_f m).
+double discMass(const ColloidParams& p, const SolventParams& solvent);
 
 }  // namespace clogsim

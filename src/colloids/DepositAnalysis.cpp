@@ -6,11 +6,11 @@
 
 namespace clogsim {
 
-DepositAnalysis::DepositAnalysis(const Config& config)
-    : box_(config.box), segments_(config.colloids.coverageSegments) {
-  const DoubleYukawa pair = config.makePairPotential();
+DepositAnalysis::DepositAnalysis(const Box& box, const ColloidParams& colloids)
+    : box_(box), segments_(colloids.coverageSegments) {
+  const DoubleYukawa pair = pairPotential(colloids);
   bondDistance_ = pair.bondDistance();
-  touch_ = WallPotential(config.colloids.wall, 0.5 * config.colloids.diameter, config.colloids.epsCS, pair)
+  touch_ = WallPotential(colloids.wall, 0.5 * colloids.diameter, colloids.epsCS, pair)
                .touchDistance();
 }
 

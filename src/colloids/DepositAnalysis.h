@@ -1,5 +1,5 @@
 #pragma once
-// Deposit bookkeeping (issue 3): turns colloid positions into bonds,
+// Deposit bookkeeping: turns colloid positions into bonds,
 // clusters and deposits.
 //   * bond: two discs closer than the outer half-depth point of the pair well
 //     (DoubleYukawa::bondDistance(), e.g. 3.22 a0 for the default shape);
@@ -23,7 +23,8 @@
 #include "colloids/Colloids.h"
 #include "colloids/DoubleYukawa.h"
 #include "colloids/WallPotential.h"
-#include "io/Config.h"
+#include "colloids/ColloidParams.h"
+#include "core/Box.h"
 
 namespace clogsim {
 
@@ -46,7 +47,7 @@ struct DepositSummary {
 
 class DepositAnalysis {
  public:
-  explicit DepositAnalysis(const Config& config);
+  DepositAnalysis(const Box& box, const ColloidParams& colloids);
   DepositSummary analyse(const Colloids& c) const;
 
   /// Cross-sections sampled per a0 along y for the open width.

@@ -41,4 +41,8 @@ DoubleYukawa::DoubleYukawa(double sigma, double rMin, double kR, double kA, doub
   rBond_ = 0.5 * (lo + hi);
 }
 
+DoubleYukawa pairPotential(const ColloidParams& p) {
+  return DoubleYukawa(p.diameter, p.diameter + p.wellGap, p.kRepulsive, p.kAttractive, p.cutoff, p.epsCC);
+}
+
 }  // namespace clogsim

@@ -22,6 +22,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "colloids/ColloidParams.h"
+
 namespace clogsim {
 
 class DoubleYukawa {
@@ -62,5 +64,10 @@ class DoubleYukawa {
   double sigma_, rm_, kR_, kA_, rc_, rc2_;
   double epsR_ = 0, epsA_ = 0, shift_ = 0, forceCut_ = 0, rBond_ = 0;
 };
+
+/// The pair potential of colloids.*: the well of depth eps_cc at sigma +
+/// well_gap with the ranges k_R, k_A, shifted to zero force at the cut-off.
+/// Throws std::invalid_argument if that shape has no minimum.
+DoubleYukawa pairPotential(const ColloidParams& p);
 
 }  // namespace clogsim

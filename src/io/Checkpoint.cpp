@@ -1,3 +1,5 @@
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "io/Checkpoint.h"
 
 #include <fcntl.h>
@@ -205,7 +207,7 @@ void Checkpoint::write(const std::string& path, const State& s, const NamedArray
       writeScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, s.step, path);
       writeScalarAttr<double>(file, "time", H5T_NATIVE_DOUBLE, s.time(), path);
       writeStringAttr(file, "program", versionString(), path);
-      writeStringAttr(file, "config", s.config.toToml(), path);
+      writeStringAttr(file, "config", toToml(s.config), path);
       {
         Hid g(H5Gcreate2(file, "solvent", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
         if (!g.ok()) fail(path, "cannot create group /solvent");

@@ -11,13 +11,13 @@ namespace clogsim {
 
 double slowestModeLifetime(const Config& c) {
   const double w = c.box.lx;
-  return w * w / (units::pi * units::pi * c.driving().viscosity);
+  return w * w / (units::pi * units::pi * driving(c).viscosity);
 }
 
 CleanFlow cleanChannelFlow(const Config& config, bool progressOn) {
   CleanFlow out;
   switch (config.flow.k0) {
-    case K0Source::Analytic: out.k0 = config.driving().meanVelocity; return out;
+    case K0Source::Analytic: out.k0 = driving(config).meanVelocity; return out;
     case K0Source::Given:
       out.k0 = config.flow.k0Value;
       out.source = "given";
@@ -49,7 +49,7 @@ CleanFlow cleanChannelFlow(const Config& config, bool progressOn) {
   }
   progress.finish();
   out.k0 = samples > 0 ? sum / static_cast<double>(samples) : 0.0;
-  const double thermal = std::sqrt(c.solvent.kT / (c.solvent.mass * static_cast<double>(c.solventParticleCount())));
+  const double thermal = std::sqrt(c.solvent.kT / (c.solvent.mass * static_cast<double>(solventParticleCount(c))));
   out.error = thermal * std::sqrt(2.0 * tauSteps / static_cast<double>(averaged));
   out.steps = relax + averaged;
   out.source = "reference";

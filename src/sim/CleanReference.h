@@ -15,7 +15,7 @@
 // which is the `error` reported.
 #include <cstdint>
 
-#include "io/Config.h"
+#include "sim/Config.h"
 
 namespace clogsim {
 

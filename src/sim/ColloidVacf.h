@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "io/Config.h"
+#include "sim/Config.h"
 
 namespace clogsim {
 

@@ -8,8 +8,13 @@
 namespace clogsim {
 
 Integrator::Integrator(const Config& config)
-    : config_(config), collision_(config.box, config.solvent), sorter_(config.box) {
-  if (config.colloids.enabled()) dynamics_ = std::make_unique<ColloidDynamics>(config);
+    : config_(config),
+      g_(bodyForce(config)),
+      channel_(config.box),
+      cells_(channel_),
+      collision_(channel_, config.solvent) {
+  if (config.colloids.enabled())
+    dynamics_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
 }
 
 GridShift Integrator::gridShift(std::uint64_t step) const {
@@ -20,8 +25,7 @@ GridShift Integrator::gridShift(std::uint64_t step) const {
 
 void Integrator::step(State& state) {
   SolventParticles& p = state.solvent;
-  const Box& box = config_.box;
-  const StreamParams sp{config_.solvent.dt, config_.solvent.bodyForce};
+  const StreamParams sp{config_.solvent.dt, g_};
   const GridShift shift = gridShift(state.step);
   const std::size_t n = p.size();
   const auto sn = static_cast<std::ptrdiff_t>(n);
@@ -39,7 +43,7 @@ void Integrator::step(State& state) {
       SrdCollision::chunkRange(k, n, b, e);
       if (!md) {
         for (std::size_t i = b; i < e; ++i) {
-          streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], box, sp);
+          streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], channel_, sp);
           collision_.bin(k, p, i, shift);
         }
         continue;
@@ -51,7 +55,7 @@ void Integrator::step(State& state) {
           near.push_back(static_cast<std::uint32_t>(i));
           continue;
         }
-        streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], box, sp);
+        streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], channel_, sp);
         collision_.bin(k, p, i, shift);
       }
     }
@@ -81,12 +85,13 @@ void Integrator::step(State& state) {
   if (failure) std::rethrow_exception(failure);
   ++state.step;
   const int every = config_.solvent.sortInterval;
-  if (every > 0 && state.step % static_cast<std::uint64_t>(every) == 0) sorter_.sort(p);
+  if (every > 0 && state.step % static_cast<std::uint64_t>(every) == 0) cells_.sort(p);
 }
 
 double Integrator::bytesPerParticle(std::size_t particles) const {
-  const double perParticle = static_cast<double>(SolventParticles::bytesPerParticle() + sorter_.bytesPerParticle());
-  return perParticle + static_cast<double>(collision_.bytes()) / static_cast<double>(particles);
+  const double perParticle = static_cast<double>(SolventParticles::bytesPerParticle() + CellList::sortBytesPerParticle());
+  const double perCell = static_cast<double>(collision_.bytes() + cells_.fixedCellCount() * CellList::sortBytesPerCell());
+  return perParticle + perCell / static_cast<double>(particles);
 }
 
 }  // namespace clogsim

@@ -19,7 +19,7 @@
 
 #include "colloids/ColloidDynamics.h"
 #include "sim/State.h"
-#include "solvent/CellSort.h"
+#include "solvent/CellList.h"
 #include "solvent/SrdCollision.h"
 
 namespace clogsim {
@@ -42,8 +42,10 @@ class Integrator {
 
  private:
   Config config_;
+  double g_;  ///< body force along +y, a0/t0^2
+  Channel channel_;
+  CellList cells_;  ///< the fixed grid's side of the cell list: the sort
   SrdCollision collision_;
-  CellSort sorter_;
   std::unique_ptr<ColloidDynamics> dynamics_;
   std::vector<std::uint32_t> near_[SrdCollision::kChunks];  // near solvent of each chunk
   std::vector<std::uint32_t> nearAll_;

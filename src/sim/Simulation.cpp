@@ -12,6 +12,7 @@
 #include "colloids/DepositAnalysis.h"
 #include "core/Units.h"
 #include "core/Files.h"
+#include "io/ConfigFile.h"
 #include "sim/CleanReference.h"
 #include "sim/Progress.h"
 #include "sim/SettleDetector.h"
@@ -96,10 +97,10 @@ double poiseuilleVelocity(double x, double lx, double g, double nu) { return g *
 Simulation::Simulation(const Config& config) : state_(makeInitialState(config)), integrator_(config) {}
 
 Simulation::Simulation(const Config& config, CheckpointData restored) : integrator_(config) {
-  if (restored.solvent.size() != config.solventParticleCount())
+  if (restored.solvent.size() != solventParticleCount(config))
     throw IoError("checkpoint holds " + std::to_string(restored.solvent.size()) + " solvent particles, its config " +
-                  std::to_string(config.solventParticleCount()));
-  const std::size_t colloids = config.colloids.enabled() ? config.colloidCount() : 0;
+                  std::to_string(solventParticleCount(config)));
+  const std::size_t colloids = config.colloids.enabled() ? colloidCount(config) : 0;
   if (restored.colloids.size() != colloids)
     throw IoError("checkpoint holds " + std::to_string(restored.colloids.size()) + " colloids, its config " +
                   std::to_string(colloids));
@@ -219,7 +220,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   std::unique_ptr<DepositAnalysis> deposits;
   std::unique_ptr<CsvAppender> coverage;
   if (c.colloids.enabled()) {
-    deposits = std::make_unique<DepositAnalysis>(c);
+    deposits = std::make_unique<DepositAnalysis>(c.box, c.colloids);
     const std::string coveragePath = (dir / "coverage.csv").string();
     if (c.box.walls())
       coverage = restarted_ ? std::make_unique<CsvAppender>(coveragePath, startStep)
@@ -230,7 +231,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
                                       " segments along y covered by discs on the wall (wall 0: x = 0, wall 1: x "
                                       "= Lx)\nstep,wall,coverage...\n");
   }
-  writeFileAtomic((dir / "config.toml").string(), provenanceComment() + "\n" + c.toToml());
+  writeFileAtomic((dir / "config.toml").string(), provenanceComment() + "\n" + toToml(c));
   // The deposit states of the colloids, by id; counts deposited -> free since the last call.
   auto trackDetachments = [&](const DepositSummary& d) {
     const Colloids& col = state_.colloids;
@@ -332,7 +333,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   if (sum.stoppedBySignal) return sum;  // profile and summary are written by the run that finishes
   sum.analyticViscosity = analyticNu(c.solvent);
   sum.meanTemperature = tempRows > 0 ? tempSum / tempRows : 0.0;
-  const double g = c.solvent.bodyForce;
+  const double g = bodyForce(c);
 
   if (profile.samples() > 0) {
     sum.fit = profile.fit(g);
@@ -380,7 +381,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
        << hookSeconds[k] << " s\n";
   if (!sum.settled.empty())
     os << "stopped at step " << state_.step << " of " << total << ": settled (" << sum.settled << ")\n";
-  os << c.driving().text() << k0Comment(k0).substr(2);
+  os << driving(c).text() << k0Comment(k0).substr(2);
   if (kRows > 0) os << "mean k/k0 after warm-up: " << kSum / kRows << " over " << kRows << " rows\n";
   os << "mean temperature after warm-up: " << sum.meanTemperature << " kT (target " << c.solvent.kT << ")\n"
      << "analytic kinematic viscosity: " << sum.analyticViscosity << " a0^2/t0\n";

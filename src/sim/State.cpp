@@ -12,7 +12,7 @@ namespace clogsim {
 State makeInitialState(const Config& config) {
   State s;
   s.config = config;
-  const std::size_t n = config.solventParticleCount();
+  const std::size_t n = solventParticleCount(config);
   SolventParticles& p = s.solvent;
   p.resize(n);
   const double sd = std::sqrt(config.solvent.kT / config.solvent.mass);
@@ -46,14 +46,14 @@ State makeInitialState(const Config& config) {
     p.vy[i] -= my;
   }
   if (config.colloids.enabled()) {
-    s.colloids = insertColloids(config);
+    s.colloids = insertColloids(config.box, config.solvent, config.colloids, config.run.seed);
     const SolventRepulsion cs(config.colloids.epsCS, config.colloids.sigmaCS);
-    relocateSolvent(config, s.colloids, cs.reach(), p);
+    relocateSolvent(config.box, config.run.seed, s.colloids, cs.reach(), p);
   }
   // Optionally start on the steady clean-slit profile of the driving, so that
   // k/k0 starts at 1 instead of spinning up over W^2/(pi^2 nu).
   if (config.flow.initialFlow == InitialFlow::Poiseuille && config.box.walls()) {
-    const double nu = config.driving().viscosity, g = config.solvent.bodyForce;
+    const double nu = driving(config).viscosity, g = bodyForce(config);
     auto profile = [&](double x) { return g * x * (lx - x) / (2.0 * nu); };
     for (std::size_t i = 0; i < n; ++i) p.vy[i] += profile(p.x[i]);
     for (std::size_t i = 0; i < s.colloids.size(); ++i) s.colloids.vy[i] = profile(s.colloids.x[i]);

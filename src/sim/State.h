@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "colloids/Colloids.h"
-#include "io/Config.h"
+#include "sim/Config.h"
 #include "solvent/SolventParticles.h"
 
 namespace clogsim {

@@ -58,26 +58,23 @@ Driving statedDriving(const DrivingInputs& in) {
   return d;
 }
 
-DrivingReport resolveDriving(const SolventParams& s, const DrivingInputs& in) {
+DrivingReport resolveDriving(const SolventParams& s, const DrivingInputs& in, const Channel& channel) {
   DrivingReport r;
   r.stated = statedDriving(in);
   r.viscosity = srd_theory::kinematicViscosity(s.density, s.kT, s.mass, s.dt, units::degToRad(s.alphaDeg));
-  const double w2 = in.width * in.width;
+  const double w2 = channel.lx() * channel.lx();
   switch (r.stated) {
     case Driving::MeanVelocity: r.meanVelocity = in.meanVelocity; break;
     case Driving::Peclet:
       r.meanVelocity = in.colloidDiffusion > 0.0 ? in.peclet * in.colloidDiffusion / in.colloidRadius : 0.0;
       break;
-    case Driving::BodyForce:
-    case Driving::None: {
-      const double g = r.stated == Driving::BodyForce ? in.statedBodyForce : s.bodyForce;
-      r.meanVelocity = g * w2 / (12.0 * r.viscosity);
-    } break;
+    case Driving::BodyForce: r.meanVelocity = channel.cleanMeanVelocity(in.statedBodyForce, r.viscosity); break;
+    case Driving::None: r.meanVelocity = 0.0; break;
   }
-  r.bodyForce = 12.0 * r.viscosity * r.meanVelocity / w2;
+  r.bodyForce = channel.bodyForceFor(r.meanVelocity, r.viscosity);
   if (r.stated == Driving::BodyForce) r.bodyForce = in.statedBodyForce;  // exactly as stated
-  if (r.stated == Driving::None) r.bodyForce = s.bodyForce;
-  r.maxVelocity = 1.5 * r.meanVelocity;
+  if (r.stated == Driving::None) r.bodyForce = 0.0;
+  r.maxVelocity = channel.peakToMean() * r.meanVelocity;
   r.peclet = in.colloidDiffusion > 0.0 ? r.meanVelocity * in.colloidRadius / in.colloidDiffusion : 0.0;
   r.reynolds = r.meanVelocity * in.colloidRadius / r.viscosity;
   r.mach = std::fabs(r.maxVelocity) / std::sqrt(2.0 * s.kT / s.mass);

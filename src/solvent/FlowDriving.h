@@ -1,17 +1,18 @@
 #pragma once
-// How a run is driven (issue 4): a run states exactly one of
+// How a run is driven: a run states exactly one of
 //   * the body force g (solvent.body_force, a0/t0^2; dP/dy = rho g),
 //   * the mean solvent velocity v (flow.mean_velocity, a0/t0),
 //   * the flow Peclet number Pe = v R / D (flow.peclet; R = sigma_cc / 2 and
 //     D the colloid diffusion coefficient flow.colloid_diffusion, a0^2/t0),
-// and the other two follow from the clean 2-D slit of width W = box.lx with
-// the analytic SRD viscosity nu (SPEC section 3):
+// and the other two follow from the clean channel (geometry/Channel.h: for
+// the slit of width W = box.lx) with the analytic SRD viscosity nu:
 //   v = g W^2 / (12 nu),   v_max = 3 v / 2 = g W^2 / (8 nu).
 // Reported with them: Re = v R / nu, Ma = v_max / c_s with the 2-D ideal-gas
 // sound speed c_s = sqrt(2 kT / m), and the body force the paper's round-pipe
 // formula g = 16 nu v / W^2 would have used for the same v (4/3 of ours).
 #include <string>
 
+#include "geometry/Channel.h"
 #include "solvent/SolventParams.h"
 
 namespace clogsim {
@@ -24,7 +25,6 @@ struct DrivingInputs {
   double peclet = 0.0;            ///< flow.peclet (0 = not stated)
   double colloidDiffusion = 0.0;  ///< D of one colloid in the capillary, a0^2/t0
   double colloidRadius = 1.5;     ///< R = sigma_cc / 2, a0
-  double width = 75.0;            ///< W = box.lx, a0
 };
 
 struct DrivingReport {
@@ -47,8 +47,7 @@ struct DrivingReport {
 /// keys if more than one is non-zero.
 Driving statedDriving(const DrivingInputs& in);
 
-/// Every driving number of a solvent and a stated driving. `bodyForce` is the
-/// effective body force when nothing derived is stated.
-DrivingReport resolveDriving(const SolventParams& solvent, const DrivingInputs& in);
+/// Every driving number of a solvent and a stated driving (all zero when none is).
+DrivingReport resolveDriving(const SolventParams& solvent, const DrivingInputs& in, const Channel& channel);
 
 }  // namespace clogsim

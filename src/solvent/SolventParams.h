@@ -27,7 +27,6 @@ struct SolventParams {
   double mass = 1.0;         ///< particle mass m
   double dt = 0.1;           ///< collision interval dt_c, t0
   double alphaDeg = 90.0;    ///< rotation angle, degrees, in (0, 180)
-  double bodyForce = 0.0;    ///< g: acceleration along +y, a0/t0^2 (dP/dy = rho g)
   bool gridShift = true;     ///< random grid shift each step
   bool virtualWallParticles = true;  ///< top up wall-cut cells to M
   WallFill wallFill = WallFill::Mirror;

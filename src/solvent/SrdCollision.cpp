@@ -8,21 +8,21 @@
 
 namespace clogsim {
 
-SrdCollision::SrdCollision(const Box& box, const SolventParams& params)
-    : grid_(box), params_(params) {
+SrdCollision::SrdCollision(const Channel& channel, const SolventParams& params)
+    : cells_(channel), params_(params) {
   const double alpha = units::degToRad(params.alphaDeg);
   cosA_ = std::cos(alpha);
   sinA_ = std::sin(alpha);
-  for (auto& s : sums_) s.assign(grid_.cellCount(), CellSums{0, 0, 0, 0});
-  rotation_.assign(grid_.cellCount(), CellRotation{0, 0, 1, 0});
-  wallRef_.assign(static_cast<std::size_t>(2 * grid_.rows()), WallReference{});
+  for (auto& s : sums_) s.assign(cells_.cellCount(), CellSums{0, 0, 0, 0});
+  rotation_.assign(cells_.cellCount(), CellRotation{0, 0, 1, 0});
+  wallRef_.assign(static_cast<std::size_t>(2 * cells_.rows()), WallReference{});
 }
 
 void SrdCollision::computeWallReferences() {
-  const int rows = grid_.rows(), ncx = grid_.columns();
+  const int rows = cells_.rows(), ncx = cells_.columns();
   const int w = std::min(params_.wallMirrorRows, (rows - 1) / 2);  // each row at most once
-  for (int side = 0; side < 2; ++side) {
-    const int column = side == 0 ? 0 : ncx - 1;
+  for (int wall = 0; wall < 2; ++wall) {
+    const int column = cells_.columnOfWall(wall);
     for (int row = 0; row < rows; ++row) {
       double n = 0, px = 0, py = 0;
       for (int d = -w; d <= w; ++d) {
@@ -35,7 +35,7 @@ void SrdCollision::computeWallReferences() {
           py += chunk[c].py;
         }
       }
-      wallRef_[2 * row + side] = n > 0 ? WallReference{px / n, py / n, n} : WallReference{};
+      wallRef_[2 * row + wall] = n > 0 ? WallReference{px / n, py / n, n} : WallReference{};
     }
   }
 }
@@ -49,11 +49,11 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
   // same counter sequence with Rng.
   constexpr int kTile = 256;
   constexpr int kWords = 8;
-  const auto ncell = static_cast<std::ptrdiff_t>(grid_.cellCount());
+  const auto ncell = static_cast<std::ptrdiff_t>(cells_.cellCount());
   const double m = params_.mass, kT = params_.kT, M = params_.density;
   const bool thermostat = params_.thermostat == Thermostat::MaxwellBoltzmannScaling &&
                           step % static_cast<std::uint64_t>(params_.thermostatInterval) == 0;
-  const bool fill = params_.virtualWallParticles && grid_.walls();
+  const bool fill = params_.virtualWallParticles && cells_.channel().walls();
   const auto key = Rng::key(seed);
   const std::ptrdiff_t tiles = (ncell + kTile - 1) / kTile;
   const bool mirror = fill && params_.wallFill == WallFill::Mirror;
@@ -92,14 +92,14 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
         for (int w = 0; w < 4; ++w) words[4 * sub + w][j] = r.v[w];
       }
     }
-    if (fill) {  // the two wall-cut columns: 0 and lx (the last)
-      const int ncx = grid_.columns();
-      int column = grid_.columnOfCell(static_cast<std::size_t>(c0));  // one division per tile
+    if (fill) {  // the wall-cut columns
+      const int ncx = cells_.columns();
+      int column = cells_.columnOfCell(static_cast<std::size_t>(c0));  // one division per tile
       for (int j = 0; j < len; ++j) {
-        if (column == 0 || column == ncx - 1) {
+        if (const int wall = cells_.wallOfColumn(column); wall >= 0) {
           Rng wallRng(seed, RngStream::WallFill, step, static_cast<std::uint32_t>(c0 + j));
           const std::size_t row = static_cast<std::size_t>(c0 + j) / static_cast<std::size_t>(ncx);
-          const WallReference* ref = mirror ? &wallRef_[2 * row + (column == 0 ? 0 : 1)] : nullptr;
+          const WallReference* ref = mirror ? &wallRef_[2 * row + static_cast<std::size_t>(wall)] : nullptr;
           const VirtualFill v = fillWallCell(n[j], M, m, kT, 0.0, wallRng, ref);
           vn[j] = v.count;
           vpx[j] = v.px;

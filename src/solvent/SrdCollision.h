@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/Random.h"
-#include "solvent/CellGrid.h"
+#include "solvent/CellList.h"
 #include "solvent/SolventParams.h"
 #include "solvent/SolventParticles.h"
 #include "solvent/WallFiller.h"
@@ -30,9 +30,9 @@ class SrdCollision {
  public:
   static constexpr int kChunks = 2;
 
-  SrdCollision(const Box& box, const SolventParams& params);
+  SrdCollision(const Channel& channel, const SolventParams& params);
 
-  const CellGrid& grid() const { return grid_; }
+  const CellList& cells() const { return cells_; }
 
   /// Particle range [begin, end) of chunk k for n particles.
   static void chunkRange(int k, std::size_t n, std::size_t& begin, std::size_t& end) {
@@ -42,7 +42,7 @@ class SrdCollision {
 
   /// Adds particle i to the sums of chunk k and records its cell.
   void bin(int k, SolventParticles& p, std::size_t i, const GridShift& s) {
-    const std::uint32_t c = grid_.cellOf(p.x[i], p.y[i], s);
+    const std::uint32_t c = cells_.cellOf(p.x[i], p.y[i], s);
     p.cell[i] = c;
     CellSums& a = sums_[k][c];
     const double vx = p.vx[i], vy = p.vy[i];
@@ -64,7 +64,7 @@ class SrdCollision {
 
   /// Bytes held per cell.
   static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(CellSums) + sizeof(CellRotation); }
-  std::size_t bytes() const { return grid_.cellCount() * bytesPerCell(); }
+  std::size_t bytes() const { return cells_.cellCount() * bytesPerCell(); }
 
  private:
   // Per-chunk sums over the particles of one cell: count, momentum / m and
@@ -76,13 +76,13 @@ class SrdCollision {
   struct CellRotation {
     double ux, uy, c, s;
   };
-  CellGrid grid_;
+  CellList cells_;  // the shifted grid's side of the cell list
   SolventParams params_;
   double cosA_, sinA_;
   std::vector<CellSums> sums_[kChunks];
   std::vector<CellRotation> rotation_;
   // Mirror wall fill: reference fluid of the wall cells of each row, index
-  // 2 * row + side (side 0: x = 0, side 1: x = Lx).
+  // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
   void computeWallReferences();
   std::vector<WallReference> wallRef_;
 };

@@ -1,3 +1,5 @@
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "study/PhysicalUnits.h"
 
 #include <toml++/toml.h>
@@ -9,7 +11,7 @@
 #include <sstream>
 
 #include "core/Units.h"
-#include "io/Config.h"
+#include "sim/Config.h"
 #include "core/Files.h"
 
 namespace clogsim::study {

@@ -12,7 +12,7 @@ namespace clogsim {
 VtkDepositWriter::VtkDepositWriter(const Config& config)
     : interval_(config.output.vtkInterval),
       secondsPerTime_(config.output.secondsPerTime),
-      analysis_(config),
+      analysis_(config.box, config.colloids),
       map_(config.box) {}
 
 void VtkDepositWriter::begin(const State& s, const std::string& dir, bool restarted) {

@@ -1,3 +1,5 @@
+#include "io/ConfigFile.h"
+#include "io/ConfigValidation.h"
 #include "vtkio/VtkSeries.h"
 
 #include <unistd.h>
@@ -48,7 +50,7 @@ void addTimeFieldData(vtkFieldData* fd, const State& s, double secondsPerTime) {
 
 void addProvenanceFieldData(vtkFieldData* fd, const State& s, const std::string& units) {
   addFieldString(fd, "Program", versionString());
-  addFieldString(fd, "Config", s.config.toToml());
+  addFieldString(fd, "Config", toToml(s.config));
   addFieldString(fd, "Units", units);
 }
 

@@ -1,24 +1,23 @@
-#include "solvent/CellSort.h"
-
-#include <algorithm>
+#include "solvent/CellList.h"
 
 namespace clogsim {
 
-void CellSort::sort(SolventParticles& p) {
+void CellList::sort(SolventParticles& p) {
   const std::size_t n = p.size();
-  const std::size_t ncell = static_cast<std::size_t>(box_.lx) * box_.ly;
+  const std::size_t ncell = fixedCellCount();
   start_.assign(ncell + 1, 0);
-  // Pass 1: home cell of every particle (kept in p.cell) and the counts.
+  // Pass 1: fixed cell of every particle (kept in p.cell) and the counts.
   for (std::size_t i = 0; i < n; ++i) {
-    const int ix = std::min(static_cast<int>(p.x[i]), box_.lx - 1);
-    const int iy = std::min(static_cast<int>(p.y[i]), box_.ly - 1);
-    const auto c = static_cast<std::uint32_t>(iy * box_.lx + ix);
+    const auto c = static_cast<std::uint32_t>(fixedCellOf(p.x[i], p.y[i]));
     p.cell[i] = c;
     ++start_[c + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
   // Pass 2: destination of every particle, stored over its cell index.
   for (std::size_t i = 0; i < n; ++i) p.cell[i] = start_[p.cell[i]]++;
+  // Each start_[c] now holds the end of cell c, the start of c + 1: shift back.
+  for (std::size_t c = ncell; c > 0; --c) start_[c] = start_[c - 1];
+  start_[0] = 0;
   // Pass 3: permute each array through one scratch array.
   scratch_.resize(n);
   const auto sn = static_cast<std::ptrdiff_t>(n);

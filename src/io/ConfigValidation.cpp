@@ -1,0 +1,124 @@
+#include "io/ConfigValidation.h"
+
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "colloids/DoubleYukawa.h"
+#include "core/Errors.h"
+#include "io/ConfigKeys.h"
+
+namespace clogsim {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw ConfigError(what);
+}
+
+std::string num(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+void validateBoxAndSolvent(const Config& c) {
+  require(c.box.area() <= 4.0e8, "box.lx * box.ly is too large (at most 4e8 cells)");
+  const double n = c.solvent.density * c.box.area();
+  require(n >= 1.0, "solvent.density * box area gives no particle at all");
+  require(n < 4.0e9, "too many solvent particles (at most 4e9)");
+  // Streaming assumes a particle never crosses the whole channel in one step.
+  const double vmax = 10.0 * std::sqrt(c.solvent.kT / c.solvent.mass) + std::fabs(bodyForce(c)) * c.solvent.dt;
+  require(vmax * c.solvent.dt < c.box.lx,
+          "solvent.dt is too long for the box: a thermal particle would cross it in one step");
+}
+
+void validateRunAndOutput(const Config& c) {
+  require(c.run.warmup == 0 || c.run.warmup < c.run.steps,
+          "run.warmup = " + std::to_string(c.run.warmup) + " must be below run.steps = " +
+              std::to_string(c.run.steps) + ": nothing would be averaged");
+  require(c.run.settleWindow >= c.output.interval,
+          "run.settle_window = " + std::to_string(c.run.settleWindow) + " must hold at least one time-series row " +
+              "(output.interval = " + std::to_string(c.output.interval) + ")");
+  require(!c.run.stopWhenSettled || c.colloids.enabled(),
+          "run.stop_when_settled needs colloids (it waits for them to deposit): set colloids.area_fraction or "
+          "colloids.count, or drop it");
+  require(c.output.vtkInterval == 0 || c.output.vtkInterval % c.output.fieldSampleInterval == 0,
+          "output.vtk_interval = " + std::to_string(c.output.vtkInterval) +
+              " must be a multiple of output.field_sample_interval = " +
+              std::to_string(c.output.fieldSampleInterval) + " (every field file averages the same number of samples)");
+}
+
+void validateDriving(const Config& c) {
+  const DrivingReport drive = driving(c);  // throws on two drivings at once
+  require(!(drive.stated == Driving::Peclet && c.flow.colloidDiffusion <= 0.0),
+          "flow.peclet needs the colloid diffusion coefficient flow.colloid_diffusion (a0^2/t0; measure it with "
+          "clogsim calibrate)");
+  require(!(drive.stated != Driving::BodyForce && drive.stated != Driving::None && !c.box.walls()),
+          "flow.mean_velocity and flow.peclet need walls (box.x_boundary = \"walls\"): the slit relations "
+          "define them");
+  require(std::isfinite(drive.bodyForce) && drive.mach < 1.0,
+          "the driving gives a centre-line velocity of " + num(std::round(drive.maxVelocity * 1e3) / 1e3) +
+              " a0/t0, Mach " + num(std::round(drive.mach * 1e3) / 1e3) +
+              ": the flow would be supersonic for the SRD gas (lower the driving; below Mach 0.3 it is nearly "
+              "incompressible)");
+  require(c.flow.initialFlow == InitialFlow::Rest || c.box.walls(),
+          "flow.initial_profile = \"poiseuille\" needs walls (box.x_boundary = \"walls\")");
+  require(c.flow.k0 != K0Source::Given || c.flow.k0Value > 0.0, "flow.k0 = \"given\" needs flow.k0_value > 0");
+  require(c.flow.k0 != K0Source::Reference || (c.box.walls() && drive.bodyForce != 0.0),
+          "flow.k0 = \"reference\" needs walls and a driving (k0 is the clean channel's flow)");
+}
+
+// The pair well's own consistency: checked whether or not colloids are on.
+void validatePairShape(const ColloidParams& p) {
+  require(p.cutoff > p.diameter + p.wellGap,
+          "colloids.cutoff = " + num(p.cutoff) + " must lie beyond the well at colloids.diameter + colloids.well_gap");
+  try {
+    (void)pairPotential(p);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("colloids.k_repulsive = " + num(p.kRepulsive) + ", colloids.k_attractive = " +
+                      num(p.kAttractive) + ", colloids.well_gap = " + num(p.wellGap) + ": " + e.what());
+  }
+}
+
+void validateColloids(const Config& c) {
+  const ColloidParams& p = c.colloids;
+  const Box& box = c.box;
+  if (!p.enabled()) {
+    validatePairShape(p);
+    return;
+  }
+  const double span = box.walls() ? p.diameter + 2.0 * p.insertGap : p.diameter;
+  require(span < box.lx && p.diameter < box.ly,
+          "colloids.diameter = " + num(p.diameter) + " does not fit in the channel (box.lx = " +
+              std::to_string(box.lx) + ", box.ly = " + std::to_string(box.ly) +
+              (box.walls() ? ", with colloids.insert_gap to each wall" : "") + ")");
+  require(box.ly >= 3, "colloids need box.ly >= 3");
+  require(p.coverageSegments <= box.ly * 10, "colloids.coverage_segments must be in [1, 10 box.ly]");
+  validatePairShape(p);
+  // Random sequential insertion jams near 0.547 in 2-D; with the gap, refuse early what cannot work.
+  const double reff = 0.5 * p.diameter + 0.5 * p.insertGap;
+  const double fill = static_cast<double>(colloidCount(c)) * std::numbers::pi * reff * reff /
+                      ((box.walls() ? box.lx - 2.0 * p.insertGap : box.lx) * static_cast<double>(box.ly));
+  require(fill <= 0.45, (p.count > 0 ? "colloids.count = " + std::to_string(p.count)
+                                      : "colloids.area_fraction = " + num(p.areaFraction) + " (" +
+                                            std::to_string(colloidCount(c)) + " discs)") +
+                            " is too high to insert at random without overlap: discs with the insertion gap would "
+                            "cover " +
+                            num(std::round(fill * 1000) / 10) + " % of the box (at most 45 %)");
+  require(std::fabs(bodyForce(c)) * c.solvent.dt * c.solvent.dt < 1.0,
+          "solvent.body_force is too large for the colloid coupling (g dt_c^2 / 2 must stay below 0.5 a0)");
+}
+
+}  // namespace
+
+void validate(const Config& c) {
+  for (const config::Key& k : config::keys()) k.check(c);
+  validateBoxAndSolvent(c);
+  validateRunAndOutput(c);
+  validateDriving(c);
+  validateColloids(c);
+}
+
+}  // namespace clogsim
