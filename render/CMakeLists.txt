@@ -37,15 +37,17 @@ endforeach()
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
-file(GLOB CLOGSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM CLOGSIM_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/headless_demo.cpp
-                                          ${CMAKE_CURRENT_SOURCE_DIR}/potential_plot.cpp)
-add_library(clogsim_render STATIC ${CLOGSIM_RENDER_SOURCES})
+add_library(clogsim_render STATIC
+  BaselineCheck.cpp DemoScene.cpp DepositKymograph.cpp DiscSet.cpp FlowView.cpp FrameWriter.cpp HeadlessGL.cpp
+  ImageCompare.cpp ImageIO.cpp LabelCanvas.cpp LinePlot.cpp MicrographCompare.cpp MicroscopeView.cpp Montage.cpp
+  MovieEncoder.cpp RenderBench.cpp RenderCommands.cpp RunFolder.cpp RunPlots.cpp)
+clogsim_layer(clogsim_render render)
 target_include_directories(clogsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                           SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 # Order matters: libOSMesa must come before the VTK libraries (which bring the
 # glvnd GL libraries as dependencies) so that plain gl* calls bind to OSMesa.
-target_link_libraries(clogsim_render PUBLIC ${OSMESA_LIBRARY} ${VTK_LIBRARIES} clogsim_core PRIVATE CLI11::CLI11)
+target_link_libraries(clogsim_render PUBLIC ${OSMESA_LIBRARY} ${VTK_LIBRARIES} clogsim_study clogsim_vtkio
+                                      PRIVATE CLI11::CLI11)
 # Every program linking this exports the GLX answers of HeadlessGL.cpp, so
 # that GLEW (a shared library) binds to them rather than to libGLX. GNU ld
 # already does so when it sees libGLEW (through VTK's DT_NEEDED) at link
@@ -60,9 +62,11 @@ target_link_options(clogsim_render INTERFACE
 vtk_module_autoinit(TARGETS clogsim_render MODULES ${VTK_LIBRARIES})
 
 add_executable(headless_demo headless_demo.cpp)
+clogsim_layer(headless_demo render)
 target_link_libraries(headless_demo PRIVATE clogsim_render)
 
 # The colloid pair potential as a chart: media/potential.png.
 add_executable(potential_plot potential_plot.cpp)
+clogsim_layer(potential_plot render)
 target_link_libraries(potential_plot PRIVATE clogsim_render)
 vtk_module_autoinit(TARGETS potential_plot MODULES ${VTK_LIBRARIES})

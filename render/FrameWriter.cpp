@@ -26,7 +26,7 @@ FrameWriter::FrameWriter(const Config& config, int width, int height)
       ly_(static_cast<double>(config.box.ly)),
       secondsPerTime_(config.output.secondsPerTime),
       topSpeed_(1.25 * driving(config).maxVelocity),
-      analysis_(config.box, config.colloids) {
+      analysis_(Channel(config.box), config.colloids) {
   if (interval_ <= 0) throw std::invalid_argument("FrameWriter needs output.frame_interval > 0");
   if (view_ == FrameView::Flow) averager_ = std::make_unique<FieldAverager>(config);
 }

@@ -27,7 +27,7 @@
 #include <string>
 
 #include "DiscSet.h"
-#include "colloids/DepositAnalysis.h"
+#include "deposits/DepositAnalysis.h"
 #include "sim/FieldAverager.h"
 #include "sim/OutputHook.h"
 

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "DepositMap.h"
+#include "DepositKymograph.h"
 #include "FlowView.h"
 #include "MicroscopeView.h"
 #include "Montage.h"
@@ -155,7 +155,7 @@ int benchRender(const RenderBenchOptions& o) {
   {
     vtkSmartPointer<vtkImageData> last;
     const CoverageHistory history = capillaryCoverage();
-    const double fps = framesPerSecond(o.frames, [&](int) { last = renderDepositMap(context, history); });
+    const double fps = framesPerSecond(o.frames, [&](int) { last = renderDepositKymograph(context, history); });
     std::printf("  deposit map, 2 x 90 x 100 (new window)     %7.1f frames/s\n", fps);
     save(o, last, "bench_deposits.png");
     std::vector<MontageFrame> frames;

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "DepositMap.h"
+#include "DepositKymograph.h"
 #include "FlowView.h"
 #include "HeadlessGL.h"
 #include "ImageIO.h"
@@ -104,7 +104,7 @@ int RenderCommands::renderRun(Options& o) {
     const CoverageHistory history = readCoverage(run, info);
     const std::string out = outputFile("deposits.png");
     OffscreenContext context(o.width, o.height);
-    writePng(renderDepositMap(context, history), out);
+    writePng(renderDepositKymograph(context, history), out);
     std::printf("wrote %s\n", out.c_str());
     return 0;
   }

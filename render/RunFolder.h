@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "DepositMap.h"
+#include "DepositKymograph.h"
 #include "DiscSet.h"
 #include "FlowView.h"
 

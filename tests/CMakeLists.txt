@@ -5,7 +5,8 @@ if(NOT TARGET clogsim_render)  # CLOGSIM_RENDER=OFF
   list(FILTER CLOGSIM_TEST_SOURCES EXCLUDE REGEX "/test_render_[^/]*\\.cpp$")
 endif()
 add_executable(clogsim_tests ${CLOGSIM_TEST_SOURCES})
-target_link_libraries(clogsim_tests PRIVATE clogsim_core clogsim_study clogsim_vtkio Catch2::Catch2 $<TARGET_NAME_IF_EXISTS:clogsim_render>)
+clogsim_layer(clogsim_tests app)  # the tests see every folder
+target_link_libraries(clogsim_tests PRIVATE clogsim_study clogsim_vtkio Catch2::Catch2 $<TARGET_NAME_IF_EXISTS:clogsim_render>)
 target_compile_definitions(clogsim_tests PRIVATE
   CLOGSIM_BINARY="$<TARGET_FILE:clogsim>" CLOGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CLOGSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -5,7 +5,7 @@
 // a deposit grown from the lower wall, and a coverage history to match.
 #include <cmath>
 
-#include "DepositMap.h"
+#include "DepositKymograph.h"
 #include "DiscSet.h"
 #include "FlowView.h"
 

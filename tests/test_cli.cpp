@@ -42,13 +42,13 @@ TEST_CASE("bad input is rejected with one clear line and nothing written", "[cli
   expectRejected("--config " + broken.string(), "line 1");
   expectRejected("--set solvent.density=abc", "must be a number");
   expectRejected("--set solvent.density=0", "solvent.density");
-  expectRejected("--set solvent.density=-2", "must be > 0");
+  expectRejected("--set solvent.density=-2", "'solvent.density' = -2 is out of range: it must lie in (0,");
   expectRejected("--set solvent.alpha_deg=180", "(0, 180)");
   expectRejected("--set solvent.alpha_deg=0", "(0, 180)");
-  expectRejected("--set box.lx=1", "at least 2 cells");
-  expectRejected("--set box.ly=1", "at least 2 cells");
-  expectRejected("--set solvent.dt=0", "must be > 0");
-  expectRejected("--set solvent.dt=-0.1", "must be > 0");
+  expectRejected("--set box.lx=1", "'box.lx' = 1 is out of range: it must lie in [2,");
+  expectRejected("--set box.ly=1", "'box.ly' = 1 is out of range: it must lie in [2,");
+  expectRejected("--set solvent.dt=0", "'solvent.dt' = 0 is out of range: it must lie in (0,");
+  expectRejected("--set solvent.dt=-0.1", "'solvent.dt' = -0.1 is out of range");
   expectRejected("--set box.x_boundary=open", "must be one of walls, periodic");
   expectRejected("--set run.steps=1.5", "whole number");
   expectRejected("--set nokey", "section.key=value");

@@ -10,7 +10,7 @@
 #include "TestSupport.h"
 #include "colloids/ColloidDynamics.h"
 #include "colloids/ColloidInsertion.h"
-#include "colloids/DepositAnalysis.h"
+#include "deposits/DepositAnalysis.h"
 #include "sim/Simulation.h"
 
 using namespace clogsim;
@@ -111,7 +111,7 @@ EnergyRun colloidsAlone(int nmd, int inner, int& bondedSamples) {
   const std::vector<std::uint32_t> nobody;
   const double e0 = kinetic(col) + md.colloidEnergy(col);
   const double scale = kinetic(col) + std::fabs(md.colloidEnergy(col));
-  DepositAnalysis deposits(c.box, c.colloids);
+  DepositAnalysis deposits(Channel(c.box), c.colloids);
   EnergyRun r{0, 0, 0};
   bondedSamples = 0;
   const int intervals = 100000 / nmd;
@@ -273,7 +273,7 @@ TEST_CASE("a sticky wall immobilises a colloid that reaches it, for good", "[col
   CHECK(s.colloids.x[0] == x);
   CHECK(s.colloids.y[0] == y);
   CHECK(s.colloids.attachStep[0] == when);
-  const DepositSummary d = DepositAnalysis(c.box, c.colloids).analyse(s.colloids);
+  const DepositSummary d = DepositAnalysis(Channel(c.box), c.colloids).analyse(s.colloids);
   CHECK(d.state[0] == DepositState::OnWall);
   CHECK(d.deposited >= 1);
 }
@@ -289,7 +289,7 @@ TEST_CASE("deposit bookkeeping: bonds, clusters, deposits, coverage and blockage
   col.add(10.5, 15.0, 35.0, 1.5);  // 2.8 from its neighbour (bonded), 1.5 from the wall at 12
   col.add(6.0, 40.0, 35.0, 1.5);   // a free disc
   col.add(1.5, 55.0, 35.0, 1.5);   // alone on the low wall
-  const DepositSummary d = DepositAnalysis(c.box, c.colloids).analyse(col);
+  const DepositSummary d = DepositAnalysis(Channel(c.box), c.colloids).analyse(col);
   CHECK(d.bonds == 3);
   CHECK(d.clusters == 3);
   CHECK(d.largestCluster == 4);
@@ -309,14 +309,14 @@ TEST_CASE("deposit bookkeeping: bonds, clusters, deposits, coverage and blockage
   // and 6.1 to 6.2; the last two overlap): the narrowest open width.
   CHECK(d.openWidth == Approx(0.1).margin(1e-6));
   col.x[3] = 9.0;  // off the high wall: no longer blocked
-  const DepositSummary off = DepositAnalysis(c.box, c.colloids).analyse(col);
+  const DepositSummary off = DepositAnalysis(Channel(c.box), c.colloids).analyse(col);
   CHECK_FALSE(off.blocked);
   // The moved disc is still bonded to the chain (1.3 from its neighbour),
   // so still deposited: the gap runs from its chord's end at 10.5 to the wall.
   CHECK(off.openWidth == Approx(1.5).margin(1e-6));
   Colloids none;
   none.add(6.0, 40.0, 35.0, 1.5);  // a free disc does not narrow the channel
-  CHECK(DepositAnalysis(c.box, c.colloids).analyse(none).openWidth == 12.0);
+  CHECK(DepositAnalysis(Channel(c.box), c.colloids).analyse(none).openWidth == 12.0);
 }
 
 TEST_CASE("colloids: same seed on 1 and 2 threads gives a bitwise identical state after 100 steps",

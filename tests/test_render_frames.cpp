@@ -105,7 +105,7 @@ TEST_CASE("bad output.frame_interval and output.frame_view are one line each", "
   std::string out, err;
   CHECK(test::runClogsim(kSmallRun + "--set run.steps=10 --set output.frame_interval=-5 -o " + run.string(),
                          &out, &err) != 0);
-  CHECK(err.find("output.frame_interval must be >= 0") != std::string::npos);
+  CHECK(err.find("'output.frame_interval' = -5 is out of range: it must be >= 0") != std::string::npos);
   CHECK(test::lineCount(err) == 1);
   CHECK(test::runClogsim(kSmallRun + "--set run.steps=10 --set output.frame_view=side -o " + run.string(),
                          &out, &err) != 0);

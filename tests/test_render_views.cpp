@@ -8,7 +8,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "DepositMap.h"
+#include "DepositKymograph.h"
 #include "FlowView.h"
 #include "HeadlessGL.h"
 #include "ImageCompare.h"
@@ -138,13 +138,13 @@ TEST_CASE("microscope view reads as a micrograph: dark discs on a bright field",
 TEST_CASE("deposit kymograph matches its baseline", "[render][views][image]") {
   ::unsetenv("DISPLAY");
   OffscreenContext context(test::kBaselineWidth, test::kBaselineHeight);
-  const auto image = renderDepositMap(context, test::sceneCoverage());
+  const auto image = renderDepositKymograph(context, test::sceneCoverage());
   const BaselineResult r = test::baselines().compare(image, "deposit_map");
   INFO(r.message);
   CHECK(r.passed);
   CoverageHistory bad = test::sceneCoverage();
   bad.wall[1].pop_back();
-  CHECK_THROWS_WITH(renderDepositMap(context, bad), Contains("wall 1 has 11 rows for 12 times"));
+  CHECK_THROWS_WITH(renderDepositKymograph(context, bad), Contains("wall 1 has 11 rows for 12 times"));
 }
 
 TEST_CASE("montage of a window at four times matches its baseline", "[render][views][image]") {

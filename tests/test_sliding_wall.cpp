@@ -10,7 +10,7 @@
 #include "io/ConfigValidation.h"
 #include "TestSupport.h"
 #include "colloids/ColloidInsertion.h"
-#include "colloids/DepositAnalysis.h"
+#include "deposits/DepositAnalysis.h"
 #include "colloids/SolventRepulsion.h"
 #include "colloids/WallPotential.h"
 #include "sim/Simulation.h"
@@ -134,7 +134,7 @@ TEST_CASE("sliding sticky wall: a free disc that touches the wall is bound, keep
   sim.advance(300);
   CHECK(s.colloids.x[0] == x);
   CHECK(s.colloids.y[0] != y);  // it slides
-  const DepositSummary d = DepositAnalysis(c.box, c.colloids).analyse(s.colloids);
+  const DepositSummary d = DepositAnalysis(Channel(c.box), c.colloids).analyse(s.colloids);
   CHECK(d.state[0] == DepositState::OnWall);
   CHECK(d.state[1] == DepositState::OnWall);
 }

@@ -76,7 +76,7 @@ TEST_CASE("Study files with mistakes are refused before any run starts", "[study
       {"nobase.toml", "missing.toml' does not exist"},
       {"noruns.toml", "has no [[run]] entries"},
       {"twice.toml", "the name 'x' is used twice"},
-      {"badset.toml", "run 'y': solvent.alpha_deg"},
+      {"badset.toml", "run 'y': 'solvent.alpha_deg' = 200 is out of range"},
       {"twodrive.toml", "2 drivings at once"},
       {"absent.toml", "does not exist"},
   };

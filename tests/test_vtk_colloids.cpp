@@ -19,7 +19,7 @@
 #include "io/ConfigFile.h"
 #include "io/ConfigValidation.h"
 #include "TestSupport.h"
-#include "colloids/DepositMap.h"
+#include "deposits/DepositMap.h"
 #include "vtkio/VtkColloidWriter.h"
 #include "vtkio/VtkDepositWriter.h"
 
@@ -66,7 +66,7 @@ TEST_CASE("deposit map: a disc's area over the cells, deposited or not, also acr
   box.lx = 10;
   box.ly = 12;
   box.xBoundary = XBoundary::Walls;
-  const DepositMap map(box);
+  const DepositMap map{Channel(box)};
   const double area = 3.14159265358979 * 1.5 * 1.5;
   for (double y : {4.7, 0.3, 11.9}) {  // the last two straddle y = 0 = Ly
     INFO("y = " << y);

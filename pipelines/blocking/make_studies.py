@@ -15,7 +15,7 @@ BOXES = {"": ("map.toml", "../study/calibration.toml"), "quick_": ("quick.toml",
 # -c <preset> -c <calibration> --set flow.peclet=10 --set flow.k0_steps=100000);
 # the clean channel is linear in the driving (Re << 1), so k0 at Pe is
 # k0(10) Pe / 10, with the same relative error at every Pe.
-K0_AT_PE10 = {"": 0.3695144, "quick_": None}
+K0_AT_PE10 = {"": 0.3695144, "quick_": 0.5842652}
 
 here = Path(__file__).resolve().parent
 for prefix, (preset, calibration) in BOXES.items():

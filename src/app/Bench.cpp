@@ -1,5 +1,3 @@
-#include "io/ConfigFile.h"
-#include "io/ConfigValidation.h"
 #include "app/Bench.h"
 
 #include <omp.h>
@@ -9,6 +7,8 @@
 #include <vector>
 
 #include "core/Files.h"
+#include "io/ConfigKeys.h"
+#include "io/ConfigValidation.h"
 #include "sim/ColloidVacf.h"
 #include "sim/Simulation.h"
 
@@ -42,12 +42,12 @@ int benchColloids(Config config, const BenchOptions& options) {
   const State& st = sim.state();
   const std::size_t n = st.solvent.size(), nc = st.colloids.size();
   const int nmd = config.colloids.mdSteps;
-  const char* wall[] = {"sticky", "coated", "repulsive"};
+  const std::string wall = config::findKey("colloids.wall").get(config);
   std::printf("%s\n", versionString().c_str());
   std::printf("bench colloids: box %d x %d, %s (%s), %zu solvent + %zu colloids (diameter %g, eps_cc %g), "
               "%d MD steps per collision, threads %d\n",
               config.box.lx, config.box.ly, config.box.walls() ? "walls" : "periodic",
-              wall[static_cast<int>(config.colloids.wall)], n, nc, config.colloids.diameter, config.colloids.epsCC,
+              wall.substr(1, wall.size() - 2).c_str(), n, nc, config.colloids.diameter, config.colloids.epsCC,
               nmd, omp_get_max_threads());
   sim.advance(options.warmup);
   const ColloidDynamics* md = sim.integrator().colloidDynamics();

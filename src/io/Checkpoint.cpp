@@ -316,6 +316,19 @@ std::string Checkpoint::find(const std::string& arg) {
   return all.back().string();
 }
 
+HdfCheckpointer::HdfCheckpointer(std::string runDir) : runDir_(std::move(runDir)) {
+  std::error_code ec;
+  fs::create_directories(Checkpoint::folder(runDir_), ec);
+  if (ec) throw IoError("cannot create '" + Checkpoint::folder(runDir_) + "': " + ec.message());
+}
+
+std::string HdfCheckpointer::write(const State& s, const NamedArrays& accumulators) {
+  const std::string path = Checkpoint::pathFor(runDir_, s.step);
+  Checkpoint::write(path, s, accumulators);
+  Checkpoint::prune(runDir_);
+  return path;
+}
+
 void Checkpoint::prune(const std::string& runDir) {
   const std::vector<fs::path> all = listCheckpoints(folder(runDir));
   for (std::size_t i = 0; i + kKeep < all.size(); ++i) fs::remove(all[i]);

@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/Checkpointer.h"
 #include "sim/OutputHook.h"
 #include "sim/State.h"
 
@@ -75,6 +76,18 @@ class Checkpoint {
   static std::string find(const std::string& arg);
   /// Deletes all but the newest kKeep checkpoints and stale temporary files.
   static void prune(const std::string& runDir);
+};
+
+/// The run loop's checkpoints as HDF5 files in <runDir>/checkpoints/, the
+/// newest kKeep kept.
+class HdfCheckpointer : public Checkpointer {
+ public:
+  /// Creates the folder (throws IoError if it cannot).
+  explicit HdfCheckpointer(std::string runDir);
+  std::string write(const State& s, const NamedArrays& accumulators) override;
+
+ private:
+  std::string runDir_;
 };
 
 }  // namespace clogsim

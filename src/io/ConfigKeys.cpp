@@ -53,7 +53,7 @@ std::string formatRangeEnd(double v) {
 }
 
 void requireInRange(const std::string& key, double v, const Range& r, const std::string& text) {
-  if (!r.contains(v)) throw ConfigError("'" + key + "' = " + text + " is out of range: it must lie in " + r.text());
+  if (!r.contains(v)) throw ConfigError("'" + key + "' = " + text + " is out of range: it must " + r.requirement());
 }
 
 template <class E>
@@ -278,6 +278,11 @@ std::vector<Key> makeKeys() {
 
 std::string Range::text() const {
   return std::string(loOpen ? "(" : "[") + formatRangeEnd(lo) + ", " + formatRangeEnd(hi) + (hiOpen ? ")" : "]");
+}
+
+std::string Range::requirement() const {
+  if (hi >= kHuge) return std::string(loOpen ? "be > " : "be >= ") + formatRangeEnd(lo);
+  return "lie in " + text();
 }
 
 void Key::check(const Config& c) const {

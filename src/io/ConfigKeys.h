@@ -25,6 +25,9 @@ struct Range {
   }
   /// "[0, 180)" style text.
   std::string text() const;
+  /// What an error message asks for: "lie in [2, 100000]", or "be >= 0" when
+  /// there is no practical upper limit.
+  std::string requirement() const;
 };
 
 struct Key {

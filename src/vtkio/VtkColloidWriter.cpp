@@ -18,7 +18,7 @@ VtkColloidWriter::VtkColloidWriter(const Config& config)
     : interval_(config.output.vtkInterval),
       secondsPerTime_(config.output.secondsPerTime),
       dtMd_(config.solvent.dt / config.colloids.mdSteps),
-      analysis_(config.box, config.colloids) {}
+      analysis_(Channel(config.box), config.colloids) {}
 
 void VtkColloidWriter::begin(const State& s, const std::string& dir, bool restarted) {
   series_.begin(s, dir, restarted);

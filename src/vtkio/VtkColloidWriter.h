@@ -16,7 +16,7 @@
 //   id           int: stable identity (insertion order)
 // Field data as every series (VtkSeries.h): TimeValue, Step, PhysicalTime,
 // Program, Config, Units. Binary appended, zlib, temporary name and rename.
-#include "colloids/DepositAnalysis.h"
+#include "deposits/DepositAnalysis.h"
 #include "sim/OutputHook.h"
 #include "vtkio/VtkSeries.h"
 

@@ -12,8 +12,8 @@ namespace clogsim {
 VtkDepositWriter::VtkDepositWriter(const Config& config)
     : interval_(config.output.vtkInterval),
       secondsPerTime_(config.output.secondsPerTime),
-      analysis_(config.box, config.colloids),
-      map_(config.box) {}
+      analysis_(Channel(config.box), config.colloids),
+      map_(Channel(config.box)) {}
 
 void VtkDepositWriter::begin(const State& s, const std::string& dir, bool restarted) {
   series_.begin(s, dir, restarted);

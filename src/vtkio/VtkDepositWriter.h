@@ -11,8 +11,8 @@
 //   colloid_occupancy  area fraction covered by any disc, 0..1
 // Field data as every series (VtkSeries.h): TimeValue, Step, PhysicalTime,
 // Program, Config, Units. The wall coverage along y stays in coverage.csv.
-#include "colloids/DepositAnalysis.h"
-#include "colloids/DepositMap.h"
+#include "deposits/DepositAnalysis.h"
+#include "deposits/DepositMap.h"
 #include "sim/OutputHook.h"
 #include "vtkio/VtkSeries.h"
 

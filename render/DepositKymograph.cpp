@@ -1,4 +1,4 @@
-#include "DepositMap.h"
+#include "DepositKymograph.h"
 
 #include <vtkAxis.h>
 #include <vtkChartHistogram2D.h>
@@ -69,7 +69,7 @@ void CoverageHistory::check() const {
   }
 }
 
-vtkSmartPointer<vtkImageData> renderDepositMap(OffscreenContext& context, const CoverageHistory& h,
+vtkSmartPointer<vtkImageData> renderDepositKymograph(OffscreenContext& context, const CoverageHistory& h,
                                                const std::string& title) {
   h.check();
   const int m = h.segments();

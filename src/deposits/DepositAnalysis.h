@@ -24,7 +24,7 @@
 #include "colloids/DoubleYukawa.h"
 #include "colloids/WallPotential.h"
 #include "colloids/ColloidParams.h"
-#include "core/Box.h"
+#include "geometry/Channel.h"
 
 namespace clogsim {
 
@@ -47,7 +47,7 @@ struct DepositSummary {
 
 class DepositAnalysis {
  public:
-  DepositAnalysis(const Box& box, const ColloidParams& colloids);
+  DepositAnalysis(const Channel& channel, const ColloidParams& colloids);
   DepositSummary analyse(const Colloids& c) const;
 
   /// Cross-sections sampled per a0 along y for the open width.
@@ -55,7 +55,7 @@ class DepositAnalysis {
 
  private:
   double openWidth(const Colloids& c, const std::vector<DepositState>& state) const;
-  Box box_;
+  Channel channel_;
   int segments_;
   double bondDistance_, touch_;
 };

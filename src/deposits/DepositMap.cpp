@@ -1,4 +1,4 @@
-#include "colloids/DepositMap.h"
+#include "deposits/DepositMap.h"
 
 #include <cmath>
 
@@ -6,8 +6,8 @@ namespace clogsim {
 
 DepositMapFields DepositMap::compute(const Colloids& c, const DepositSummary& d) const {
   DepositMapFields f;
-  f.nx = box_.lx;
-  f.ny = box_.ly;
+  f.nx = channel_.box().lx;
+  f.ny = channel_.box().ly;
   const int fx = f.nx * kSub, fy = f.ny * kSub;  // sub-points along x and y
   const double h = 1.0 / kSub;
   // 1: covered by a free disc, 2: by a deposited one (wins over 1).
@@ -21,7 +21,7 @@ DepositMapFields DepositMap::compute(const Colloids& c, const DepositSummary& d)
     const int b1 = static_cast<int>(std::ceil((c.y[i] + r) / h - 0.5)) + 1;
     for (int a = a0; a <= a1; ++a) {
       int ia = a;
-      if (box_.walls()) {
+      if (channel_.walls()) {
         if (ia < 0 || ia >= fx) continue;
       } else {
         ia = ((ia % fx) + fx) % fx;

@@ -1,5 +1,5 @@
 #pragma once
-// The deposit map: a kymograph of the wall coverage. For each wall, the
+// The deposit kymograph: the wall coverage against time. For each wall, the
 // fraction of every segment along the capillary covered by deposited discs
 // (horizontal, flow to the right) against time (vertical, upwards), as a
 // colour map with one colour legend; wall 0 (x = 0) on the left, wall 1
@@ -29,7 +29,7 @@ struct CoverageHistory {
 
 /// Draws the map into a new window on `context` and reads it back (RGB).
 /// The colour range is 0 to the largest coverage (at least 0.05), rounded up.
-vtkSmartPointer<vtkImageData> renderDepositMap(OffscreenContext& context, const CoverageHistory& history,
+vtkSmartPointer<vtkImageData> renderDepositKymograph(OffscreenContext& context, const CoverageHistory& history,
                                                const std::string& title = "wall coverage by deposits");
 
 }  // namespace clogsim::render

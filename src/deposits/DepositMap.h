@@ -1,5 +1,5 @@
 #pragma once
-// Deposit map (issue 6): which part of each unit cell of the box is covered
+// Deposit map: which part of each unit cell of the box is covered
 // by discs, for the deposits/ VTK series. The grid is the solvent's
 // unshifted one, Lx x Ly cells of 1 a0 (cell (i, j) covers [i, i+1) x
 // [j, j+1), index i + Lx j). Each cell is sampled at kSub x kSub sub-points
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "colloids/Colloids.h"
-#include "colloids/DepositAnalysis.h"
+#include "deposits/DepositAnalysis.h"
 #include "core/Box.h"
 
 namespace clogsim {
@@ -27,11 +27,11 @@ struct DepositMapFields {
 class DepositMap {
  public:
   static constexpr int kSub = 8;  ///< sub-points per a0 along each axis
-  explicit DepositMap(const Box& box) : box_(box) {}
+  explicit DepositMap(const Channel& channel) : channel_(channel) {}
   DepositMapFields compute(const Colloids& c, const DepositSummary& d) const;
 
  private:
-  Box box_;
+  Channel channel_;
 };
 
 }  // namespace clogsim

@@ -1,4 +1,4 @@
-#include "colloids/DepositAnalysis.h"
+#include "deposits/DepositAnalysis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 namespace clogsim {
 
-DepositAnalysis::DepositAnalysis(const Box& box, const ColloidParams& colloids)
-    : box_(box), segments_(colloids.coverageSegments) {
+DepositAnalysis::DepositAnalysis(const Channel& channel, const ColloidParams& colloids)
+    : channel_(channel), segments_(colloids.coverageSegments) {
   const DoubleYukawa pair = pairPotential(colloids);
   bondDistance_ = pair.bondDistance();
   touch_ = WallPotential(colloids.wall, 0.5 * colloids.diameter, colloids.epsCS, pair)
@@ -26,10 +26,7 @@ DepositSummary DepositAnalysis::analyse(const Colloids& c) const {
   const double b2 = bondDistance_ * bondDistance_;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      double dx = c.x[i] - c.x[j];
-      if (!box_.walls()) dx = Box::minimumImage(dx, box_.lx);
-      const double dy = Box::minimumImage(c.y[i] - c.y[j], box_.ly);
-      if (dx * dx + dy * dy >= b2) continue;
+      if (channel_.distance2(c.x[i], c.y[i], c.x[j], c.y[j]) >= b2) continue;
       ++s.bonds;
       const int a = find(static_cast<int>(i)), b = find(static_cast<int>(j));
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
@@ -39,10 +36,11 @@ DepositSummary DepositAnalysis::analyse(const Colloids& c) const {
   std::vector<char> rootLow(n, 0), rootHigh(n, 0);
   s.cluster.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (box_.walls()) {
+    if (channel_.walls()) {
+      // Touching a wall, or bound to the nearer one by a sticky wall.
       const bool stuck = c.state[i] == ColloidState::Wall;
-      low[i] = (c.x[i] < touch_) || (stuck && c.x[i] < 0.5 * box_.lx);
-      high[i] = (box_.lx - c.x[i] < touch_) || (stuck && c.x[i] >= 0.5 * box_.lx);
+      low[i] = (channel_.wallDistance(c.x[i], 0) < touch_) || (stuck && channel_.nearerWall(c.x[i]) == 0);
+      high[i] = (channel_.wallDistance(c.x[i], 1) < touch_) || (stuck && channel_.nearerWall(c.x[i]) == 1);
     }
     const int r = find(static_cast<int>(i));
     s.cluster[i] = r;
@@ -67,10 +65,10 @@ DepositSummary DepositAnalysis::analyse(const Colloids& c) const {
     }
   }
   s.free = static_cast<int>(n) - s.deposited;
-  s.openWidth = box_.walls() ? openWidth(c, s.state) : std::nan("");
+  s.openWidth = channel_.walls() ? openWidth(c, s.state) : std::nan("");
   // Coverage: shadow of each on-wall disc's diameter on a fine 1-D grid.
-  const int fine = std::max(segments_, static_cast<int>(std::ceil(box_.ly / 0.05)));
-  const double ly = box_.ly, w = ly / fine;
+  const int fine = std::max(segments_, static_cast<int>(std::ceil(channel_.box().ly / 0.05)));
+  const double ly = channel_.box().ly, w = ly / fine;
   for (int side = 0; side < 2; ++side) {
     std::vector<char> covered(static_cast<std::size_t>(fine), 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -99,8 +97,8 @@ double DepositAnalysis::openWidth(const Colloids& c, const std::vector<DepositSt
   // Chords [x - w, x + w] of the deposited discs on each sampled line y_k,
   // w = sqrt(R^2 - (y_k - y)^2), then the widest uncovered stretch of [0, Lx]
   // on each line; the narrowest line wins.
-  const int lines = box_.ly * kOpenWidthLinesPerA0;
-  const double dy = 1.0 / kOpenWidthLinesPerA0, lx = box_.lx;
+  const int lines = channel_.box().ly * kOpenWidthLinesPerA0;
+  const double dy = 1.0 / kOpenWidthLinesPerA0, lx = channel_.lx();
   std::vector<std::vector<std::pair<double, double>>> chords(static_cast<std::size_t>(lines));
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (state[i] == DepositState::Free) continue;

@@ -1,0 +1,40 @@
+// clogsim bench srd | colloids: the speed and memory figures (Bench.h).
+#include <CLI/CLI.hpp>
+
+#include "app/Bench.h"
+#include "app/CliConfig.h"
+#include "app/Command.h"
+
+namespace clogsim {
+namespace {
+
+class BenchCommand : public Command {
+ public:
+  explicit BenchCommand(CLI::App& bench) {
+    srd_ = bench.add_subcommand("srd", "SRD solvent: particle-steps/s and bytes per particle");
+    addConfigOptions(srd_, opts_);
+    srd_->add_option("-n,--steps", params_.steps, "timed steps")->check(CLI::PositiveNumber);
+    srd_->add_option("--warmup", params_.warmup, "untimed steps before timing")->check(CLI::NonNegativeNumber);
+    colloids_ = bench.add_subcommand("colloids", "SRD-MD with colloids (4 % area fraction unless set): MD steps/s");
+    addConfigOptions(colloids_, opts_);
+    colloids_->add_option("-n,--steps", params_.steps, "timed collision steps")->check(CLI::PositiveNumber);
+    colloids_->add_option("--warmup", params_.warmup, "untimed collision steps before timing")
+        ->check(CLI::NonNegativeNumber);
+  }
+  bool chosen() const override { return srd_->parsed() || colloids_->parsed(); }
+  int run() override {
+    if (*srd_) return benchSrd(resolveConfig(opts_), params_);
+    return benchColloids(resolveConfig(opts_), params_);
+  }
+
+ private:
+  CLI::App *srd_, *colloids_;
+  CommonOptions opts_;
+  BenchOptions params_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makeBenchCommand(CLI::App&, CLI::App& bench) { return std::make_unique<BenchCommand>(bench); }
+
+}  // namespace clogsim

@@ -1,0 +1,175 @@
+// clogsim run: one simulation into a run folder, or its continuation from a
+// checkpoint (--restart). Everything is checked before anything is written.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/CliConfig.h"
+#include "app/Command.h"
+#include "app/ExitCodes.h"
+#include "core/Files.h"
+#include "core/Threads.h"
+#include "io/Checkpoint.h"
+#include "io/ConfigKeys.h"
+#include "io/Restart.h"
+#include "io/RunRecord.h"
+#include "sim/Simulation.h"
+#include "study/PhysicalUnits.h"
+#include "vtkio/VtkColloidWriter.h"
+#include "vtkio/VtkDepositWriter.h"
+#include "vtkio/VtkFieldWriter.h"
+#ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
+#include "FrameWriter.h"
+#endif
+
+namespace clogsim {
+namespace {
+namespace fs = std::filesystem;
+
+struct RunOptions {
+  CommonOptions common;
+  std::string output, restart;
+  bool overwrite = false, progress = false, quiet = false;
+};
+
+std::string defaultOutputDir(const std::vector<std::string>& configFiles) {
+  const std::string stem = configFiles.empty() ? "default" : fs::path(configFiles.front()).stem().string();
+  return (fs::path("out") / stem).string();
+}
+
+// Frames during the run are drawn by the render library.
+void requireFrameRendering(const Config& c) {
+#ifndef CLOGSIM_HAVE_RENDER
+  if (c.output.frameInterval > 0)
+    throw ConfigError("output.frame_interval needs a build with rendering (CLOGSIM_RENDER=ON); set it to 0");
+#else
+  (void)c;
+#endif
+}
+
+// units.toml of a run folder (study/PhysicalUnits.h): the time mapping the
+// config states (output.seconds_per_time, with flow.colloid_diffusion when
+// known), so that `clogsim compare` and the plots put the run in hours.
+void writeRunUnits(const Config& c, const std::string& dir) {
+  if (c.output.secondsPerTime <= 0.0) return;
+  study::TimeMapping m;
+  m.secondsPerTime = c.output.secondsPerTime;
+  m.rSim = 0.5 * c.colloids.diameter;
+  m.dSim = c.flow.colloidDiffusion > 0.0 ? c.flow.colloidDiffusion : std::nan("");
+  m.tauDSim = m.rSim * m.rSim / m.dSim;
+  m.tauDSeconds = m.tauDSim * m.secondsPerTime;
+  m.source = c.flow.colloidDiffusion > 0.0 ? "given (config: output.seconds_per_time, flow.colloid_diffusion)"
+                                           : "given (config: output.seconds_per_time)";
+  m.writeFile((fs::path(dir) / "units.toml").string());
+}
+
+// A new run: the config of the command line, a fresh folder.
+std::unique_ptr<Simulation> newRun(const RunOptions& o, std::string& dir) {
+  const Config config = resolveConfig(o.common);
+  requireFrameRendering(config);
+  if (dir.empty()) dir = defaultOutputDir(o.common.configFiles);
+  if (!o.overwrite && fs::exists(fs::path(dir) / "config.toml"))
+    throw IoError("output folder '" + dir + "' already holds a run; choose another --output or pass --overwrite");
+  auto sim = std::make_unique<Simulation>(config);  // colloid insertion can still fail: before anything is written
+  prepareOutputDirectory(dir);
+  // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
+  for (const char* old : {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits",
+                          "deposits.pvd", "units.toml", "frames_flow", "frames_microscope", "coverage.csv",
+                          "profile.csv", "summary.txt"})
+    fs::remove_all(fs::path(dir) / old);
+  writeRunUnits(config, dir);
+  return sim;
+}
+
+// A continuation: the checkpoint's state and config, the command line's changes.
+std::unique_ptr<Simulation> continuedRun(const RunOptions& o, std::string& dir) {
+  Restart r = openRestart(o.restart, [&](Config& c) { applyOptions(c, o.common); });
+  if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(r.runDir))
+    throw ConfigError("--restart continues in the run's own folder '" + r.runDir + "'; drop --output");
+  dir = r.runDir;
+  requireFrameRendering(r.config);
+  configureThreads(r.config.run.threads);
+  return std::make_unique<Simulation>(r.config, std::move(r.state), std::move(r.accumulators));
+}
+
+void addOutputs(Simulation& sim, const std::string& dir) {
+  const Config& config = sim.state().config;
+  sim.addHook(std::make_unique<RunRecord>());
+  sim.setCheckpointer(std::make_unique<HdfCheckpointer>(dir));
+  if (config.output.vtkInterval > 0) {
+    sim.addHook(std::make_unique<VtkFieldWriter>(config));
+    if (config.colloids.enabled()) {
+      sim.addHook(std::make_unique<VtkColloidWriter>(config));
+      sim.addHook(std::make_unique<VtkDepositWriter>(config));
+    }
+  }
+#ifdef CLOGSIM_HAVE_RENDER
+  if (config.output.frameInterval > 0) sim.addHook(std::make_unique<render::FrameWriter>(config));
+#endif
+}
+
+void printResult(const Simulation& sim, const RunSummary& s, const std::string& dir) {
+  const Config& config = sim.state().config;
+  std::printf("%s: %lld steps of %zu particles in %.1f s (%.1f M particle-steps/s)\n", dir.c_str(),
+              static_cast<long long>(s.steps), sim.state().solvent.size(), s.seconds, s.particleStepsPerSecond / 1e6);
+  if (!s.settled.empty()) std::printf("stopped early at step %llu: settled (%s)\n",
+                                      static_cast<unsigned long long>(sim.state().step), s.settled.c_str());
+  const ProfileResult& p = s.profile;
+  if (p.steady)
+    std::printf("viscosity from the Poiseuille fit: %.4f +- %.4f (analytic %.4f, %+.2f %%), wall slip %.4f / %.4f "
+                "+- %.4f\n",
+                p.fit.viscosity, p.viscosityError, p.analyticViscosity,
+                100.0 * (p.fit.viscosity / p.analyticViscosity - 1.0), p.fit.slipLow, p.fit.slipHigh, p.slipError);
+  const bool colloids = config.colloids.enabled(), vtk = config.output.vtkInterval > 0;
+  std::printf("output: %s/{config.toml,timeseries.csv,profile.csv,summary.txt%s,checkpoints/%s%s}\n", dir.c_str(),
+              colloids && config.box.walls() ? ",coverage.csv" : "", vtk ? ",fields.pvd,fields/" : "",
+              vtk && colloids ? ",colloids.pvd,colloids/,deposits.pvd,deposits/" : "");
+}
+
+class RunCommand : public Command {
+ public:
+  explicit RunCommand(CLI::App& app) {
+    cmd_ = app.add_subcommand("run", "run a simulation into an output folder");
+    addConfigOptions(cmd_, o_.common);
+    cmd_->add_option("-o,--output", o_.output, "output folder (default: out/<config name>)");
+    cmd_->add_flag("--overwrite", o_.overwrite, "replace the files of an earlier run in the output folder");
+    cmd_->add_flag("--progress", o_.progress, "print progress even when stderr is not a terminal");
+    cmd_->add_flag("-q,--quiet", o_.quiet, "no progress and no summary");
+    cmd_->add_option("--restart", o_.restart,
+                     "continue the run in this folder from its newest checkpoint (or from this checkpoint file); "
+                     "--set may change " + config::restartKeysText());
+  }
+  bool chosen() const override { return cmd_->parsed(); }
+  int run() override {
+    std::string dir = o_.output;
+    std::unique_ptr<Simulation> sim = o_.restart.empty() ? newRun(o_, dir) : continuedRun(o_, dir);
+    addOutputs(*sim, dir);
+    const ProgressMode mode = sim->state().config.run.progress;
+    const bool progress = !o_.quiet && (mode == ProgressMode::Always || o_.progress ||
+                                        (mode == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
+    const RunSummary s = sim->run(dir, progress);
+    if (s.stoppedBySignal) {
+      std::fprintf(stderr,
+                   "clogsim: stopped by signal %d at step %llu; checkpoint %s; continue with: clogsim run --restart "
+                   "%s\n",
+                   s.stoppedBySignal, static_cast<unsigned long long>(sim->state().step), s.lastCheckpoint.c_str(),
+                   dir.c_str());
+      return exit_code::signalled(s.stoppedBySignal);
+    }
+    if (!o_.quiet) printResult(*sim, s, dir);
+    return exit_code::kOk;
+  }
+
+ private:
+  CLI::App* cmd_;
+  RunOptions o_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makeRunCommand(CLI::App& app) { return std::make_unique<RunCommand>(app); }
+
+}  // namespace clogsim

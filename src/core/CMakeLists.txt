@@ -1,0 +1,7 @@
+add_library(clogsim_core STATIC CsvAppender.cpp CsvTable.cpp Files.cpp Threads.cpp)
+clogsim_layer(clogsim_core core)
+add_dependencies(clogsim_core clogsim_revision)
+target_include_directories(clogsim_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(clogsim_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+target_link_libraries(clogsim_core PUBLIC OpenMP::OpenMP_CXX)
+target_compile_definitions(clogsim_core PUBLIC CLOGSIM_VERSION="${PROJECT_VERSION}")

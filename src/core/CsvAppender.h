@@ -1,0 +1,38 @@
+#pragma once
+// A CSV series written row by row and flushed after each, so that a killed
+// run keeps every row it wrote. Continuing a series after a restart keeps the
+// header and the rows a predicate accepts (e.g. the rows up to the
+// checkpoint's step on the output grid), drops everything else (rows written
+// after the checkpoint, a line cut short by a kill, lines that are not rows),
+// rewrites the file atomically and appends from there.
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace clogsim {
+
+class CsvAppender {
+ public:
+  /// A new series: `header` (comments and the column line) is written first.
+  CsvAppender(const std::string& path, const std::string& header);
+  /// Continues `path`: data rows (lines starting with a digit) are kept if
+  /// keep(step of the row) says so; header lines are kept; a last line without
+  /// its newline is dropped. `dropped` counts the data lines not kept.
+  CsvAppender(const std::string& path, const std::function<bool(std::uint64_t step)>& keep);
+  ~CsvAppender();
+  CsvAppender(const CsvAppender&) = delete;
+  CsvAppender& operator=(const CsvAppender&) = delete;
+
+  /// Appends text (whole lines) and flushes. Throws IoError.
+  void write(const std::string& text);
+  /// Data lines dropped when the series was continued.
+  int dropped() const { return dropped_; }
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  int dropped_ = 0;
+};
+
+}  // namespace clogsim
