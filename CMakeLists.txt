@@ -11,7 +11,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CLOGSIM_NATIVE "Optimise for the building machine (-march=native)" ON)
-option(CLOGSIM_WERROR "Treat warnings as errors (CI sets it)" OFF)
+# Warnings are errors when asked, or when CLOGSIM_WERROR=1 is in the
+# environment at configure time (CI sets it, so a new warning fails CI).
+if(DEFINED ENV{CLOGSIM_WERROR} AND "$ENV{CLOGSIM_WERROR}")
+  set(werror_default ON)
+else()
+  set(werror_default OFF)
+endif()
+option(CLOGSIM_WERROR "Treat warnings as errors" ${werror_default})
 
 add_compile_options(-fno-math-errno -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

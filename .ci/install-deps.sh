@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake git pkg-config   # toolchain (g++ 12, C++20, OpenMP)
+  python3                                # .ci/check-layers, pipelines' scripts
   libeigen3-dev                          # small dense linear algebra (profile fits)
   libcli11-dev                           # command line
   libtomlplusplus-dev                    # TOML config files

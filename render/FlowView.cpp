@@ -236,7 +236,7 @@ FlowView::FlowView(OffscreenContext& context, const FlowViewOptions& options)
     label->GetTextProperty()->SetVerticalJustificationToCentered();
     renderer_->AddViewProp(label);
     legendLabels_.push_back(label);
-    x += w + (std::string(names[k]).size() * 10.5 * scale + 30.0 * scale) / context.width();
+    x += w + (static_cast<double>(std::string(names[k]).size()) * 10.5 * scale + 30.0 * scale) / context.width();
   }
 }
 

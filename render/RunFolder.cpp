@@ -52,7 +52,7 @@ double number(const std::string& text, const std::string& what, const std::strin
 class CapturingOutputWindow : public vtkOutputWindow {
  public:
   static CapturingOutputWindow* New();
-  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow)
   void DisplayErrorText(const char* text) override {
     if (errors.empty() && text) errors = text;
     failed = true;

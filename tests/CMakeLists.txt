@@ -13,7 +13,7 @@ target_compile_definitions(clogsim_tests PRIVATE
 add_dependencies(clogsim_tests clogsim)
 catch_discover_tests(clogsim_tests)
 
-# ---- HDF5 checkpoints and the ParaView check (issue 6) ----
+# ---- HDF5 checkpoints and the ParaView check ----
 # test_checkpoint.cpp damages checkpoints with the HDF5 C API.
 target_include_directories(clogsim_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(clogsim_tests PRIVATE ${HDF5_C_LIBRARIES})

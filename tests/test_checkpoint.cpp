@@ -1,4 +1,4 @@
-// HDF5 checkpoints and restart (issue 6): a restarted run continues exactly,
+// HDF5 checkpoints and restart: a restarted run continues exactly,
 // signals leave a checkpoint, a kill during a write leaves the previous one,
 // and bad checkpoints are refused with one line and nothing overwritten.
 #include <hdf5.h>

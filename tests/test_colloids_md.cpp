@@ -1,5 +1,5 @@
 // Colloid MD and its coupling to the solvent, against conservation laws and
-// equipartition (SPEC section 3, issue 3 acceptance list).
+// equipartition (docs/MODEL.md section 3, ).
 #include <omp.h>
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Driving by body force, mean velocity or Peclet number, and k0 of k/k0 (issue 4).
+// Driving by body force, mean velocity or Peclet number, and k0 of k/k0.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -16,7 +16,7 @@ using namespace clogsim;
 using clogsim::test::smallConfig;
 
 namespace {
-constexpr double kNu90 = 0.680185;  // analytic nu at M = 5, dt = 0.1, alpha = 90 deg (SPEC: 0.680)
+constexpr double kNu90 = 0.680185;  // analytic nu at M = 5, dt = 0.1, alpha = 90 deg (docs/MODEL.md: 0.680)
 }
 
 TEST_CASE("A stated mean velocity gives the slit body force g = 12 nu v / W^2", "[driving]") {

@@ -1,4 +1,4 @@
-// FieldAverager (issue 6): hand-computed cell averages of a few particles.
+// FieldAverager: hand-computed cell averages of a few particles.
 #include <catch2/catch.hpp>
 
 #include "TestSupport.h"

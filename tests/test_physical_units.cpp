@@ -1,4 +1,4 @@
-// Physical units of the study: the experiment's scales of SPEC section 2 to
+// Physical units of the study: the experiment's scales of docs/MODEL.md section 2 to
 // two significant figures, the time mapping arithmetic and units.toml.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -32,7 +32,7 @@ void checkSig2(double value, double expected) {
 
 }  // namespace
 
-TEST_CASE("the default inputs reproduce the experiment table of SPEC section 2", "[units]") {
+TEST_CASE("the default inputs reproduce the experiment table of docs/MODEL.md section 2", "[units]") {
   const ExperimentScales s = computeScales(ExperimentInputs{});
   checkSig2(s.meanShearRate, 200.0);       // 1/s
   checkSig2(s.residenceTime, 30.0);        // s

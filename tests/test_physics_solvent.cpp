@@ -1,4 +1,4 @@
-// Physics of the SRD solvent against analytic numbers (SPEC section 3).
+// Physics of the SRD solvent against analytic numbers (docs/MODEL.md section 3).
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -102,7 +102,7 @@ TEST_CASE("Poiseuille flow: viscosity within 3 % of the analytic value, slip bel
 }
 
 TEST_CASE("walls with virtual particles at rest leave a slip length of about 0.2 a0", "[physics]") {
-  // The SPEC's rule (wall_fill = rest), kept as an option: its slip is the
+  // Lamura et al.'s rule (wall_fill = rest), kept as an option: its slip is the
   // reason the mirror rule is the default (see WallFiller.h).
   const PoiseuilleResult rest = poiseuille(20, 400, 90.0, WallFill::Rest, 3000);
   WARN("rest walls, W = 20: slip length " << rest.slipLength << " a0, slip " << rest.fit.slipLow << " / "
@@ -156,8 +156,8 @@ TEST_CASE("self-diffusion from the mean-square displacement matches the molecula
 // At the study's dt = 0.1 the mean free path is lambda = 0.1 a0: particles
 // keep their cell mates for several collisions, molecular chaos holds only
 // for the first two, and the running D(t) then grows as ln t, the 2-D
-// hydrodynamic tail. The analytic 0.0748 is not the long-time D of this fluid
-// (issue 2 asks for it; see the note there). Both regimes are checked here
+// hydrodynamic tail. The analytic 0.0748 is not the long-time D of this fluid.
+// Both regimes are checked here
 // against their own theory, on 160 x 160 (128,000 particles).
 TEST_CASE("self-diffusion at dt = 0.1: molecular chaos over the first two collisions", "[physics]") {
   Config c = test::smallConfig(160, 160, XBoundary::Periodic);

@@ -1,4 +1,4 @@
-// The views of a run's colloids and deposits (issue 5): the flow view with
+// The views of a run's colloids and deposits: the flow view with
 // discs, the microscope view, the deposit kymograph and the montage, each
 // against a 640 x 360 baseline from the hand-made scene of RenderViewScene.h.
 // Moving one disc by its radius must fail the comparison; rendering the same

@@ -1,4 +1,4 @@
-// The study driver, Darcy curves and calibration commands (issue 4).
+// The study driver, Darcy curves and calibration commands.
 #include <catch2/catch.hpp>
 
 #include <filesystem>

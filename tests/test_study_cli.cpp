@@ -39,7 +39,7 @@ void writeRun(const fs::path& d, double eps, double tauHours) {
 
 }  // namespace
 
-TEST_CASE("clogsim units prints the SPEC section 2 table", "[cli][units]") {
+TEST_CASE("clogsim units prints the docs/MODEL.md section 2 table", "[cli][units]") {
   std::string out, err;
   REQUIRE(test::runClogsim("units", &out, &err) == 0);
   INFO(out);

@@ -1,4 +1,4 @@
-// The colloid and deposit-map VTK series (issue 6): the deposit map's areas
+// The colloid and deposit-map VTK series: the deposit map's areas
 // by hand, and the .vtu / .vti read back with VTK's XML readers.
 #include <vtkCellData.h>
 #include <vtkCellType.h>

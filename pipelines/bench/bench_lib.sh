@@ -21,7 +21,7 @@ fail_run() {
 bench_setup() {
   local repo_root="$1" input="$2"
   clogsim="${CLOGSIM:-${repo_root}/build/clogsim}"
-  ref_dir="${CLOGSIM_LAMMPS_REF:-${repo_root}/../shared/reference/lammps}"
+  ref_dir="${CLOGSIM_LAMMPS_REF:-${repo_root}/pipelines/bench/lammps}"
   lmp="${LMP:-lmp}"
   mpirun="${MPIRUN:-mpirun}"
   [[ -x "$clogsim" ]] || die "clogsim binary not found or not executable: $clogsim

@@ -19,7 +19,7 @@ Usage: pipelines/bench/compare_lammps.sh [--steps N] [--repeat R] [--walls]
 
 Environment:
   CLOGSIM            clogsim binary            (default <repo>/build/clogsim)
-  CLOGSIM_LAMMPS_REF folder holding in.pure    (default <repo>/../shared/reference/lammps)
+  CLOGSIM_LAMMPS_REF folder holding in.pure    (default pipelines/bench/lammps)
   LMP                LAMMPS binary             (default lmp)
   MPIRUN             MPI launcher              (default mpirun)
   MPIRUN_FLAGS       extra launcher flags, split on spaces (e.g. "--oversubscribe")

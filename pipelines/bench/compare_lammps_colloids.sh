@@ -20,7 +20,7 @@ Usage: pipelines/bench/compare_lammps_colloids.sh [--nsrd N] [--repeat R]
 
 Environment:
   CLOGSIM            clogsim binary             (default <repo>/build/clogsim)
-  CLOGSIM_LAMMPS_REF folder holding in.colloid  (default <repo>/../shared/reference/lammps)
+  CLOGSIM_LAMMPS_REF folder holding in.colloid  (default pipelines/bench/lammps)
   LMP, MPIRUN, MPIRUN_FLAGS   as for compare_lammps.sh
 EOF2
 }

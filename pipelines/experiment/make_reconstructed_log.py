@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes boek2008_10ulmin_reconstructed.csv: a pressure log RECONSTRUCTED from
-the rates quoted in SPEC section 2 for the 10 uL/min experiment of Boek et al.
+the rates quoted in docs/MODEL.md section 2 for the 10 uL/min experiment of Boek et al.
 (2008). It is not a measurement. Usage:
 
     python3 pipelines/experiment/make_reconstructed_log.py [OUT.csv] [--dp0 PSI]
@@ -54,7 +54,7 @@ def main():
     out = args[0] if args else "pipelines/experiment/boek2008_10ulmin_reconstructed.csv"
     lines = [
         "# RECONSTRUCTED, NOT MEASURED: a pressure log rebuilt from the rates quoted for the 10 uL/min",
-        "# experiment of Boek, Ladva, Crawshaw & Padding, Energy & Fuels 2008 (SPEC section 2):",
+        "# experiment of Boek, Ladva, Crawshaw & Padding, Energy & Fuels 2008 (docs/MODEL.md section 2):",
         "# +1.15 psi/h for the first 6 h, +12.25 psi/h after 8.5 h, a sharp fall near 9.5-10 h.",
         "# Assumed, not quoted: dP0 = %g psi at t = 0 (clean 50 x 500 um slot, 100 mm, eta = 1e-3 Pa s:" % dp0,
         "# 12 eta L Q / (w h^3) / (1 - 0.63 h/w) = 0.50 psi), the smooth rate change over 6-8.5 h, the fall",

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the MD colloids (SPEC section 3, "Colloids"). Units: a0 = m =
+// Parameters of the MD colloids (docs/MODEL.md section 3, "Colloids"). Units: a0 = m =
 // kT = 1, time t0 = a0 sqrt(m/kT). Colloids are off unless area_fraction or
 // count is set.
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 // Colloid-colloid pair potential: a double Yukawa (screened Coulomb) with a
-// narrow attractive well near contact (SPEC section 3),
+// narrow attractive well near contact (docs/MODEL.md section 3),
 //   u(r)   = eps_R (sigma/r) exp(-k_R (r - sigma)) - eps_A (sigma/r) exp(-k_A (r - sigma)),
 //   phi(r) = u(r) - u(r_c) - (r - r_c) u'(r_c)   for r < r_c, 0 beyond:
 // cut at r_c and shifted so that both the energy and the force go to zero

@@ -1,5 +1,5 @@
 #pragma once
-// k0 of k/k0 (issue 4): the mean solvent velocity of the clean channel at the
+// k0 of k/k0: the mean solvent velocity of the clean channel at the
 // same driving. Three sources (flow.k0):
 //   analytic   the clean slit with the analytic SRD viscosity, g W^2 / (12 nu);
 //              the measured SRD viscosity is about 2 % above the analytic

@@ -1,8 +1,8 @@
 #pragma once
 // The colloid velocity autocorrelation function (VACF) and the diffusion
 // coefficient it gives, D = (1/d) integral_0^T <V(0).V(t)> dt with d = 2
-// (trapezoid rule over collision steps). This is the time mapping of SPEC
-// section 3: tau_D = R^2 / D in t0 is matched to the physical tau_D.
+// (trapezoid rule over collision steps). This is the time mapping of
+// docs/MODEL.md section 3: tau_D = R^2 / D in t0 is matched to the physical tau_D.
 // Each disc's own integral gives a D_i; the error of D is their spread over
 // sqrt(n) (discs far apart are nearly independent).
 #include <cstdint>

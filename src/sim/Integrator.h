@@ -1,5 +1,5 @@
 #pragma once
-// One SRD time step, as a recipe (SPEC section 3):
+// One SRD time step, as a recipe (docs/MODEL.md section 3):
 //   1. stream every particle over dt_c with the body force, bouncing back at
 //      the walls;
 //   2. shift the collision grid by a random vector;

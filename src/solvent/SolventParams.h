@@ -1,5 +1,5 @@
 #pragma once
-// Physical parameters of the SRD solvent (SPEC section 3). Units: a0 = m =
+// Physical parameters of the SRD solvent (docs/MODEL.md section 3). Units: a0 = m =
 // kT = 1 by default, time in t0 = a0 sqrt(m/kT).
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Analytic transport coefficients of 2-D SRD with random grid shift
-// (SPEC section 3; Kikuchi et al. 2003, Ihle-Kroll, with Poisson-distributed
+// (docs/MODEL.md section 3; Kikuchi et al. 2003, Ihle-Kroll, with Poisson-distributed
 // cell occupation through the factor M - 1 + exp(-M)).
 //
 //   nu_kin = (kT dt / 2m) [ M / ((M - 1 + e^-M) sin^2 alpha) - 1 ]

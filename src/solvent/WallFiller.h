@@ -1,12 +1,12 @@
 #pragma once
-// Virtual wall particles (Lamura et al. 2001; SPEC section 3): a cell cut by
+// Virtual wall particles (Lamura et al. 2001; docs/MODEL.md section 3): a cell cut by
 // a wall that holds n < M real particles is topped up with M - n virtual
 // particles moving with the wall. Only their summed momentum matters for the
 // collision; it is Gaussian with mean (M - n) m u_wall and variance
 // (M - n) m kT per component.
 //
 // Two rules for that mean (solvent.wall_fill):
-//  * rest (the SPEC's): mean (M - n) m u_wall. Measured in Poiseuille flow at
+//  * rest (Lamura et al.'s): mean (M - n) m u_wall. Measured in Poiseuille flow at
 //    the study's lambda = 0.1 a0 it leaves a slip length of about 0.2 a0
 //    (4 % of the centre line at W = 20, 1 % at W = 75): fluid at rest behind
 //    the wall is not the mirror image of a sheared flow, which moves

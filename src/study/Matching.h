@@ -1,6 +1,6 @@
 #pragma once
 // Matching simulated conductivity curves k/k0(t) to a laboratory log: which
-// colloid-colloid well depth eps_cc reproduces the experiment (SPEC section 4).
+// colloid-colloid well depth eps_cc reproduces the experiment (docs/MODEL.md section 4).
 //
 // A run folder supplies
 //   timeseries.csv  k/k0 from the column `k_over_k0` if present; otherwise

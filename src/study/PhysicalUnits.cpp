@@ -89,7 +89,7 @@ std::string TimeMapping::toToml(const std::string& header) const {
   std::ostringstream os;
   os << header;
   if (!header.empty() && header.back() != '\n') os << '\n';
-  os << "# clogsim time mapping (SPEC section 3): tau_D_sim = R_sim^2 / D_sim matched to tau_D_s\n"
+  os << "# clogsim time mapping (docs/MODEL.md section 3): tau_D_sim = R_sim^2 / D_sim matched to tau_D_s\n"
      << "seconds_per_time = " << number(secondsPerTime) << "  # s per t0\n"
      << "tau_D_sim = " << number(tauDSim) << "  # t0\n"
      << "D_sim = " << number(dSim) << "  # a0^2/t0\n"

@@ -1,5 +1,5 @@
 #pragma once
-// Physical units of the study (SPEC sections 2 and 3): the scales of the
+// Physical units of the study (docs/MODEL.md sections 2 and 3): the scales of the
 // laboratory experiment (Boek et al. 2008, a slot capillary fed at constant
 // flow rate) and the mapping of simulation time t0 onto seconds.
 //
@@ -11,7 +11,7 @@
 //   v        = Q / A, A = (2a)(2b) linear (mean) velocity, m/s
 //   D        = kT / (6 pi eta R)   Stokes-Einstein diffusion, m^2/s
 //   Pe = v R / D, Re = v R rho / eta, tau_D = R^2 / D
-// The time mapping (SPEC section 3): the colloid diffusion time measured in
+// The time mapping (docs/MODEL.md section 3): the colloid diffusion time measured in
 // the simulation, tau_D_sim = R_sim^2 / D_sim (t0), is set equal to the
 // physical tau_D, so one t0 is tau_D / tau_D_sim seconds.
 //
@@ -33,7 +33,7 @@ namespace clogsim::study {
 /// Boltzmann's constant, J/K (exact since the 2019 SI).
 inline constexpr double kBoltzmann = 1.380649e-23;
 
-/// The inputs of the experiment, SI; defaults are SPEC section 2 at 5 uL/min.
+/// The inputs of the experiment, SI; defaults are docs/MODEL.md section 2 at 5 uL/min.
 struct ExperimentInputs {
   double flowRate = 5e-9 / 60.0;  ///< Q, m^3/s (5 uL/min)
   double slotDepth = 50e-6;       ///< 2a, m
@@ -48,7 +48,7 @@ struct ExperimentInputs {
   void validate() const;
 };
 
-/// The derived scales of SPEC section 2 (SI).
+/// The derived scales of docs/MODEL.md section 2 (SI).
 struct ExperimentScales {
   double halfDepth;       ///< a, m
   double halfWidth;       ///< b, m

@@ -96,7 +96,7 @@ std::string formatText(const std::vector<UnitsRow>& rows) {
 
 std::string formatCsv(const std::vector<UnitsRow>& rows) {
   std::ostringstream os;
-  os << provenanceComment() << "# experiment scales (SPEC section 2) and time mapping (SPEC section 3)\n"
+  os << provenanceComment() << "# experiment scales (docs/MODEL.md section 2) and time mapping (docs/MODEL.md section 3)\n"
      << "key,quantity,value,unit,formula\n";
   for (const UnitsRow& r : rows)
     os << r.key << "," << csvCell(r.quantity) << "," << significant(r.value, 6) << "," << csvCell(r.unit)

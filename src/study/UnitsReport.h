@@ -1,7 +1,7 @@
 #pragma once
 // The table printed by `clogsim units`: the experiment's inputs and scales
-// (SPEC section 2) and, given a simulated colloid diffusion coefficient, the
-// time mapping (SPEC section 3). One row per quantity, in the units people
+// (docs/MODEL.md section 2) and, given a simulated colloid diffusion coefficient, the
+// time mapping (docs/MODEL.md section 3). One row per quantity, in the units people
 // quote them in (uL/min, um, s, hours), as text, CSV or JSON.
 //
 // Text: aligned columns "quantity  value unit  formula", values to 3
@@ -24,7 +24,7 @@ struct UnitsRow {
   std::string formula;   ///< how it is obtained, or "input"
 };
 
-/// The run-length side of the time mapping (SPEC section 3 defaults).
+/// The run-length side of the time mapping (docs/MODEL.md section 3 defaults).
 struct RunLength {
   double dtMd = 0.01;  ///< MD time step, t0
   double steps = 1e7;  ///< MD steps of a run
