@@ -17,6 +17,7 @@ packages=(
   lammps openmpi-bin                     # the reference benchmark (fix srd)
   libopenmpi-dev                         # MPI headers: ParaView's VTK (charts) looks for MPI at configure time
   xvfb xauth                             # pvbatch screenshots (ParaView is X-only)
+  chromium                               # the study report's page test (headless, no network)
 )
 
 missing=()

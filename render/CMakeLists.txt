@@ -40,7 +40,8 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(clogsim_render STATIC
   BaselineCheck.cpp DemoScene.cpp DepositKymograph.cpp DiscSet.cpp FlowView.cpp FrameWriter.cpp HeadlessGL.cpp
   ImageCompare.cpp ImageIO.cpp LabelCanvas.cpp LinePlot.cpp MicrographCompare.cpp MicroscopeView.cpp Montage.cpp
-  MovieEncoder.cpp RenderBench.cpp RenderCommands.cpp RunFolder.cpp RunPlots.cpp)
+  MovieEncoder.cpp RenderBench.cpp RenderCommands.cpp ReportCommands.cpp ReportFigures.cpp RunFolder.cpp
+  RunPlots.cpp)
 clogsim_layer(clogsim_render render)
 target_include_directories(clogsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                           SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})

@@ -117,6 +117,7 @@ vtkSmartPointer<vtkImageData> renderPlot(OffscreenContext& context, const PlotSp
     vtkPlot* plot = chart->AddPlot(points ? vtkChart::POINTS : vtkChart::LINE);
     plot->SetInputData(tables.back(), 0, 1);
     plot->SetLabel(s.label);
+    plot->SetLegendVisibility(s.inLegend);
     plot->SetColor(s.colour[0], s.colour[1], s.colour[2], 255);
     plot->SetWidth(static_cast<float>(s.lineWidth * scale));
     if (s.style == PlotSeries::Style::DashedLine) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);

@@ -26,6 +26,7 @@ struct PlotSeries {
   std::array<unsigned char, 3> colour{0, 0, 0};
   double lineWidth = 2.5;   ///< pixels at 720 rows; scaled with the image height
   double markerSize = 9.0;  ///< pixels at 720 rows; scaled with the image height
+  bool inLegend = true;     ///< false: drawn, but not listed in the legend
 };
 
 struct PlotSpec {

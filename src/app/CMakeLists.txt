@@ -8,8 +8,8 @@ clogsim_layer(clogsim app)
 set_target_properties(clogsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(clogsim PRIVATE clogsim_study clogsim_vtkio CLI11::CLI11)
 if(CLOGSIM_RENDER)
-  # The program links the renderer (plot, movie, render, frames); the libraries do not.
-  target_sources(clogsim PRIVATE RenderCommand.cpp)
+  # The program links the renderer (plot, movie, render, frames, report); the libraries do not.
+  target_sources(clogsim PRIVATE RenderCommand.cpp ReportCommand.cpp)
   target_link_libraries(clogsim PRIVATE clogsim_render)
   target_compile_definitions(clogsim PRIVATE CLOGSIM_HAVE_RENDER)
 endif()

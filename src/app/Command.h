@@ -46,6 +46,7 @@ std::unique_ptr<Command> makeStudyCommand(CLI::App& app);
 std::unique_ptr<Command> makeDarcyCommand(CLI::App& app);
 #ifdef CLOGSIM_HAVE_RENDER
 std::unique_ptr<Command> makeRenderCommands(CLI::App& app, CLI::App& bench);
+std::unique_ptr<Command> makeReportCommand(CLI::App& app);
 #endif
 
 }  // namespace clogsim

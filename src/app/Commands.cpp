@@ -22,6 +22,7 @@ Commands registerCommands(CLI::App& app) {
   all.push_back(makeDarcyCommand(app));
 #ifdef CLOGSIM_HAVE_RENDER
   all.push_back(makeRenderCommands(app, *bench));
+  all.push_back(makeReportCommand(app));
 #endif
   return all;
 }
