@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -95,9 +96,10 @@ int runStudy(const std::string& file, std::string outRoot, bool dryRun) {
     const std::string st = status(r);
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     std::string eta;
-    if (ranNow > 0)
-      eta = ", about " + fmt(elapsed / static_cast<double>(ranNow) * static_cast<double>(s.runs.size() - i) / 60.0, 2) +
-            " min left";
+    if (ranNow > 0) {
+      const double left = elapsed / static_cast<double>(ranNow) * static_cast<double>(s.runs.size() - i) / 60.0;
+      eta = ", about " + (left >= 10.0 ? std::to_string(std::lround(left)) : fmt(left, 2)) + " min left";
+    }
     if (st == "finished") {
       ++finished;
       std::fprintf(stderr, "study '%s': run %zu/%zu '%s' finished earlier: skipped\n", s.name.c_str(), i + 1,
