@@ -11,7 +11,7 @@
 #   pipelines/paper/run.sh [--length short|paper|smoke] [--out DIR] [--dry-run]
 #
 #   short  40,000 collisions a run (4e5 MD steps, 3.5 physical hours): about
-#          45 min on 2 idle cores (350 collisions/s), longer on a busy machine;
+#          40 min on 2 idle cores (350 collisions/s), about 5 h on 2 busy ones;
 #   paper  1e6 collisions a run (1e7 MD steps, 87 physical hours), the paper's
 #          length: about 15 h on 2 idle cores (0.8 h a run);
 #   smoke  the same 19 runs on a 20 x 60 capillary with 12 discs, 600
