@@ -1,10 +1,13 @@
 // The outcome rule of the study report (study/Outcome.h) on synthetic time
-// series: one of each class, and the borderline cases the header documents.
+// series: one of each class, and the borderline cases the header documents;
+// and on a run folder (classifyRun).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 
+#include "TestSupport.h"
 #include "core/CsvTable.h"
+#include "core/Errors.h"
 #include "study/Outcome.h"
 
 using namespace clogsim;
@@ -191,4 +194,25 @@ TEST_CASE("report outcome: the columns of a timeseries.csv, in hours when calibr
   CHECK(w.openWidth.size() == 2);
   CHECK(w.kOverK0.empty());
   CHECK_THROWS_WITH(outcomeColumns(CsvTable::parse("time,free\n0,1\n", "d.csv")), Catch::Contains("deposited"));
+}
+
+TEST_CASE("report outcome: a run folder, finished or still writing its time series", "[report][outcome]") {
+  const std::string study = CLOGSIM_SOURCE_DIR "/tests/data/report_study";
+  std::string unit;
+  const OutcomeResult coated = classifyRun(study + "/eps10", {}, &unit);
+  CHECK(unit == "h");
+  CHECK(coated.outcome == Outcome::WallLayer);
+  CHECK(coated.blockedRows == 0);
+  CHECK(coated.finalKOverK0 > 0.3);
+  // A copy with a row being written: the partial last line is left out.
+  const std::string dir = test::tempDir("outcome-run");
+  const std::string full = test::readText(study + "/eps10/timeseries.csv");
+  test::writeText(dir + "/timeseries.csv", full + "15250,1525,1.3");
+  CHECK(readRunTimeSeries(dir).rows() == readRunTimeSeries(study + "/eps10").rows());
+  CHECK(classifyRun(dir).finalDepositedFraction == Approx(coated.finalDepositedFraction));
+  // A run with only its header so far has nothing to classify; a folder without a series is an IoError.
+  test::writeText(dir + "/timeseries.csv", full.substr(0, full.find("\n0,") + 1));
+  CHECK(readRunTimeSeries(dir).rows() == 0);
+  CHECK_THROWS_AS(classifyRun(dir), std::invalid_argument);
+  CHECK_THROWS_AS(classifyRun(dir + "/absent"), IoError);
 }

@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/CsvTable.h"
+#include "core/Errors.h"
 
 namespace clogsim::study {
 namespace {
@@ -155,6 +159,26 @@ OutcomeResult classifyOutcome(const OutcomeColumns& c, const OutcomeRule& rule) 
                num("%g", 100.0 * rule.noDepositFraction) + " %)";
   }
   return r;
+}
+
+CsvTable readRunTimeSeries(const std::string& runDir) {
+  const std::filesystem::path p = std::filesystem::path(runDir) / "timeseries.csv";
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw IoError("'" + runDir + "' has no readable timeseries.csv");
+  std::ostringstream os;
+  os << in.rdbuf();
+  std::string text = os.str();
+  // A run may be writing its time series while we read it: a last line
+  // without its newline is a row being written, not a damaged file.
+  if (!text.empty() && text.back() != '\n') {
+    const std::size_t nl = text.rfind('\n');
+    text.erase(nl == std::string::npos ? 0 : nl + 1);
+  }
+  return CsvTable::parse(text, p.string());
+}
+
+OutcomeResult classifyRun(const std::string& runDir, const OutcomeRule& rule, std::string* timeUnit) {
+  return classifyOutcome(outcomeColumns(readRunTimeSeries(runDir), timeUnit), rule);
 }
 
 }  // namespace clogsim::study

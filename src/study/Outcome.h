@@ -16,6 +16,10 @@
 // run's time span, t >= t_end - finalWindow (t_end - t_start), and always
 // holds the last row; "final" values are means over its rows.
 //
+// Use: classifyRun(runDir) on a run folder (finished, or running: the rows so
+// far), or classifyOutcome(columns) on any series. The study report
+// (study/StudyReport.h) and the blocking map classify runs this way.
+//
 // Classes, the first that applies:
 //   permanent blockage   the last row is blocked, or the rows of the final
 //                        window are blocked for at least permanentFraction of
@@ -41,9 +45,7 @@
 #include <string>
 #include <vector>
 
-namespace clogsim {
-class CsvTable;
-}
+#include "core/CsvTable.h"
 
 namespace clogsim::study {
 
@@ -105,5 +107,16 @@ struct OutcomeResult {
 /// lengths, no rows, a time that is not finite or decreases, or a rule
 /// threshold out of its range.
 OutcomeResult classifyOutcome(const OutcomeColumns& columns, const OutcomeRule& rule = {});
+
+/// The time series of a run folder, runDir/timeseries.csv, as it is now: a
+/// last line without its newline is a row the run is still writing and is
+/// left out. Throws IoError for a missing or malformed file.
+CsvTable readRunTimeSeries(const std::string& runDir);
+
+/// The outcome of the run in `runDir` from its timeseries.csv (a running run:
+/// the rows so far); `*timeUnit` as outcomeColumns. Throws IoError for a
+/// folder without a readable time series or a missing column, and
+/// std::invalid_argument as classifyOutcome (e.g. no rows yet).
+OutcomeResult classifyRun(const std::string& runDir, const OutcomeRule& rule = {}, std::string* timeUnit = nullptr);
 
 }  // namespace clogsim::study

@@ -35,14 +35,6 @@ std::string num(const char* format, double v) {
   return buf;
 }
 
-// A run may be writing its time series while we read it: a last line
-// without its newline is a row being written, not a damaged file.
-CsvTable readSeries(const fs::path& p) {
-  std::string text = readWhole(p);
-  if (!text.empty() && text.back() != '\n') text.erase(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
-  return CsvTable::parse(text, p.string());
-}
-
 // The "# program: ..." line clogsim writes on top of every file.
 std::string programLine(const std::string& text) {
   std::istringstream in(text);
@@ -151,7 +143,7 @@ ReportRun loadReportRun(const std::string& dir, const std::string& name, const O
   }
   CsvTable t = [&] {
     try {
-      return readSeries(seriesPath);
+      return readRunTimeSeries(dir);
     } catch (const IoError& e) {
       throw ConfigError(std::string(e.what()));
     }
