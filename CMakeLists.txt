@@ -54,6 +54,10 @@ if(CLOGSIM_RENDER)
   add_subdirectory(render)
 endif()
 
+# ---- ParaView Catalyst in situ (src/catalyst; CLOGSIM_CATALYST AUTO/ON/OFF) ------
+# After the renderer: libOSMesa must stay ahead of ParaView's GL libraries on the link line.
+add_subdirectory(src/catalyst)
+
 # ---- the command-line program --------------------------------------------------
 add_subdirectory(src/app)
 

@@ -17,6 +17,8 @@ packages=(
   lammps openmpi-bin                     # the reference benchmark (fix srd)
   libopenmpi-dev                         # MPI headers: ParaView's VTK (charts) looks for MPI at configure time
   xvfb xauth                             # pvbatch screenshots (ParaView is X-only)
+  python3-dev                            # Python headers and libpython: ParaView's Catalyst (src/catalyst) needs them
+  paraview libqt5svg5                    # the ParaView GUI for Catalyst Live (libqt5svg5: its toolbar icons)
 )
 
 missing=()

@@ -10,10 +10,11 @@
 #   sim       config structs, state, integrator, run loop, its own outputs
 #   io        config files and key registry, validation, HDF5 checkpoints, restart
 #   vtkio     VTK series for ParaView
+#   catalyst  ParaView Catalyst in situ: the channels, the hook, the ParaView module
 #   study     physical units, experiment logs, matching, study files, Darcy
 #   render    off-screen views, plots, movies, image comparison (render/)
 #   app       the command line (one file per command)
-set(CLOGSIM_LAYERS core geometry solvent colloids deposits sim io vtkio study render app)
+set(CLOGSIM_LAYERS core geometry solvent colloids deposits sim io vtkio catalyst study render app)
 
 # clogsim_layer(<target> <layer>): compiles <target> against a view of the
 # source tree that holds only its own folder and the folders below it

@@ -3,6 +3,10 @@ include(Catch)
 file(GLOB CLOGSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT TARGET clogsim_render)  # CLOGSIM_RENDER=OFF
   list(FILTER CLOGSIM_TEST_SOURCES EXCLUDE REGEX "/test_render_[^/]*\\.cpp$")
+  list(FILTER CLOGSIM_TEST_SOURCES EXCLUDE REGEX "/test_catalyst_render_[^/]*\\.cpp$")
+endif()
+if(NOT CLOGSIM_HAVE_CATALYST)  # no ParaView Catalyst: src/catalyst built its stub
+  list(FILTER CLOGSIM_TEST_SOURCES EXCLUDE REGEX "/test_catalyst[^/]*\\.cpp$")
 endif()
 add_executable(clogsim_tests ${CLOGSIM_TEST_SOURCES})
 clogsim_layer(clogsim_tests app)  # the tests see every folder
@@ -13,7 +17,7 @@ target_compile_definitions(clogsim_tests PRIVATE
 add_dependencies(clogsim_tests clogsim)
 catch_discover_tests(clogsim_tests)
 
-# ---- HDF5 checkpoints and the ParaView check (issue 6) ----
+# ---- HDF5 checkpoints and the ParaView check ----
 # test_checkpoint.cpp damages checkpoints with the HDF5 C API.
 target_include_directories(clogsim_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(clogsim_tests PRIVATE ${HDF5_C_LIBRARIES})
@@ -47,3 +51,48 @@ set_tests_properties(paraview_colloid_run_first_half PROPERTIES FIXTURES_SETUP p
 set_tests_properties(paraview_colloid_run_restart PROPERTIES FIXTURES_SETUP paraview_colloid_run
                      DEPENDS paraview_colloid_run_first_half)
 set_tests_properties(paraview_check_colloid_run PROPERTIES FIXTURES_REQUIRED paraview_colloid_run)
+
+# ---- ParaView Catalyst in situ ----
+# pipelines/catalyst/extracts.py during a colloid run that is stopped and
+# continued (the fields channel's average spans the restart), every 50 steps
+# with the script's own frequency of 100; pvpython then compares the extracts
+# with the run's own series of the same steps. Beside it runs a script as
+# ParaView's File > Save Catalyst State writes it for a pipeline on the run's
+# fields.pvd (tests/data/catalyst_saved_state.py), unchanged.
+# Without ParaView's Catalyst (CLOGSIM_CATALYST=OFF or not found) the Catalyst
+# tests are not built; catalyst_skipped says so as a skipped test, and
+# catalyst_unavailable checks that --catalyst says why it cannot run.
+if(CLOGSIM_HAVE_CATALYST)
+  set(CLOGSIM_CATALYST_RUN ${CMAKE_CURRENT_BINARY_DIR}/catalyst-extracts-run)
+  set(CLOGSIM_CATALYST_ENV ${CMAKE_COMMAND} -E env --unset=DISPLAY CLOGSIM_EXTRACTS_EVERY=100)
+  set(CLOGSIM_CATALYST_ARGS -q --catalyst ${CMAKE_SOURCE_DIR}/pipelines/catalyst/extracts.py
+                            --catalyst ${CMAKE_SOURCE_DIR}/tests/data/catalyst_saved_state.py)
+  add_test(NAME catalyst_extracts_first_half
+           COMMAND ${CLOGSIM_CATALYST_ENV} $<TARGET_FILE:clogsim> run ${CLOGSIM_CATALYST_ARGS}
+                   --set box.lx=10 --set box.ly=60 --set colloids.count=16 --set colloids.insert_gap=0.05
+                   --set run.seed=3 --set solvent.body_force=0.001 --set output.vtk_interval=50
+                   --set output.field_sample_interval=10 --set output.catalyst_interval=50
+                   --set run.steps=180 --overwrite -o ${CLOGSIM_CATALYST_RUN})
+  add_test(NAME catalyst_extracts_restart
+           COMMAND ${CLOGSIM_CATALYST_ENV} $<TARGET_FILE:clogsim> run ${CLOGSIM_CATALYST_ARGS}
+                   --restart ${CLOGSIM_CATALYST_RUN} --set run.steps=250)
+  add_test(NAME catalyst_extracts_match_series
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
+                   ${CMAKE_SOURCE_DIR}/pipelines/catalyst/check_extracts.py ${CLOGSIM_CATALYST_RUN}
+                   --steps 100,200 --absent 50,150,250 --need-contour --saved-state)
+  set_tests_properties(catalyst_extracts_first_half PROPERTIES FIXTURES_SETUP catalyst_extracts)
+  set_tests_properties(catalyst_extracts_restart PROPERTIES FIXTURES_SETUP catalyst_extracts
+                       DEPENDS catalyst_extracts_first_half)
+  set_tests_properties(catalyst_extracts_match_series PROPERTIES FIXTURES_REQUIRED catalyst_extracts)
+else()
+  message(STATUS "tests: the Catalyst tests are skipped (this build has no ParaView Catalyst)")
+  add_test(NAME catalyst_skipped
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: this build has no ParaView Catalyst (CLOGSIM_CATALYST=OFF or "
+                   "ParaView 5.11's Catalyst libraries not found); install paraview-dev python3-paraview and re-configure")
+  set_tests_properties(catalyst_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+  add_test(NAME catalyst_unavailable
+           COMMAND clogsim run -q --set run.steps=1 --catalyst ${CMAKE_SOURCE_DIR}/pipelines/catalyst/extracts.py
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/catalyst-unavailable-run)
+  set_tests_properties(catalyst_unavailable PROPERTIES
+                       PASS_REGULAR_EXPRESSION "clogsim: error: --catalyst: this clogsim was built without ParaView Catalyst")
+endif()

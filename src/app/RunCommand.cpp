@@ -10,6 +10,7 @@
 #include "app/CliConfig.h"
 #include "app/Command.h"
 #include "app/ExitCodes.h"
+#include "catalyst/CatalystRun.h"
 #include "core/Files.h"
 #include "core/Threads.h"
 #include "io/Checkpoint.h"
@@ -32,6 +33,7 @@ namespace fs = std::filesystem;
 struct RunOptions {
   CommonOptions common;
   std::string output, restart;
+  std::vector<std::string> catalystScripts;  ///< --catalyst, in the order given
   bool overwrite = false, progress = false, quiet = false;
 };
 
@@ -70,6 +72,7 @@ void writeRunUnits(const Config& c, const std::string& dir) {
 std::unique_ptr<Simulation> newRun(const RunOptions& o, std::string& dir) {
   const Config config = resolveConfig(o.common);
   requireFrameRendering(config);
+  catalyst::checkScripts(o.catalystScripts);
   if (dir.empty()) dir = defaultOutputDir(o.common.configFiles);
   if (!o.overwrite && fs::exists(fs::path(dir) / "config.toml"))
     throw IoError("output folder '" + dir + "' already holds a run; choose another --output or pass --overwrite");
@@ -78,7 +81,7 @@ std::unique_ptr<Simulation> newRun(const RunOptions& o, std::string& dir) {
   // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
   for (const char* old : {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits",
                           "deposits.pvd", "units.toml", "frames_flow", "frames_microscope", "coverage.csv",
-                          "profile.csv", "summary.txt"})
+                          "profile.csv", "summary.txt", "catalyst", "catalyst.log"})
     fs::remove_all(fs::path(dir) / old);
   writeRunUnits(config, dir);
   return sim;
@@ -91,11 +94,12 @@ std::unique_ptr<Simulation> continuedRun(const RunOptions& o, std::string& dir) 
     throw ConfigError("--restart continues in the run's own folder '" + r.runDir + "'; drop --output");
   dir = r.runDir;
   requireFrameRendering(r.config);
+  catalyst::checkScripts(o.catalystScripts);
   configureThreads(r.config.run.threads);
   return std::make_unique<Simulation>(r.config, std::move(r.state), std::move(r.accumulators));
 }
 
-void addOutputs(Simulation& sim, const std::string& dir) {
+void addOutputs(Simulation& sim, const std::string& dir, const std::vector<std::string>& catalystScripts) {
   const Config& config = sim.state().config;
   sim.addHook(std::make_unique<RunRecord>());
   sim.setCheckpointer(std::make_unique<HdfCheckpointer>(dir));
@@ -109,6 +113,7 @@ void addOutputs(Simulation& sim, const std::string& dir) {
 #ifdef CLOGSIM_HAVE_RENDER
   if (config.output.frameInterval > 0) sim.addHook(std::make_unique<render::FrameWriter>(config));
 #endif
+  if (!catalystScripts.empty()) sim.addHook(catalyst::makeHook(config, catalystScripts));
 }
 
 void printResult(const Simulation& sim, const RunSummary& s, const std::string& dir) {
@@ -141,12 +146,17 @@ class RunCommand : public Command {
     cmd_->add_option("--restart", o_.restart,
                      "continue the run in this folder from its newest checkpoint (or from this checkpoint file); "
                      "--set may change " + config::restartKeysText());
+    cmd_->add_option("--catalyst", o_.catalystScripts,
+                     "run this ParaView Catalyst script in situ every output.catalyst_interval steps (repeatable; "
+                     "pipelines/catalyst/)")
+        ->type_name("SCRIPT.py")
+        ->allow_extra_args(false);
   }
   bool chosen() const override { return cmd_->parsed(); }
   int run() override {
     std::string dir = o_.output;
     std::unique_ptr<Simulation> sim = o_.restart.empty() ? newRun(o_, dir) : continuedRun(o_, dir);
-    addOutputs(*sim, dir);
+    addOutputs(*sim, dir, o_.catalystScripts);
     const ProgressMode mode = sim->state().config.run.progress;
     const bool progress = !o_.quiet && (mode == ProgressMode::Always || o_.progress ||
                                         (mode == ProgressMode::Auto && ::isatty(STDERR_FILENO)));

@@ -222,6 +222,10 @@ std::vector<Key> makeKeys() {
       restartable(choice("output.frame_view", &C::output, &OutputParams::frameView, kFrameView,
                          "view of the in-run frames: microscope (brightfield micrograph) or flow (speed map + "
                          "discs)")),
+      restartable(integer("output.catalyst_interval", &C::output, &OutputParams::catalystInterval, "steps",
+                          closed(1, kHuge),
+                          "steps between calls of the clogsim run --catalyst scripts, whose own triggers then "
+                          "choose their steps; the fields channel averages the samples since the previous call")),
       number("colloids.area_fraction", &C::colloids, &ColloidParams::areaFraction, "", closed(0, 0.9),
              "disc area / box area (0 and count = 0: no colloids; the study uses 0.04)"),
       integer("colloids.count", &C::colloids, &ColloidParams::count, "", closed(0, 1e7),

@@ -40,6 +40,7 @@ struct OutputParams {
   double secondsPerTime = 0.0;             ///< s per t0, for the physical time in VTK files; 0 = not calibrated
   std::int64_t frameInterval = 0;          ///< steps between frames_<view>/frame_<step>.png; 0 = off
   FrameView frameView = FrameView::Microscope;  ///< which view the in-run frames show
+  std::int64_t catalystInterval = 100;     ///< steps between calls of the clogsim run --catalyst scripts
 };
 
 /// Where k0, the clean-channel mean velocity at the same gradient, comes from.

@@ -133,7 +133,8 @@ void Simulation::writeSummary(const std::string& dir, const RunSummary& sum,
   for (std::size_t k = 0; k < hooks_.size(); ++k) {
     os << "  series " << hooks_[k]->name() << ": ";
     if (hooks_[k]->bytesWritten() > 0) os << hooks_[k]->bytesWritten() << " bytes written in this run, ";
-    os << hookSeconds[k] << " s\n";
+    os << hookSeconds[k] << " s (" << 100.0 * hookSeconds[k] / std::max(sum.seconds, 1e-9)
+       << " % of the wall time)\n";
   }
   if (!sum.settled.empty())
     os << "stopped at step " << state_.step << " of " << c.run.steps << ": settled (" << sum.settled << ")\n";
