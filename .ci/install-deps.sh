@@ -19,6 +19,8 @@ packages=(
   libopenmpi-dev                         # MPI headers: ParaView's VTK (charts) looks for MPI at configure time
   xvfb xauth                             # pvbatch screenshots (ParaView is X-only)
   chromium                               # the study report's page test (headless, no network)
+  python3-dev                            # Python headers and libpython: ParaView's Catalyst (src/catalyst) needs them
+  paraview libqt5svg5                    # the ParaView GUI for Catalyst Live (libqt5svg5: its toolbar icons)
 )
 
 missing=()
