@@ -113,26 +113,25 @@ def _clogsim_catalyst_setup(channels, aliases, note):
         if hasattr(simple, kind):
             setattr(simple, kind, checked_producer(getattr(simple, kind)))
 
-    have_x = []
+    x_server = {}  # 'ok', and 'handle': the connection kept open
     def require_x():
-        if not have_x:
+        if not x_server:
+            x_server['ok'] = False
             display = os.environ.get('DISPLAY', '')
-            ok = False
             if display:
                 import ctypes, ctypes.util
                 try:
                     x11 = ctypes.CDLL(ctypes.util.find_library('X11') or 'libX11.so.6')
                     x11.XOpenDisplay.restype = ctypes.c_void_p
                     x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
-                    x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
-                    handle = x11.XOpenDisplay(display.encode())
-                    if handle:
-                        x11.XCloseDisplay(handle)
-                        ok = True
+                    # Never closed: when its only client leaves, Xvfb resets
+                    # itself, and ParaView's own connection a moment later
+                    # then fails ("bad X server connection").
+                    x_server['handle'] = x11.XOpenDisplay(display.encode())
+                    x_server['ok'] = bool(x_server['handle'])
                 except OSError:
                     pass
-            have_x.append(ok)
-        if not have_x[0]:
+        if not x_server['ok']:
             raise RuntimeError(
                 "rendering in situ needs an X server (DISPLAY=%r): ParaView's Debian build draws through X "
                 "only; run clogsim under xvfb-run -a -s '-screen 0 1920x1080x24 +extension GLX' "
