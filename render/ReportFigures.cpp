@@ -13,15 +13,10 @@
 #include "LabelCanvas.h"
 #include "RunFolder.h"
 #include "core/Errors.h"
+#include "core/Format.h"
 
 namespace clogsim::render {
 namespace {
-
-std::string num(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 std::size_t indexIn(const std::set<double>& values, double v) {
   return static_cast<std::size_t>(std::distance(values.begin(), values.find(v)));
@@ -133,7 +128,7 @@ PlotSpec studyPlot(const std::vector<study::ReportRun>& runs, RunColumn column, 
     s.lineWidth = lineWidth;
   };
   for (double e : eps)
-    key(e < 0.0 ? "no discs" : "eps_cc " + num("%g", e) + " kT", paletteColour(indexIn(eps, e)),
+    key(e < 0.0 ? "no discs" : "eps_cc " + printfNumber("%g", e) + " kT", paletteColour(indexIn(eps, e)),
         PlotSeries::Style::Line, 3.0);
   if (walls.size() > 1)
     for (const std::string& w : walls)
@@ -141,14 +136,14 @@ PlotSpec studyPlot(const std::vector<study::ReportRun>& runs, RunColumn column, 
           w == "sticky" || w == "no discs" ? PlotSeries::Style::Line : PlotSeries::Style::DashedLine, 2.5);
   if (pe.size() > 1)
     for (double p : pe)
-      key(byPeclet ? "Pe " + num("%g", p) : "g " + num("%.3g", p), kKeyGrey, PlotSeries::Style::Line,
+      key(byPeclet ? "Pe " + printfNumber("%g", p) : "g " + printfNumber("%.3g", p), kKeyGrey, PlotSeries::Style::Line,
           1.5 + 3.0 * static_cast<double>(indexIn(pe, p)) / (static_cast<double>(pe.size()) - 1.0));
   // What every run shares goes into the title.
   std::string shared;
   if (walls.size() == 1) shared += *walls.begin() + (*walls.begin() == "no discs" ? "" : " walls");
   if (pe.size() == 1)
     shared += (shared.empty() ? "" : ", ") +
-              (byPeclet ? "Pe " + num("%g", *pe.begin()) : "g " + num("%.3g", *pe.begin()));
+              (byPeclet ? "Pe " + printfNumber("%g", *pe.begin()) : "g " + printfNumber("%.3g", *pe.begin()));
 
   spec.xTitle = unit == "h" ? "time (h)" : "time (t0)";
   switch (column) {
@@ -210,7 +205,7 @@ PlotSpec darcyPlot(const std::vector<study::DarcySet>& sets) {
     // ln Q = a + b ln G, drawn over the set's gradients: log10 Q = a / ln 10 + b log10 G.
     const double x0 = *std::min_element(x.begin(), x.end()), x1 = *std::max_element(x.begin(), x.end());
     const double a = s.fit->intercept / std::log(10.0), b = s.fit->slope;
-    PlotSeries& line = spec.add("slope " + num("%.3f", b) + " +- " + num("%.3f", s.fit->slopeError),
+    PlotSeries& line = spec.add("slope " + printfNumber("%.3f", b) + " +- " + printfNumber("%.3f", s.fit->slopeError),
                                 {x0, x1}, {a + b * x0, a + b * x1}, PlotSeries::Style::DashedLine);
     line.colour = colour;
   }

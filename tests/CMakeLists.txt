@@ -96,3 +96,9 @@ else()
   set_tests_properties(catalyst_unavailable PROPERTIES
                        PASS_REGULAR_EXPRESSION "clogsim: error: --catalyst: this clogsim was built without ParaView Catalyst")
 endif()
+
+# ---- the blocking map's figure and table (pipelines/blocking/map.py) ----
+add_test(NAME blocking_map_figure_and_table
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/pipelines/blocking/map.py
+          -DRUNS=${CMAKE_SOURCE_DIR}/tests/data/blocking_map/runs.csv -DOUT=${CMAKE_BINARY_DIR}/blocking-map-test
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_blocking_map.cmake)

@@ -12,17 +12,11 @@
 #include "io/ConfigFile.h"
 #include "io/ConfigValidation.h"
 #include "sim/ColloidVacf.h"
+#include "core/Format.h"
 
 namespace clogsim {
 namespace {
 namespace fs = std::filesystem;
-
-std::string fmt(double v, int digits = 4) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << v;
-  return os.str();
-}
 
 int calibrate(const CommonOptions& opts, const std::string& output, int colloids,
               std::int64_t warmup, std::int64_t steps, std::int64_t lags, double tauDSeconds) {
@@ -38,7 +32,7 @@ int calibrate(const CommonOptions& opts, const std::string& output, int colloids
   if (fs::exists(output) && fs::is_directory(output)) throw IoError("'" + output + "' is a folder, not a file");
   const VacfResult r = measureColloidVacf(c, warmup, steps, lags);
   if (!(r.D > 0.0))
-    throw ConfigError("the measured D is " + fmt(r.D) + ": the VACF integral did not come out positive; "
+    throw ConfigError("the measured D is " + significant(r.D) + ": the VACF integral did not come out positive; "
                       "measure longer (--steps) or with more discs (--colloids)");
   const double sPerTime = tauDSeconds / r.tauD();
   const double mdDt = c.solvent.dt / c.colloids.mdSteps;
@@ -46,12 +40,12 @@ int calibrate(const CommonOptions& opts, const std::string& output, int colloids
   os << provenanceComment() << "# clogsim calibrate: the colloid VACF in the capillary (" << r.colloids
      << " discs, repulsive walls, no flow), " << steps << " collision steps after " << warmup << " warm-up,\n"
      << "# integrated to " << static_cast<double>(lags) * c.solvent.dt << " t0.\n"
-     << "# D = " << fmt(r.D, 6) << " +- " << fmt(r.error, 2) << " a0^2/t0, R = " << r.radius
-     << " a0, tau_D = R^2/D = " << fmt(r.tauD(), 5) << " t0, matched to " << tauDSeconds << " s;\n"
-     << "# kinetic temperature of the discs " << fmt(r.kineticTemperature) << " kT.\n"
+     << "# D = " << significant(r.D, 6) << " +- " << significant(r.error, 2) << " a0^2/t0, R = " << r.radius
+     << " a0, tau_D = R^2/D = " << significant(r.tauD(), 5) << " t0, matched to " << tauDSeconds << " s;\n"
+     << "# kinetic temperature of the discs " << significant(r.kineticTemperature) << " kT.\n"
      << "# Load it after a preset: clogsim run -c preset.toml -c " << output << "\n"
-     << "[flow]\ncolloid_diffusion = " << fmt(r.D, 8) << "  # a0^2/t0\n\n"
-     << "[output]\nseconds_per_time = " << fmt(sPerTime, 8) << "  # s/t0\n";
+     << "[flow]\ncolloid_diffusion = " << significant(r.D, 8) << "  # a0^2/t0\n\n"
+     << "[output]\nseconds_per_time = " << significant(sPerTime, 8) << "  # s/t0\n";
   writeFileAtomic(output, os.str());
   std::printf("D = %.5g +- %.2g a0^2/t0 from %zu discs; tau_D = %.4g t0\n", r.D, r.error, r.colloids, r.tauD());
   std::printf("seconds per t0: %.4g s; per MD step (dt_MD = %g t0): %.4g s\n", sPerTime, mdDt, sPerTime * mdDt);

@@ -7,16 +7,10 @@
 #include "app/Command.h"
 #include "core/Files.h"
 #include "study/Darcy.h"
+#include "core/Format.h"
 
 namespace clogsim {
 namespace {
-
-std::string fmt(double v, int digits = 4) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << v;
-  return os.str();
-}
 
 int darcy(const std::vector<std::string>& runs, const std::string& output) {
   std::vector<study::DarcyPoint> pts;
@@ -26,8 +20,8 @@ int darcy(const std::vector<std::string>& runs, const std::string& output) {
   os << provenanceComment() << "# Darcy curve: steady flux against pressure gradient (mean after run.warmup)\n"
      << "# run: index of the run folder listed below; gradient: dP/dy = rho g, kT/a0^3; flux, flux_error: a0^2/t0; "
         "k = flux / gradient\n"
-     << "# log-log slope " << fmt(f.slope, 5) << " +- " << fmt(f.slopeError, 2) << " (weighted least squares, chi2/dof "
-     << fmt(f.chi2PerDof, 3) << ")\n";
+     << "# log-log slope " << significant(f.slope, 5) << " +- " << significant(f.slopeError, 2) << " (weighted least squares, chi2/dof "
+     << significant(f.chi2PerDof, 3) << ")\n";
   for (std::size_t i = 0; i < pts.size(); ++i) os << "# run " << i << ": " << pts[i].run << "\n";
   os << "run,gradient,flux,flux_error,k\n";
   std::printf("%-40s %12s %12s %10s %12s\n", "run", "dP/dy", "flux", "error", "flux/(dP/dy)");

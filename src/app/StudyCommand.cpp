@@ -21,19 +21,13 @@
 #include "io/Checkpoint.h"
 #include "sim/StopSignal.h"
 #include "study/StudyFile.h"
+#include "core/Format.h"
 
 extern char** environ;
 
 namespace clogsim {
 namespace {
 namespace fs = std::filesystem;
-
-std::string fmt(double v, int digits = 4) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << v;
-  return os.str();
-}
 
 // Runs this program with `args`; forwards SIGINT/SIGTERM to it. Returns its exit
 // code (128 + signal if it died of one), and the signal the driver received.
@@ -98,7 +92,7 @@ int runStudy(const std::string& file, std::string outRoot, bool dryRun) {
     std::string eta;
     if (ranNow > 0) {
       const double left = elapsed / static_cast<double>(ranNow) * static_cast<double>(s.runs.size() - i) / 60.0;
-      eta = ", about " + (left >= 10.0 ? std::to_string(std::lround(left)) : fmt(left, 2)) + " min left";
+      eta = ", about " + (left >= 10.0 ? std::to_string(std::lround(left)) : significant(left, 2)) + " min left";
     }
     if (st == "finished") {
       ++finished;

@@ -10,6 +10,7 @@
 #include "core/Units.h"
 #include "geometry/Channel.h"
 #include "solvent/SrdTheory.h"
+#include "core/Format.h"
 
 namespace clogsim {
 
@@ -32,18 +33,6 @@ double standardError(const std::vector<ParabolaFit>& blocks, double (*get)(const
   const double nb = static_cast<double>(blocks.size());
   m /= nb;
   return std::sqrt(std::max(0.0, m2 / nb - m * m) / (nb - 1.0));
-}
-
-std::string row(std::initializer_list<double> values) {
-  std::ostringstream os;
-  os.precision(10);
-  bool first = true;
-  for (double v : values) {
-    os << (first ? "" : ",") << v;
-    first = false;
-  }
-  os << "\n";
-  return os.str();
 }
 
 }  // namespace
@@ -97,7 +86,7 @@ void ProfileHook::finish(const State&) {
      << "\nx,vy,vx,density,vy_fit,vy_analytic\n";
   for (int b = 0; b < bins_; ++b) {
     const double x = profile_.binCentre(b);
-    os << row({x, profile_.vy(b), profile_.vx(b), profile_.density(b, config_.box.ly), result_.fit.at(x),
+    os << csvRow({x, profile_.vy(b), profile_.vx(b), profile_.density(b, config_.box.ly), result_.fit.at(x),
                channel.cleanVelocity(x, g_, result_.analyticViscosity)});
   }
   writeFileAtomic((std::filesystem::path(dir_) / "profile.csv").string(), os.str());

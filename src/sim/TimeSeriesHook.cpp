@@ -7,6 +7,7 @@
 
 #include "core/Files.h"
 #include "sim/Observables.h"
+#include "core/Format.h"
 
 namespace clogsim {
 namespace fs = std::filesystem;
@@ -19,18 +20,6 @@ std::string k0Comment(const CleanFlow& k0) {
   os << "# k0 = " << k0.k0 << " a0/t0 (" << k0.source;
   if (k0.error > 0.0) os << ", statistical error " << k0.error << " a0/t0 from " << k0.steps << " steps";
   os << "; see sim/CleanReference.h)\n";
-  return os.str();
-}
-
-std::string row(std::initializer_list<double> values) {
-  std::ostringstream os;
-  os.precision(10);
-  bool first = true;
-  for (double v : values) {
-    os << (first ? "" : ",") << v;
-    first = false;
-  }
-  os << "\n";
   return os.str();
 }
 
@@ -121,7 +110,7 @@ void TimeSeriesHook::writeRow(const State& s, bool counted) {
   const double hours = hoursPerTime > 0.0 ? s.time() * hoursPerTime : std::nan("");
   const double k = k0_.k0 != 0.0 ? f.meanVy / k0_.k0 : std::nan("");
   const double open = deposits_ ? d.openWidth : (config_.box.walls() ? config_.box.lx : std::nan(""));
-  series_->write(row({static_cast<double>(s.step), s.time(), hours, f.meanVx, f.meanVy, f.flux, k, f.temperature,
+  series_->write(csvRow({static_cast<double>(s.step), s.time(), hours, f.meanVx, f.meanVy, f.flux, k, f.temperature,
                       f.px, f.py, f.kinetic, static_cast<double>(d.deposited), static_cast<double>(d.free),
                       static_cast<double>(d.largestCluster), d.blocked ? 1.0 : 0.0, detachments_, open}));
   if (coverage_)

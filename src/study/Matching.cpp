@@ -13,6 +13,7 @@
 #include "core/CsvTable.h"
 #include "core/Files.h"
 #include "study/PhysicalUnits.h"
+#include "core/Format.h"
 
 namespace clogsim::study {
 namespace fs = std::filesystem;
@@ -35,12 +36,6 @@ double readEpsCC(const fs::path& configPath) {
   return n->value<double>().value_or(0.0);
 }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string pad(const std::string& s, std::size_t w) {
   return s + std::string(w > s.size() ? w - s.size() : 0, ' ');
 }
@@ -49,19 +44,19 @@ std::string pad(const std::string& s, std::size_t w) {
 std::string unrankedReason(const MatchResult& r, const MatchOptions& o) {
   if (r.ranked) return "";
   if (r.overlapHours <= 0.0) return "no overlap with the log";
-  return "overlap " + fmt("%.3g", r.overlapHours) + " h, " + std::to_string(r.samples) + " samples (need " +
-         fmt("%g", o.minOverlapHours) + " h, " + std::to_string(o.minSamples) + ")";
+  return "overlap " + printfNumber("%.3g", r.overlapHours) + " h, " + std::to_string(r.samples) + " samples (need " +
+         printfNumber("%g", o.minOverlapHours) + " h, " + std::to_string(o.minSamples) + ")";
 }
 
 std::string header(const ExperimentLog& log, const MatchOptions& o, const std::string& prefix) {
   std::ostringstream os;
   os << prefix << "experiment log: " << log.source << " (" << log.size() << " samples, "
-     << fmt("%.3g", log.time.front() / 3600.0) << " to " << fmt("%.3g", log.time.back() / 3600.0)
+     << printfNumber("%.3g", log.time.front() / 3600.0) << " to " << printfNumber("%.3g", log.time.back() / 3600.0)
      << " h; k/k0 = (dP0/Q0)/(dP/Q), dP0/Q0 = mean of the first " << log.baselineSamples << " sample"
      << (log.baselineSamples == 1 ? "" : "s") << ")\n"
      << prefix
      << "distance: RMS of k/k0(simulation, interpolated) - k/k0(experiment) at the log's times in the "
-     << "overlap; ranked when the overlap is >= " << fmt("%g", o.minOverlapHours)
+     << "overlap; ranked when the overlap is >= " << printfNumber("%g", o.minOverlapHours)
      << " h and >= " << o.minSamples << " samples\n";
   return os.str();
 }
@@ -117,7 +112,7 @@ SimulationRun SimulationRun::load(const std::string& dir, double fallbackSeconds
     if (first == v.size())
       throw IoError(
           "'" + series + "': mean_vy is zero in every row" +
-          (referenceTime > 0.0 ? " from time " + fmt("%g", referenceTime) + " t0 on" : std::string()) +
+          (referenceTime > 0.0 ? " from time " + printfNumber("%g", referenceTime) + " t0 on" : std::string()) +
           "; k/k0 is undefined");
     for (double x : v) k.push_back(x / v[first]);
     run.kSource = "mean_vy";
@@ -199,8 +194,8 @@ std::string rankingText(const ExperimentLog& log, const std::vector<MatchResult>
   int rank = 0;
   for (const MatchResult& r : ranking) {
     const SimulationRun& run = runs[r.run];
-    rows.push_back({r.ranked ? std::to_string(++rank) : "-", run.name, fmt("%g", run.epsCC),
-                    r.ranked ? fmt("%.4g", r.distance) : "-", fmt("%.3g", r.overlapHours),
+    rows.push_back({r.ranked ? std::to_string(++rank) : "-", run.name, printfNumber("%g", run.epsCC),
+                    r.ranked ? printfNumber("%.4g", r.distance) : "-", printfNumber("%.3g", r.overlapHours),
                     std::to_string(r.samples), run.timeSource, unrankedReason(r, options)});
   }
   std::vector<std::size_t> w(rows[0].size(), 0);
@@ -220,17 +215,17 @@ std::string rankingText(const ExperimentLog& log, const std::vector<MatchResult>
       longest = std::max(longest, r.overlapHours);
     }
   if (longest > 1.01 * shortest)
-    os << "note: the overlaps differ (" << fmt("%.3g", shortest) << " to " << fmt("%.3g", longest)
+    os << "note: the overlaps differ (" << printfNumber("%.3g", shortest) << " to " << printfNumber("%.3g", longest)
        << " h), so the distances cover different stretches of the log\n";
   if (const auto b = bestEps(ranking, runs)) {
     auto one = [](const EpsNeighbour& e) {
-      return fmt("%g", e.epsCC) + " kT: distance " + fmt("%.4g", e.distance) + " (run " + e.run + ")";
+      return printfNumber("%g", e.epsCC) + " kT: distance " + printfNumber("%.4g", e.distance) + " (run " + e.run + ")";
     };
     os << "best eps_cc = " << one(b->best) << "\n";
     os << "  next smaller eps_cc: " << (b->lower ? one(*b->lower) : std::string("none ranked")) << "\n";
     os << "  next larger eps_cc:  " << (b->higher ? one(*b->higher) : std::string("none ranked")) << "\n";
   } else {
-    os << "no run overlaps the log by " << fmt("%g", options.minOverlapHours) << " h and "
+    os << "no run overlaps the log by " << printfNumber("%g", options.minOverlapHours) << " h and "
        << options.minSamples << " samples: nothing to rank\n";
   }
   return os.str();
@@ -251,8 +246,8 @@ std::string rankingCsv(const ExperimentLog& log, const std::vector<MatchResult>&
       for (char c : name) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
       name = q + "\"";
     }
-    os << (r.ranked ? std::to_string(++rank) : "") << "," << name << "," << fmt("%.10g", run.epsCC) << ","
-       << (r.ranked ? fmt("%.10g", r.distance) : "") << "," << fmt("%.10g", r.overlapHours) << ","
+    os << (r.ranked ? std::to_string(++rank) : "") << "," << name << "," << printfNumber("%.10g", run.epsCC) << ","
+       << (r.ranked ? printfNumber("%.10g", r.distance) : "") << "," << printfNumber("%.10g", r.overlapHours) << ","
        << r.samples << "," << run.timeSource << "," << run.kSource << "\n";
   }
   return os.str();

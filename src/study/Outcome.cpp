@@ -10,15 +10,10 @@
 
 #include "core/CsvTable.h"
 #include "core/Errors.h"
+#include "core/Format.h"
 
 namespace clogsim::study {
 namespace {
-
-std::string num(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 void checkRule(const OutcomeRule& r) {
   if (!(r.noDepositFraction >= 0.0 && r.noDepositFraction <= 1.0))
@@ -49,17 +44,17 @@ std::string describeOutcomeRule(const OutcomeRule& r) {
       "(blocked = 1)";
   if (r.blockedOpenWidth > 0.0)
     s += ", or the narrowest open width across the channel (open_width, when the series has it) is below " +
-         num("%g", r.blockedOpenWidth) + " a0";
-  if (r.blockedKOverK0 > 0.0) s += ", or k/k0 is at or below " + num("%g", r.blockedKOverK0);
+         printfNumber("%g", r.blockedOpenWidth) + " a0";
+  if (r.blockedKOverK0 > 0.0) s += ", or k/k0 is at or below " + printfNumber("%g", r.blockedKOverK0);
   s += ". A row's state holds until the next row; the time blocked is the sum of those intervals. The final "
        "window is the last " +
-       num("%g", 100.0 * r.finalWindow) +
+       printfNumber("%g", 100.0 * r.finalWindow) +
        " % of the run's time; final values are means over it. Outcome, the first that applies: "
        "permanent blockage if the last row is blocked or the final window is blocked for at least " +
-       num("%g", 100.0 * r.permanentFraction) +
+       printfNumber("%g", 100.0 * r.permanentFraction) +
        " % of its time; transient blockage if any other row was blocked; wall layer if the final "
        "deposited fraction, deposited / (deposited + free), is at least " +
-       num("%g", 100.0 * r.noDepositFraction) + " %; no deposit otherwise.";
+       printfNumber("%g", 100.0 * r.noDepositFraction) + " %; no deposit otherwise.";
   return s;
 }
 
@@ -144,7 +139,7 @@ OutcomeResult classifyOutcome(const OutcomeColumns& c, const OutcomeRule& rule) 
 
   if (r.endsBlocked || (r.blockedRows > 0 && r.finalBlockedFraction >= rule.permanentFraction)) {
     r.outcome = Outcome::PermanentBlockage;
-    r.reason = r.endsBlocked ? "blocked at the end" : "blocked for " + num("%.0f", 100.0 * r.finalBlockedFraction) +
+    r.reason = r.endsBlocked ? "blocked at the end" : "blocked for " + printfNumber("%.0f", 100.0 * r.finalBlockedFraction) +
                                                           " % of the final window";
   } else if (r.blockedRows > 0) {
     r.outcome = Outcome::TransientBlockage;
@@ -152,11 +147,11 @@ OutcomeResult classifyOutcome(const OutcomeColumns& c, const OutcomeRule& rule) 
                ", open again at the end";
   } else if (r.finalDepositedFraction >= rule.noDepositFraction) {
     r.outcome = Outcome::WallLayer;
-    r.reason = num("%.0f", 100.0 * r.finalDepositedFraction) + " % of the discs deposited, never blocked";
+    r.reason = printfNumber("%.0f", 100.0 * r.finalDepositedFraction) + " % of the discs deposited, never blocked";
   } else {
     r.outcome = Outcome::NoDeposit;
-    r.reason = num("%.1f", 100.0 * r.finalDepositedFraction) + " % of the discs deposited (below " +
-               num("%g", 100.0 * rule.noDepositFraction) + " %)";
+    r.reason = printfNumber("%.1f", 100.0 * r.finalDepositedFraction) + " % of the discs deposited (below " +
+               printfNumber("%g", 100.0 * rule.noDepositFraction) + " %)";
   }
   return r;
 }

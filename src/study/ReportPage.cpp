@@ -1,4 +1,5 @@
 #include "study/ReportPage.h"
+#include "core/Format.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,12 +9,6 @@
 
 namespace clogsim::study {
 namespace {
-
-std::string num(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 // Pixel size of a figure shown at most `maxWidth` wide.
 std::string imgTag(const ReportFigure& f, int maxWidth, const std::string& alt) {
@@ -53,8 +48,8 @@ const char* outcomeClass(Outcome o) {
 }
 
 std::string timeText(double t, const std::string& unit) {
-  if (unit == "h") return num("%.3g h", t);
-  return num("%.4g t0", t);
+  if (unit == "h") return printfNumber("%.3g h", t);
+  return printfNumber("%.4g t0", t);
 }
 
 const char* kStyle = R"(
@@ -145,25 +140,25 @@ std::string reportHtml(const ReportPageInput& p) {
       os << "<td class=\"l\" colspan=\"" << (p.log ? 16 : 15) << "\">" << htmlEscape(r.note) << "</td></tr>\n";
       continue;
     }
-    os << "<td class=\"l\">" << htmlEscape(r.discs ? r.wall : "no discs") << "</td><td>" << num("%g", r.epsCC)
-       << "</td><td>" << (r.peclet > 0.0 ? num("%.3g", r.peclet) : "&ndash;") << "</td><td>"
-       << num("%.3g", r.gradient) << "</td><td class=\"nw\">" << num("%g", r.lx) << " &times; " << num("%g", r.ly)
+    os << "<td class=\"l\">" << htmlEscape(r.discs ? r.wall : "no discs") << "</td><td>" << printfNumber("%g", r.epsCC)
+       << "</td><td>" << (r.peclet > 0.0 ? printfNumber("%.3g", r.peclet) : "&ndash;") << "</td><td>"
+       << printfNumber("%.3g", r.gradient) << "</td><td class=\"nw\">" << printfNumber("%g", r.lx) << " &times; " << printfNumber("%g", r.ly)
        << "</td><td>" << r.discs << "</td><td class=\"nw\">" << r.stepsDone << " / " << r.steps << "</td>";
     if (r.rows() == 0) {
       os << "<td class=\"l\" colspan=\"7\">" << htmlEscape(r.note) << "</td>";
     } else {
       const OutcomeResult& o = r.outcome;
       os << "<td>" << timeText(r.duration(), r.timeUnit) << "</td><td>"
-         << (std::isnan(o.finalKOverK0) ? "&ndash;" : num("%.3f", o.finalKOverK0)) << "</td><td>"
-         << num("%.1f %%", 100.0 * o.finalDepositedFraction) << "</td><td>" << num("%g", r.finalLargestCluster)
-         << "</td><td>" << num("%g", r.finalDetachments) << "</td><td>" << timeText(o.blockedTime, r.timeUnit)
+         << (std::isnan(o.finalKOverK0) ? "&ndash;" : printfNumber("%.3f", o.finalKOverK0)) << "</td><td>"
+         << printfNumber("%.1f %%", 100.0 * o.finalDepositedFraction) << "</td><td>" << printfNumber("%g", r.finalLargestCluster)
+         << "</td><td>" << printfNumber("%g", r.finalDetachments) << "</td><td>" << timeText(o.blockedTime, r.timeUnit)
          << "</td><td class=\"l nw " << outcomeClass(o.outcome) << "\" title=\"" << htmlEscape(o.reason) << "\">"
          << outcomeName(o.outcome) << (r.finished ? "" : " (so far)") << "</td>";
     }
     if (p.log) {
       const auto it = rank.find(i);
       os << "<td>" << (it == rank.end() ? "&ndash;" : std::to_string(it->second.first) + " (" +
-                                                         num("%.3f", it->second.second) + ")")
+                                                         printfNumber("%.3f", it->second.second) + ")")
          << "</td>";
     }
     os << "<td class=\"l\">";
@@ -172,7 +167,7 @@ std::string reportHtml(const ReportPageInput& p) {
     os << "</td></tr>\n";
   }
   os << "</table></div>\n<p class=\"note\">Final k/k0 and deposited: means over the final window (the last "
-     << num("%g", 100.0 * p.rule.finalWindow) << " % of the run's time); deposited: the share of the discs on a "
+     << printfNumber("%g", 100.0 * p.rule.finalWindow) << " % of the run's time); deposited: the share of the discs on a "
      << "wall or in a deposit connected to one; largest cluster: discs in the largest bonded "
      << "cluster at the last row; detachments: deposited discs found free at the next row, over the run; time "
      << "blocked and outcome: <a href=\"#rule\">the outcome rule</a>. A running run is reported with the rows it "
@@ -200,8 +195,8 @@ std::string reportHtml(const ReportPageInput& p) {
         os << (k ? ", " : "") << htmlEscape(runs[s.runs[k]].name);
       os << "</td>";
       if (s.fit)
-        os << "<td>" << num("%.3f", s.fit->slope) << " &plusmn; " << num("%.3f", s.fit->slopeError) << "</td><td>"
-           << (s.points.size() > 2 ? num("%.3g", s.fit->chi2PerDof) : "&ndash;") << "</td><td class=\"l\">"
+        os << "<td>" << printfNumber("%.3f", s.fit->slope) << " &plusmn; " << printfNumber("%.3f", s.fit->slopeError) << "</td><td>"
+           << (s.points.size() > 2 ? printfNumber("%.3g", s.fit->chi2PerDof) : "&ndash;") << "</td><td class=\"l\">"
            << (s.points.size() == 2 ? "two points: the error is from the flux errors alone" : "") << "</td>";
       else
         os << "<td>&ndash;</td><td>&ndash;</td><td class=\"l\">no curve: " << htmlEscape(s.problem) << "</td>";
@@ -220,7 +215,7 @@ std::string reportHtml(const ReportPageInput& p) {
        << htmlEscape(c.log.source) << "</a> (" << c.log.size() << " samples, k/k0 = (dP0/Q0)/(dP/Q), dP0/Q0 from "
        << "the first " << c.log.baselineSamples << " sample" << (c.log.baselineSamples == 1 ? "" : "s")
        << "). Distance: the RMS difference of k/k0 (the run's, interpolated) at the log's times inside the "
-       << "overlap; ranked when the overlap lasts at least " << num("%g", c.options.minOverlapHours) << " h with "
+       << "overlap; ranked when the overlap lasts at least " << printfNumber("%g", c.options.minOverlapHours) << " h with "
        << c.options.minSamples << " samples (<code>clogsim compare</code>).</p>\n";
     for (const std::string& comment : c.log.comments)
       if (comment.find("RECONSTRUCTED") != std::string::npos)
@@ -231,14 +226,14 @@ std::string reportHtml(const ReportPageInput& p) {
     for (const MatchResult& m : c.ranking) {
       const SimulationRun& s = c.compared[m.run];
       os << "<tr><td>" << (m.ranked ? std::to_string(++k) : "&ndash;") << "</td><td class=\"l\">"
-         << htmlEscape(s.name) << "</td><td>" << num("%g", s.epsCC) << "</td><td>"
-         << (m.ranked ? num("%.4f", m.distance) : "not ranked") << "</td><td>" << num("%.3g", m.overlapHours)
+         << htmlEscape(s.name) << "</td><td>" << printfNumber("%g", s.epsCC) << "</td><td>"
+         << (m.ranked ? printfNumber("%.4f", m.distance) : "not ranked") << "</td><td>" << printfNumber("%.3g", m.overlapHours)
          << "</td><td>" << m.samples << "</td></tr>\n";
     }
     os << "</table>\n";
     if (const auto best = bestEps(c.ranking, c.compared))
-      os << "<p>Best match: eps_cc = " << num("%g", best->best.epsCC) << " kT (" << htmlEscape(best->best.run)
-         << ", RMS " << num("%.4f", best->best.distance) << ").</p>\n";
+      os << "<p>Best match: eps_cc = " << printfNumber("%g", best->best.epsCC) << " kT (" << htmlEscape(best->best.run)
+         << ", RMS " << printfNumber("%.4f", best->best.distance) << ").</p>\n";
     for (const std::string& n : c.notCompared) os << "<p class=\"note\">Not compared: " << htmlEscape(n) << "</p>\n";
   }
 

@@ -17,6 +17,7 @@
 #include "core/Files.h"
 #include "io/ConfigFile.h"
 #include "sim/Config.h"
+#include "core/Format.h"
 
 namespace clogsim::study {
 namespace fs = std::filesystem;
@@ -27,12 +28,6 @@ std::string readWhole(const fs::path& p) {
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
-}
-
-std::string num(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
 }
 
 // The "# program: ..." line clogsim writes on top of every file.
@@ -86,9 +81,9 @@ std::string ReportRun::label() const {
   if (discs == 0) {
     s = "no discs";
   } else {
-    s = num("%g kT", epsCC) + ", " + wall;
+    s = printfNumber("%g kT", epsCC) + ", " + wall;
   }
-  s += peclet > 0.0 ? ", Pe " + num("%g", peclet) : ", g " + num("%.3g", bodyForce);
+  s += peclet > 0.0 ? ", Pe " + printfNumber("%g", peclet) : ", g " + printfNumber("%.3g", bodyForce);
   return s;
 }
 
@@ -236,8 +231,8 @@ std::vector<DarcySet> darcySets(const std::vector<ReportRun>& runs) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const ReportRun& r = runs[i];
     if (!r.finished || !r.hasConfig || !(r.gradient > 0.0)) continue;
-    const std::string key = r.discs == 0 ? "no discs" : r.wall + "|" + num("%.12g", r.epsCC) + "|" +
-                                                            num("%.12g", r.diameter) + "|" +
+    const std::string key = r.discs == 0 ? "no discs" : r.wall + "|" + printfNumber("%.12g", r.epsCC) + "|" +
+                                                            printfNumber("%.12g", r.diameter) + "|" +
                                                             std::to_string(r.discs);
     if (!groups.count(key)) order.push_back(key);
     groups[key].push_back(i);
@@ -251,7 +246,7 @@ std::vector<DarcySet> darcySets(const std::vector<ReportRun>& runs) {
     std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return runs[a].gradient < runs[b].gradient; });
     DarcySet s;
     const ReportRun& first = runs[idx.front()];
-    s.label = first.discs == 0 ? "no discs" : num("%g kT", first.epsCC) + ", " + first.wall;
+    s.label = first.discs == 0 ? "no discs" : printfNumber("%g kT", first.epsCC) + ", " + first.wall;
     s.runs = idx;
     try {
       for (std::size_t i : idx) s.points.push_back(darcyPoint(runs[i].dir));

@@ -1,0 +1,36 @@
+# Runs pipelines/blocking/map.py on a made-up runs.csv with one run of each
+# outcome class and checks the figure and the table; then that a file that is
+# not a runs.csv is refused with one line.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND python3 ${SCRIPT} ${RUNS} -o ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "map.py failed (${rc}): ${err}")
+endif()
+file(READ ${OUT}/blocking_map.svg svg)
+file(READ ${OUT}/blocking_map.md md)
+# Every class has its colour in the figure (legend and tile: twice), the
+# running run is pale, and cells nobody ran say so.
+foreach(colour "#d9ead3" "#9fc5e8" "#f6b26b" "#cc0000")
+  string(REGEX MATCHALL "${colour}" hits "${svg}")
+  list(LENGTH hits n)
+  if(n LESS 2)
+    message(FATAL_ERROR "blocking_map.svg: colour ${colour} appears ${n} times, expected a tile and the legend")
+  endif()
+endforeach()
+foreach(text "fill-opacity=\"0.45\"" "not run" ">0.08<" "sliding (colloids.wall = sticky_sliding)")
+  string(FIND "${svg}" "${text}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "blocking_map.svg lacks '${text}'")
+  endif()
+endforeach()
+foreach(row "| sticky | 5 | 1 | 1 | finished | no deposit | 0.950 | 1 % | 10.0 |"
+            "| sticky_sliding | 20 | 10 | 1 | running | permanent blockage | 0.080 | 100 % | 5.0 |")
+  string(FIND "${md}" "${row}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "blocking_map.md lacks the row '${row}':\n${md}")
+  endif()
+endforeach()
+execute_process(COMMAND python3 ${SCRIPT} ${SCRIPT} -o ${OUT}/bad RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "is not a clogsim report runs.csv")
+  message(FATAL_ERROR "map.py accepted a file that is not a runs.csv (${rc}): ${err}")
+endif()
