@@ -52,6 +52,18 @@ std::string micrometres(double um) {
   return buf;
 }
 
+ImageLabel scaleBarLabel(const Micrograph& m, int x0, int y0, int fontSize) {
+  ImageLabel bar;
+  bar.text = micrometres(m.scaleBarUm);
+  bar.x = x0 + m.barLabelX;
+  bar.y = y0 + m.barLabelY;
+  bar.align = ImageLabel::Align::Right;
+  bar.fontSize = fontSize;
+  bar.colour = {0.05, 0.05, 0.05};
+  bar.backdrop = true;
+  return bar;
+}
+
 Micrograph micrograph(double lx, double ly, const DiscSet& discs, const MicroscopeOptions& o, int width,
                       int height) {
   discs.check();

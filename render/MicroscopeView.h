@@ -28,6 +28,7 @@
 #include <string>
 
 #include "DiscSet.h"
+#include "LabelCanvas.h"
 
 namespace clogsim::render {
 
@@ -68,6 +69,10 @@ Micrograph micrograph(double lx, double ly, const DiscSet& discs, const Microsco
 
 /// "20 um": the scale bar's label (micro sign in UTF-8).
 std::string micrometres(double um);
+
+/// The scale bar's label of micrograph `m` drawn with its top-left corner at
+/// pixel (x0, y0) of a larger image (a montage, a grid of runs).
+ImageLabel scaleBarLabel(const Micrograph& m, int x0, int y0, int fontSize);
 
 class MicroscopeView {
  public:

@@ -78,15 +78,7 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
     l.backdrop = true;  // tiles are small: the label may sit on the wall line or a disc
     labels.push_back(l);
     if (m.scaleBarUm > 0.0) {
-      ImageLabel bar;
-      bar.text = micrometres(m.scaleBarUm);
-      bar.x = x0 + m.barLabelX;
-      bar.y = y0 + m.barLabelY;
-      bar.align = ImageLabel::Align::Right;
-      bar.fontSize = tileFont;
-      bar.colour = {0.05, 0.05, 0.05};
-      bar.backdrop = true;
-      labels.push_back(bar);
+      labels.push_back(scaleBarLabel(m, x0, y0, tileFont));
     }
   }
   ImageLabel title;

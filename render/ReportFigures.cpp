@@ -302,15 +302,7 @@ vtkSmartPointer<vtkImageData> renderRunGrid(OffscreenContext& context, const std
                   src + 3 * static_cast<std::size_t>(py + 1) * lay.tileWidth,
                   out + 3 * (static_cast<std::size_t>(y0 + py) * w + x0));
       if (m.scaleBarUm > 0.0) {
-        ImageLabel bar;
-        bar.text = micrometres(m.scaleBarUm);
-        bar.x = x0 + m.barLabelX;
-        bar.y = y0 + m.barLabelY;
-        bar.align = ImageLabel::Align::Right;
-        bar.fontSize = font;
-        bar.colour = {0.05, 0.05, 0.05};
-        bar.backdrop = true;
-        labels.push_back(bar);
+        labels.push_back(scaleBarLabel(m, x0, y0, font));
       }
     } else {
       for (int py = 0; py < lay.tileHeight; ++py)
