@@ -9,6 +9,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/Files.h"
@@ -39,6 +40,15 @@ void writePng(vtkImageData* image, const std::string& path) {
   }
   writeFileAtomic(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
                                     static_cast<std::size_t>(bytes->GetNumberOfValues())));
+}
+
+vtkSmartPointer<vtkImageData> filledImage(int w, int h, unsigned char grey) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* px = static_cast<unsigned char*>(image->GetScalarPointer());
+  std::fill(px, px + 3 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h), grey);
+  return image;
 }
 
 vtkSmartPointer<vtkImageData> readPng(const std::string& path) {

@@ -20,6 +20,9 @@ vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
 /// Throws clogsim::IoError.
 void writePng(vtkImageData* image, const std::string& path);
 
+/// A new w x h RGB image, every channel of every pixel set to `grey`.
+vtkSmartPointer<vtkImageData> filledImage(int w, int h, unsigned char grey);
+
 /// Reads a PNG file as RGB (an alpha channel is dropped). Throws clogsim::IoError.
 vtkSmartPointer<vtkImageData> readPng(const std::string& path);
 

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "HeadlessGL.h"
+#include "ImageIO.h"
 #include "LabelCanvas.h"
 #include "core/Files.h"
 
@@ -214,11 +215,8 @@ vtkSmartPointer<vtkImageData> sideBySide(OffscreenContext& context, const GreyIm
   const int top = 2 * font, bottom = 2 * font, gap = std::max(4, w / 80);
   const int panelW = (w - 3 * gap) / 2, panelH = h - top - bottom;
   if (panelW < 8 || panelH < 8) throw std::invalid_argument("sideBySide: the frame is too small");
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(w, h, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto image = filledImage(w, h, 38);
   auto* px = static_cast<unsigned char*>(image->GetScalarPointer());
-  std::fill(px, px + static_cast<std::size_t>(w) * h * 3, static_cast<unsigned char>(38));
   std::vector<ImageLabel> labels;
   const GreyImage* images[2] = {&left, &right};
   const std::string* titles[2] = {&text.leftTitle, &text.rightTitle};

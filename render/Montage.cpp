@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "HeadlessGL.h"
+#include "ImageIO.h"
 #include "LabelCanvas.h"
 
 namespace clogsim::render {
@@ -46,11 +47,8 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
   const MontageLayout lay =
       montageLayout(static_cast<int>(frames.size()), length, lx, w, h, titleHeight, gap);
 
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(w, h, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto image = filledImage(w, h, 30);
   auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
-  std::fill(out, out + 3 * static_cast<std::size_t>(w) * h, 30);
 
   std::vector<ImageLabel> labels;
   const int tileFont = std::max(10, std::min(font, lay.tileHeight / 6));

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "HeadlessGL.h"
+#include "ImageIO.h"
 #include "LabelCanvas.h"
 #include "RunFolder.h"
 #include "core/Errors.h"
@@ -269,11 +270,8 @@ vtkSmartPointer<vtkImageData> renderRunGrid(OffscreenContext& context, const std
   if (w != lay.width || h != lay.height)
     throw std::invalid_argument("run grid: the context is " + std::to_string(w) + "x" + std::to_string(h) +
                                 ", the layout " + std::to_string(lay.width) + "x" + std::to_string(lay.height));
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(w, h, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto image = filledImage(w, h, 30);
   auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
-  std::fill(out, out + 3 * static_cast<std::size_t>(w) * h, 30);
 
   std::vector<ImageLabel> labels;
   // One font for every tile label, small enough that the longest fits its tile
