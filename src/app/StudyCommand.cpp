@@ -19,7 +19,7 @@
 #include "app/Command.h"
 #include "core/Errors.h"
 #include "io/Checkpoint.h"
-#include "sim/StopSignal.h"
+#include "core/StopSignal.h"
 #include "study/StudyFile.h"
 #include "core/Format.h"
 

@@ -10,7 +10,7 @@
 #include "app/ExitCodes.h"
 #include "core/Errors.h"
 #include "core/Files.h"
-#include "sim/StopSignal.h"
+#include "core/StopSignal.h"
 
 namespace {
 
@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
   try {
     for (const auto& c : commands)
       if (c->chosen()) return c->run();
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "clogsim: %s\n", e.what());
+    return exit_code::signalled(e.signal());
   } catch (const ConfigError& e) {
     return reportError(e.what(), exit_code::kBadInput);
   } catch (const IoError& e) {

@@ -6,7 +6,7 @@
 
 #include "core/Files.h"
 #include "sim/Progress.h"
-#include "sim/StopSignal.h"
+#include "core/StopSignal.h"
 
 namespace clogsim {
 namespace fs = std::filesystem;

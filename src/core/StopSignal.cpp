@@ -1,6 +1,8 @@
-#include "sim/StopSignal.h"
+#include "core/StopSignal.h"
 
 #include <csignal>
+
+#include "core/Errors.h"
 
 namespace clogsim {
 namespace {
@@ -19,5 +21,15 @@ void StopSignal::install() {
 
 int StopSignal::received() { return g_signal; }
 void StopSignal::clear() { g_signal = 0; }
+
+std::string StopSignal::name(int signal) {
+  if (signal == SIGINT) return "SIGINT";
+  if (signal == SIGTERM) return "SIGTERM";
+  return "signal " + std::to_string(signal);
+}
+
+void StopSignal::checkStop(const char* during) {
+  if (const int sig = g_signal) throw Interrupted(sig, "stopped by " + name(sig) + " during " + during);
+}
 
 }  // namespace clogsim
