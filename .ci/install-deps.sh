@@ -12,6 +12,7 @@ packages=(
   librandom123-dev                       # counter-based random numbers (Philox)
   catch2                                 # tests (Catch2 v2)
   libhdf5-dev                            # checkpoints and trajectories
+  libxxhash-dev                          # checkpoint checksums (XXH3)
   paraview-dev python3-paraview          # VTK 9.2 (ParaView 5.11) and pvpython
   libosmesa6-dev                         # off-screen OpenGL without X
   ffmpeg                                 # movies

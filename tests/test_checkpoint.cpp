@@ -256,6 +256,14 @@ void expectRestartRejected(const fs::path& run, const std::string& args, const s
   CHECK(snapshot(run) == before);
 }
 
+// After an edit with HDF5 itself: a new header with the checksum of the edited
+// content, so that the check under test is the one after the checksum.
+void reseal(const std::string& path) {
+  const std::string bytes = test::readText(path);
+  const std::string image = bytes.substr(Checkpoint::kHeaderBytes);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << Checkpoint::header(image) << image;
+}
+
 void setFormatVersion(const std::string& path, int version) {
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   REQUIRE(f >= 0);
@@ -264,6 +272,7 @@ void setFormatVersion(const std::string& path, int version) {
   REQUIRE(H5Awrite(a, H5T_NATIVE_INT, &version) >= 0);
   H5Aclose(a);
   H5Fclose(f);
+  reseal(path);
 }
 
 }  // namespace
@@ -292,7 +301,7 @@ TEST_CASE("bad checkpoints and contradicting command lines are refused, nothing 
       damaged("truncated", [](const std::string& c) { fs::resize_file(c, fs::file_size(c) / 2); });
   expectRestartRejected(truncated, truncated.string() + " --set run.steps=100", "truncated");
   const fs::path text = damaged("text", [](const std::string& c) { std::ofstream(c) << "not hdf5\n"; });
-  expectRestartRejected(text, text.string() + " --set run.steps=100", "not an HDF5 file");
+  expectRestartRejected(text, text.string() + " --set run.steps=100", "not a clogsim checkpoint");
   const fs::path foreign = damaged("foreign", [](const std::string& c) {
     const hid_t f = H5Fcreate(c.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     H5Fclose(f);
@@ -301,12 +310,13 @@ TEST_CASE("bad checkpoints and contradicting command lines are refused, nothing 
   const fs::path version = damaged("version", [](const std::string& c) { setFormatVersion(c, 99); });
   expectRestartRejected(version, version.string() + " --set run.steps=100", "checkpoint format version 99");
   const fs::path v1 = damaged("version1", [](const std::string& c) { setFormatVersion(c, 1); });
-  expectRestartRejected(v1, v1.string() + " --set run.steps=100", "checkpoint format version 1, this clogsim reads 2");
+  expectRestartRejected(v1, v1.string() + " --set run.steps=100", "checkpoint format version 1, this clogsim reads 2 and 3");
   const fs::path noColloids = damaged("no-colloids", [](const std::string& c) {
     const hid_t f = H5Fopen(c.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     REQUIRE(f >= 0);
     REQUIRE(H5Ldelete(f, "colloids", H5P_DEFAULT) >= 0);
     H5Fclose(f);
+    reseal(c);
   });
   expectRestartRejected(noColloids, noColloids.string() + " --set run.steps=100", "no group /colloids");
   expectRestartRejected(run, (fs::path(dir) / "missing").string(), "neither a run folder nor a checkpoint");

@@ -96,7 +96,9 @@ std::unique_ptr<Simulation> continuedRun(const RunOptions& o, std::string& dir) 
   requireFrameRendering(r.config);
   catalyst::checkScripts(o.catalystScripts);
   configureThreads(r.config.run.threads);
-  return std::make_unique<Simulation>(r.config, std::move(r.state), std::move(r.accumulators));
+  auto sim = std::make_unique<Simulation>(r.config, std::move(r.state), std::move(r.accumulators));
+  tidyRunFolder(r);
+  return sim;
 }
 
 void addOutputs(Simulation& sim, const std::string& dir, const std::vector<std::string>& catalystScripts) {

@@ -16,9 +16,11 @@ class CsvAppender {
  public:
   /// A new series: `header` (comments and the column line) is written first.
   CsvAppender(const std::string& path, const std::string& header);
-  /// Continues `path`: data rows (lines starting with a digit) are kept if
-  /// keep(step of the row) says so; header lines are kept; a last line without
-  /// its newline is dropped. `dropped` counts the data lines not kept.
+  /// Continues `path`: the header lines (before the first row) are kept;
+  /// data rows (a step and as many numbers as the column line has columns)
+  /// are kept if keep(step of the row) says so; every other line (a last line
+  /// without its newline, a line of another shape) is dropped with a warning.
+  /// `dropped` counts the rows not kept, `foreign` the other lines dropped.
   CsvAppender(const std::string& path, const std::function<bool(std::uint64_t step)>& keep);
   ~CsvAppender();
   CsvAppender(const CsvAppender&) = delete;
@@ -28,11 +30,13 @@ class CsvAppender {
   void write(const std::string& text);
   /// Data lines dropped when the series was continued.
   int dropped() const { return dropped_; }
+  int foreign() const { return foreign_; }
 
  private:
   std::string path_;
   std::FILE* f_ = nullptr;
   int dropped_ = 0;
+  int foreign_ = 0;
 };
 
 }  // namespace clogsim

@@ -15,6 +15,14 @@ namespace clogsim {
 /// (used for the .pvd indices, rewritten often, where an fsync costs ~0.1 s).
 void writeFileAtomic(const std::string& path, const std::string& text, bool sync = true);
 
+/// "cannot write '<path>': <strerror(err)>", and on a full disk how much
+/// space is left and that the run continues with --restart once there is more.
+std::string writeError(const std::string& path, int err);
+
+/// Removes the temporaries writeFileAtomic leaves when killed ("<name>.tmp.<pid>")
+/// from `dir` (not its subfolders). Returns how many.
+int removeStaleTemporaries(const std::string& dir);
+
 /// Creates `dir` if needed and checks that files can be created in it.
 void prepareOutputDirectory(const std::string& dir);
 

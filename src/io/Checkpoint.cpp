@@ -2,17 +2,19 @@
 #include "io/ConfigValidation.h"
 #include "io/Checkpoint.h"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <unistd.h>
+#include <xxhash.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/Files.h"
+#include "core/StopSignal.h"
 
 namespace clogsim {
 namespace fs = std::filesystem;
@@ -186,69 +188,21 @@ Colloids readColloids(hid_t file, const std::string& path) {
   return c;
 }
 
-void fsyncPath(const std::string& p, bool directory) {
-  const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
 }  // namespace
 
-void Checkpoint::write(const std::string& path, const State& s, const NamedArrays& accumulators) {
-  silenceHdf5();
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    {
-      Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-      if (!file.ok()) fail(path, "cannot create '" + tmp + "'");
-      writeStringAttr(file, "format", kFormatName, path);
-      writeScalarAttr<int>(file, "format_version", H5T_NATIVE_INT, kFormatVersion, path);
-      writeScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, s.step, path);
-      writeScalarAttr<double>(file, "time", H5T_NATIVE_DOUBLE, s.time(), path);
-      writeStringAttr(file, "program", versionString(), path);
-      writeStringAttr(file, "config", toToml(s.config), path);
-      {
-        Hid g(H5Gcreate2(file, "solvent", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        if (!g.ok()) fail(path, "cannot create group /solvent");
-        writeArray(g, "x", s.solvent.x, path);
-        writeArray(g, "y", s.solvent.y, path);
-        writeArray(g, "vx", s.solvent.vx, path);
-        writeArray(g, "vy", s.solvent.vy, path);
-      }
-      writeColloids(file, s.colloids, path);
-      {
-        Hid g(H5Gcreate2(file, "accumulators", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-        if (!g.ok()) fail(path, "cannot create group /accumulators");
-        for (const auto& [name, v] : accumulators) writeArray(g, name, v, path);
-      }
-      if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) fail(path, "cannot flush '" + tmp + "'");
-    }
-    fsyncPath(tmp, false);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      fail(path, std::string("cannot rename: ") + std::strerror(errno));
-    fsyncPath(fs::path(path).parent_path().string(), true);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-}
+namespace {
 
-CheckpointData Checkpoint::read(const std::string& path) {
-  silenceHdf5();
-  if (!fs::is_regular_file(path)) fail(path, "no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) fail(path, "not an HDF5 file (or truncated)");
-  Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) fail(path, "cannot open as HDF5 (truncated or damaged file?)");
+// Everything of a checkpoint but its header, from the open HDF5 file.
+CheckpointData readContent(hid_t file, const std::string& path) {
   if (!hasAttr(file, "format") || readStringAttr(file, "format", path) != kFormatName)
     fail(path, "an HDF5 file, but not a clogsim checkpoint");
   CheckpointData d;
   d.formatVersion = readScalarAttr<int>(file, "format_version", H5T_NATIVE_INT, path);
-  if (d.formatVersion != kFormatVersion)
-    fail(path, "checkpoint format version " + std::to_string(d.formatVersion) + ", this clogsim reads " +
-                   std::to_string(kFormatVersion) +
-                   (d.formatVersion < kFormatVersion ? " (written by an older clogsim: continue it with that one)"
-                                                     : " (written by a newer clogsim)"));
+  if (d.formatVersion != Checkpoint::kFormatVersion && d.formatVersion != 2)
+    fail(path, "checkpoint format version " + std::to_string(d.formatVersion) + ", this clogsim reads 2 and " +
+                   std::to_string(Checkpoint::kFormatVersion) +
+                   (d.formatVersion < 2 ? " (written by an older clogsim: continue it with that one)"
+                                        : " (written by a newer clogsim)"));
   d.step = readScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, path);
   d.program = readStringAttr(file, "program", path);
   d.configToml = readStringAttr(file, "config", path);
@@ -281,6 +235,112 @@ CheckpointData Checkpoint::read(const std::string& path) {
   return d;
 }
 
+constexpr char kHdf5Signature[] = "\x89HDF\r\n\x1a\n";
+
+// The HDF5 file, built in memory (HDF5's core driver, no backing store): the
+// library never writes to the disk, so a full disk is one failed write of
+// ours, and nothing of HDF5 is left open to fail again at exit.
+std::string hdf5Image(const State& s, const NamedArrays& accumulators, const std::string& path) {
+  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.ok() || H5Pset_fapl_core(fapl, 1 << 20, /*backing_store=*/0) < 0) fail(path, "cannot set up HDF5");
+  Hid file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+  if (!file.ok()) fail(path, "cannot create the HDF5 image in memory");
+  writeStringAttr(file, "format", kFormatName, path);
+  writeScalarAttr<int>(file, "format_version", H5T_NATIVE_INT, Checkpoint::kFormatVersion, path);
+  writeScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, s.step, path);
+  writeScalarAttr<double>(file, "time", H5T_NATIVE_DOUBLE, s.time(), path);
+  writeStringAttr(file, "program", versionString(), path);
+  writeStringAttr(file, "config", toToml(s.config), path);
+  {
+    Hid g(H5Gcreate2(file, "solvent", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!g.ok()) fail(path, "cannot create group /solvent");
+    writeArray(g, "x", s.solvent.x, path);
+    writeArray(g, "y", s.solvent.y, path);
+    writeArray(g, "vx", s.solvent.vx, path);
+    writeArray(g, "vy", s.solvent.vy, path);
+  }
+  writeColloids(file, s.colloids, path);
+  {
+    Hid g(H5Gcreate2(file, "accumulators", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!g.ok()) fail(path, "cannot create group /accumulators");
+    for (const auto& [name, v] : accumulators) writeArray(g, name, v, path);
+  }
+  if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) fail(path, "cannot flush the HDF5 image");
+  const ssize_t n = H5Fget_file_image(file, nullptr, 0);
+  std::string image(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+  if (n <= 0 || H5Fget_file_image(file, image.data(), image.size()) != n) fail(path, "cannot copy the HDF5 image");
+  return image;
+}
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, std::string("cannot read: ") + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) fail(path, "cannot read");
+  return ss.str();
+}
+
+// The HDF5 part of a checkpoint's bytes, after checking the header's length
+// and checksum. Throws IoError; `legacy` is set for a version-2 file (no header).
+std::string_view verifiedImage(const std::string& bytes, const std::string& path, bool& legacy) {
+  legacy = bytes.compare(0, 8, kHdf5Signature, 8) == 0;
+  if (legacy) return bytes;
+  if (bytes.empty()) fail(path, "empty file");
+  const std::string magic = std::string(kFormatName) + "\n";
+  if (bytes.size() < Checkpoint::kHeaderBytes || bytes.compare(0, magic.size(), magic) != 0)
+    fail(path, bytes.compare(0, magic.size(), magic) == 0 ? "truncated: shorter than its header"
+                                                           : "not a clogsim checkpoint (nor an HDF5 file)");
+  unsigned long long digest = 0, length = 0;
+  const std::string head = bytes.substr(0, Checkpoint::kHeaderBytes);
+  if (std::sscanf(head.c_str() + magic.size(), "format_version %*d\nxxh3_64 %16llx\nhdf5_bytes %llu", &digest,
+                  &length) != 2)
+    fail(path, "damaged: its header cannot be read");
+  const std::size_t have = bytes.size() - Checkpoint::kHeaderBytes;
+  if (have != length)
+    fail(path, (have < length ? "truncated: " : "damaged: ") + std::to_string(have) + " bytes of HDF5 data, its header says " +
+                   std::to_string(length));
+  const std::string_view image(bytes.data() + Checkpoint::kHeaderBytes, have);
+  if (XXH3_64bits(image.data(), image.size()) != digest)
+    fail(path, "damaged: its checksum does not match its content (a changed or corrupted byte)");
+  return image;
+}
+
+}  // namespace
+
+std::string Checkpoint::header(std::string_view hdf5Image) {
+  char h[kHeaderBytes] = {};
+  std::snprintf(h, sizeof h, "%s\nformat_version %d\nxxh3_64 %016llx\nhdf5_bytes %llu\n", kFormatName,
+                kFormatVersion, static_cast<unsigned long long>(XXH3_64bits(hdf5Image.data(), hdf5Image.size())),
+                static_cast<unsigned long long>(hdf5Image.size()));
+  return std::string(h, kHeaderBytes);
+}
+
+void Checkpoint::write(const std::string& path, const State& s, const NamedArrays& accumulators) {
+  silenceHdf5();
+  const std::string image = hdf5Image(s, accumulators, path);
+  writeFileAtomic(path, header(image) + image, /*sync=*/true);
+}
+
+CheckpointData Checkpoint::read(const std::string& path) {
+  silenceHdf5();
+  if (!fs::is_regular_file(path)) fail(path, "no such file");
+  const std::string bytes = readWholeFile(path);
+  bool legacy = false;
+  const std::string_view image = verifiedImage(bytes, path, legacy);
+  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.ok() || H5Pset_fapl_core(fapl, 1 << 20, 0) < 0 ||
+      H5Pset_file_image(fapl, const_cast<char*>(image.data()), image.size()) < 0)
+    fail(path, "cannot hand the file to HDF5");
+  // The name must not be an existing file: HDF5 would read that instead of the image.
+  Hid file(H5Fopen("/proc/clogsim-checkpoint-in-memory", H5F_ACC_RDONLY, fapl), H5Fclose);
+  if (!file.ok()) fail(path, legacy ? "cannot open as HDF5 (truncated or damaged file?)" : "not an HDF5 file");
+  CheckpointData d = readContent(file, path);
+  if (legacy != (d.formatVersion == 2)) fail(path, "damaged: header and format version disagree");
+  d.verified = !legacy;
+  return d;
+}
+
 std::string Checkpoint::folder(const std::string& runDir) {
   return (fs::path(runDir) / "checkpoints").string();
 }
@@ -304,6 +364,12 @@ std::vector<fs::path> listCheckpoints(const std::string& dir) {
   return v;
 }
 }  // namespace
+
+std::vector<std::string> Checkpoint::all(const std::string& runDir) {
+  std::vector<std::string> v;
+  for (const fs::path& p : listCheckpoints(folder(runDir))) v.push_back(p.string());
+  return v;
+}
 
 std::string Checkpoint::find(const std::string& arg) {
   if (fs::is_regular_file(arg)) return arg;

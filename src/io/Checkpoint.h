@@ -2,7 +2,19 @@
 // HDF5 checkpoints: everything a restart needs, so that N steps straight and
 // N/2 + checkpoint + restart + N/2 give bitwise the same state.
 //
-// File layout (format_version 2):
+// A checkpoint file is a 512-byte header of ours followed by an HDF5 file.
+// The header is text padded with NULs:
+//   clogsim checkpoint
+//   format_version 3
+//   xxh3_64 <16 hex digits>      the XXH3 checksum of every byte after the header
+//   hdf5_bytes <N>               how many bytes follow the header
+// A checkpoint is read whole into memory and its checksum checked before
+// HDF5 sees a byte of it, so a damaged or truncated file is refused with its
+// name, and never reaches the HDF5 parser. HDF5 looks for its superblock at
+// offsets 0, 512, 1024, ..., so h5dump and h5py open the file as it is (the
+// header is what HDF5 calls a user block).
+//
+// HDF5 layout:
 //   /                 attributes: format = "clogsim checkpoint", format_version,
 //                     step (collision steps done), time (t0), program (version
 //                     and revision), config (the resolved TOML of the run)
@@ -16,7 +28,9 @@
 //   /colloids/id      uint32: stable identity (insertion order)
 //   /colloids/attach_step  int64: MD step at which it stuck; -1 = never
 //   /accumulators/*   partial sums of the output averages (float64 arrays)
-// Version 1 (solvent only) is refused with a message naming both versions.
+// Version 2 (the same HDF5 layout without our header, so without a checksum)
+// is still read, and said to be unverified; version 1 (solvent only) is
+// refused with a message naming the versions this clogsim reads.
 //
 // Not stored, because it is rebuilt from the stored state at the start of
 // every collision interval, identically in a straight and a restarted run:
@@ -33,13 +47,16 @@
 // The C API of HDF5 (not the C++ one): it reports errors by return value,
 // which we turn into one-line messages, with the library's own error stack
 // printing switched off; and it is the API Debian's libhdf5-dev serial build
-// documents and tests best.
+// documents and tests best. HDF5 builds and parses the file in memory (its
+// core driver): the disk is written by one atomic write of ours, so a full
+// disk is one clear error and leaves nothing of HDF5 half-open.
 //
 // Files are named checkpoint_<step>.h5 in <run>/checkpoints/, written to a
 // temporary name, synced and renamed, so a kill at any moment leaves the
 // previous checkpoint intact; the newest two are kept.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/Checkpointer.h"
@@ -56,22 +73,28 @@ struct CheckpointData {
   SolventParticles solvent;
   Colloids colloids;  ///< empty when colloids are off
   NamedArrays accumulators;
+  bool verified = false;  ///< its checksum was checked (false: a version-2 file, which has none)
 };
 
 class Checkpoint {
  public:
-  static constexpr int kFormatVersion = 2;
+  static constexpr int kFormatVersion = 3;
+  static constexpr std::size_t kHeaderBytes = 512;
   static constexpr int kKeep = 2;  ///< checkpoints kept in a run folder
 
   /// Writes `path` atomically (temporary name, fsync, rename). Throws IoError.
   static void write(const std::string& path, const State& s, const NamedArrays& accumulators);
-  /// Reads and checks a checkpoint. Throws IoError naming the file and the problem.
+  /// Reads and checks a checkpoint (length, checksum, layout). Throws IoError naming the file and the problem.
   static CheckpointData read(const std::string& path);
+  /// The header of a checkpoint whose HDF5 part is `hdf5Image`.
+  static std::string header(std::string_view hdf5Image);
 
   /// <runDir>/checkpoints
   static std::string folder(const std::string& runDir);
   /// <runDir>/checkpoints/checkpoint_<step, 12 digits>.h5
   static std::string pathFor(const std::string& runDir, std::uint64_t step);
+  /// The completed checkpoints of a run folder, oldest first.
+  static std::vector<std::string> all(const std::string& runDir);
   /// The newest checkpoint of a run folder; `arg` may also name a .h5 file. Throws IoError if none.
   static std::string find(const std::string& arg);
   /// Deletes all but the newest kKeep checkpoints and stale temporary files.

@@ -1,5 +1,6 @@
 #include "io/PvdIndex.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +32,38 @@ void PvdIndex::loadUpTo(std::uint64_t step) {
     const std::uint64_t s = std::stoull((*it)[3].str());
     if (s <= step) entries_.push_back({s, std::stod((*it)[1].str()), (*it)[2].str()});
   }
+}
+
+int PvdIndex::rebuildUpTo(std::uint64_t step, double dt, const std::string& stem, const std::string& ext) {
+  std::vector<Entry> listed;
+  try {
+    loadUpTo(step);
+    listed = entries_;
+  } catch (const IoError&) {
+  }
+  entries_.clear();
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(path_).parent_path() / stem;
+  const std::regex name(stem + "_([0-9]{12})\\." + ext);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (!e.is_regular_file() || !std::regex_match(file, m, name)) continue;
+    const std::uint64_t s = std::stoull(m[1].str());
+    if (s > step) {
+      fs::remove(e.path(), ec);  // the abandoned future of the run
+      continue;
+    }
+    entries_.push_back({s, static_cast<double>(s) * dt, stem + "/" + file});
+  }
+  std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) { return a.step < b.step; });
+  int differ = static_cast<int>(entries_.size() > listed.size() ? entries_.size() - listed.size()
+                                                                : listed.size() - entries_.size());
+  for (std::size_t i = 0; i < std::min(entries_.size(), listed.size()); ++i)
+    if (entries_[i].step != listed[i].step || entries_[i].file != listed[i].file) ++differ;
+  if (differ > 0) write();
+  return differ;
 }
 
 void PvdIndex::add(std::uint64_t step, double time, const std::string& relativeFile) {

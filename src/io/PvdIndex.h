@@ -6,8 +6,8 @@
 // moment leaves an index that lists complete files only.
 //
 // File names carry the step ("<stem>_<12-digit step>.<ext>"), which is how a
-// restart recovers the step of each entry and drops the ones written after
-// the checkpoint.
+// restart rebuilds the index from the files on disk and drops the ones
+// written after the checkpoint.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,6 +22,13 @@ class PvdIndex {
   /// Restart: reads the existing index and keeps the entries of steps <= step.
   /// Nothing is written. No index yet means no entries; an unreadable one throws IoError.
   void loadUpTo(std::uint64_t step);
+  /// Restart: the entries are the files <folder>/<stem>/<stem>_<step>.<ext>
+  /// on disk with step <= `step` (time = step * dt), whatever the old index
+  /// says (it may be missing, garbled or list files that are gone); files of
+  /// later steps, written after the checkpoint, are deleted. Returns how many
+  /// entries differ from what the old index listed (0 when it was right), and
+  /// rewrites the index when any do.
+  int rebuildUpTo(std::uint64_t step, double dt, const std::string& stem, const std::string& ext);
   /// Adds an entry and rewrites the index atomically.
   void add(std::uint64_t step, double time, const std::string& relativeFile);
 

@@ -84,10 +84,19 @@ void Simulation::beginOutputs(const std::string& dir, bool progress) {
   profile_ = profile.get();
   hooks_.insert(hooks_.begin(), std::move(profile));
   hooks_.insert(hooks_.begin(), std::move(series));
-  for (auto& h : hooks_) {
-    h->begin(state_, dir, restarted_);
-    if (restarted_) h->restore(restoredAccumulators_);
-  }
+  // A continuation takes up the partial sums first: a checkpoint that lacks
+  // or mis-sizes one is refused before any output file is touched.
+  if (restarted_)
+    for (auto& h : hooks_) {
+      try {
+        h->restore(restoredAccumulators_);
+      } catch (const IoError&) {
+        throw;
+      } catch (const std::runtime_error& e) {
+        throw IoError(std::string("restart: ") + e.what());
+      }
+    }
+  for (auto& h : hooks_) h->begin(state_, dir, restarted_);
 }
 
 void Simulation::afterStep(RunSummary& sum, std::vector<double>& hookSeconds) {

@@ -3,6 +3,7 @@
 #include "vtkio/VtkSeries.h"
 
 #include <unistd.h>
+#include <vtkErrorCode.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -64,8 +65,9 @@ void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path) 
   w->SetCompressionLevel(1);  // several times faster than 9, and noisy data hardly compresses better
   w->SetHeaderTypeToUInt64();
   if (w->Write() != 1 || w->GetErrorCode() != 0) {
+    const bool full = w->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError;
     std::remove(tmp.c_str());
-    throw IoError("cannot write '" + path + "'");
+    throw IoError(full ? writeError(path, ENOSPC) : "cannot write '" + path + "'");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
@@ -79,7 +81,9 @@ void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path) 
 void VtkSeries::begin(const State& s, const std::string& dir, bool restarted) {
   dir_ = dir;
   index_ = std::make_unique<PvdIndex>((fs::path(dir) / (stem_ + ".pvd")).string());
-  if (restarted) index_->loadUpTo(s.step);  // reads only: nothing is written before the first new file
+  if (restarted && index_->rebuildUpTo(s.step, s.config.solvent.dt, stem_, ext_) > 0)
+    std::fprintf(stderr, "clogsim: warning: '%s' did not list the %s files on disk; rebuilt from them\n",
+                 index_->path().c_str(), stem_.c_str());
   std::error_code ec;
   fs::create_directories(fs::path(dir) / stem_, ec);
   if (ec) throw IoError("cannot create '" + (fs::path(dir) / stem_).string() + "': " + ec.message());
