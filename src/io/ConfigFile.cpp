@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "core/Errors.h"
@@ -13,7 +14,26 @@
 namespace clogsim {
 namespace {
 
-std::string nodeText(const toml::node& n, const std::string& key) {
+const char* tomlType(const toml::node& n) {
+  if (n.is_string()) return "a string";
+  if (n.is_integer()) return "an integer";
+  if (n.is_floating_point()) return "a float";
+  if (n.is_boolean()) return "a boolean";
+  return "a table or array";
+}
+
+// The value as text for Key::set, if its TOML type suits the key: numbers
+// for number and integer keys, true/false for flags, strings for choices.
+std::string nodeText(const toml::node& n, const config::Key& key) {
+  using config::Kind;
+  const bool number = n.is_integer() || n.is_floating_point();
+  const bool fits = (key.kind == Kind::Number || key.kind == Kind::Integer) ? number
+                    : key.kind == Kind::Bool                                 ? n.is_boolean()
+                                                                             : n.is_string();
+  if (!fits) {
+    const char* want = key.kind == Kind::Bool ? "true or false" : key.kind == Kind::Choice ? "a quoted string" : "a number";
+    throw ConfigError("'" + key.name + "' must be " + want + ", not " + tomlType(n));
+  }
   if (auto v = n.as_string()) return v->get();
   if (auto v = n.as_integer()) return std::to_string(v->get());
   if (auto v = n.as_floating_point()) {
@@ -21,8 +41,7 @@ std::string nodeText(const toml::node& n, const std::string& key) {
     const auto res = std::to_chars(buf, buf + sizeof buf, v->get());
     return std::string(buf, res.ptr);
   }
-  if (auto v = n.as_boolean()) return v->get() ? "true" : "false";
-  throw ConfigError("'" + key + "' must be a single value, not a table or array");
+  return n.as_boolean()->get() ? "true" : "false";
 }
 
 // Applies every key of a parsed TOML table (a file or a checkpoint's text).
@@ -34,7 +53,8 @@ void applyTable(Config& c, const toml::table& root, const std::string& origin) {
     for (const auto& [name, value] : *t) {
       const std::string key = sec + "." + std::string(name.str());
       try {
-        config::findKey(key).set(c, nodeText(value, key));
+        const config::Key& k = config::findKey(key);
+        k.set(c, nodeText(value, k));
       } catch (const ConfigError& e) {
         throw ConfigError("config file '" + origin + "' line " + std::to_string(value.source().begin.line) +
                           ": " + e.what());
@@ -60,6 +80,7 @@ void loadConfigFile(Config& c, const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ConfigError("config file '" + path + "' does not exist");
   if (fs::is_directory(path, ec)) throw ConfigError("config file '" + path + "' is a folder, not a TOML file");
+  if (!std::ifstream(path).is_open()) throw ConfigError("config file '" + path + "' cannot be read (no permission?)");
   toml::table root;
   try {
     root = toml::parse_file(path);

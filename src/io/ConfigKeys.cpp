@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <sstream>
 #include <utility>
 
@@ -13,27 +15,41 @@ namespace {
 
 // ---- strict value parsing and exact printing -------------------------------------
 
-double parseDouble(const std::string& key, const std::string& text) {
-  double v = 0.0;
+enum class Read { Ok, OutOfRange, NotANumber };
+
+// The whole text as one finite double (an optional leading '+'); 1e400 is
+// OutOfRange, "nan", "inf", "" and "5x" are NotANumber.
+Read readDouble(const std::string& text, double& v) {
   const char* b = text.data();
   const char* e = b + text.size();
   if (!text.empty() && *b == '+') ++b;
   const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc{} || ptr != e || !std::isfinite(v))
-    throw ConfigError("'" + key + "' must be a number, got '" + text + "'");
+  if (ptr != e || text.empty()) return Read::NotANumber;
+  if (ec == std::errc::result_out_of_range) return Read::OutOfRange;
+  return ec == std::errc{} && std::isfinite(v) ? Read::Ok : Read::NotANumber;
+}
+
+ConfigError outOfRange(const std::string& key, const std::string& text, const Range& r) {
+  return ConfigError("'" + key + "' = " + text + " is out of range: it must " + r.requirement());
+}
+
+double parseDouble(const std::string& key, const std::string& text, const Range& range) {
+  double v = 0.0;
+  const Read r = readDouble(text, v);
+  if (r == Read::OutOfRange) throw outOfRange(key, text, range);
+  if (r != Read::Ok)
+    throw ConfigError("'" + key + "' must be a finite number " + range.phrase() + ", got '" + text + "'");
   return v;
 }
 
-// Whole numbers up to 9e15 (exact in a double), also written as 1e6.
-double parseWhole(const std::string& key, const std::string& text) {
+// Whole numbers (also written as 1e6). The value is range-checked as a double
+// before any conversion to the field's type, so nothing wraps around.
+double parseWhole(const std::string& key, const std::string& text, const Range& range) {
   double v = 0.0;
-  try {
-    v = parseDouble(key, text);
-  } catch (const ConfigError&) {
-    throw ConfigError("'" + key + "' must be a whole number, got '" + text + "'");
-  }
-  if (v != std::floor(v) || std::fabs(v) > 9.0e15)
-    throw ConfigError("'" + key + "' must be a whole number, got '" + text + "'");
+  const Read r = readDouble(text, v);
+  if (r == Read::OutOfRange) throw outOfRange(key, text, range);
+  if (r != Read::Ok || v != std::floor(v))
+    throw ConfigError("'" + key + "' must be a whole number " + range.phrase() + ", got '" + text + "'");
   return v;
 }
 
@@ -53,7 +69,7 @@ std::string formatRangeEnd(double v) {
 }
 
 void requireInRange(const std::string& key, double v, const Range& r, const std::string& text) {
-  if (!r.contains(v)) throw ConfigError("'" + key + "' = " + text + " is out of range: it must " + r.requirement());
+  if (!r.contains(v)) throw outOfRange(key, text, r);
 }
 
 template <class E>
@@ -81,7 +97,7 @@ template <class S, class T>
 Key number(std::string name, S Config::*sec, T S::*field, std::string unit, Range range, std::string help) {
   Key k{name, Kind::Number, std::move(unit), std::move(help), range, {}, false, {}, {}, {}};
   k.set = [name, sec, field, range](Config& c, const std::string& text) {
-    const double v = parseDouble(name, text);
+    const double v = parseDouble(name, text, range);
     requireInRange(name, v, range, text);
     (c.*sec).*field = v;
   };
@@ -92,10 +108,13 @@ Key number(std::string name, S Config::*sec, T S::*field, std::string unit, Rang
 
 template <class S, class T>
 Key integer(std::string name, S Config::*sec, T S::*field, std::string unit, Range range, std::string help) {
+  if (range.lo < static_cast<double>(std::numeric_limits<T>::lowest()) ||
+      range.hi > static_cast<double>(std::numeric_limits<T>::max()) || range.hi > 9.0e15)
+    throw std::logic_error("the range of " + name + " does not fit its field");  // the table itself is wrong
   Key k{name, Kind::Integer, std::move(unit), std::move(help), range, {}, false, {}, {}, {}};
   k.set = [name, sec, field, range](Config& c, const std::string& text) {
-    const double v = parseWhole(name, text);
-    requireInRange(name, v, range, text);  // the ranges fit every field's type: no wrap-around
+    const double v = parseWhole(name, text, range);
+    requireInRange(name, v, range, text);  // before the cast: the ranges fit the field's type, nothing wraps
     (c.*sec).*field = static_cast<T>(v);
   };
   k.get = [sec, field](const Config& c) { return std::to_string((c.*sec).*field); };
@@ -229,11 +248,12 @@ std::vector<Key> makeKeys() {
       number("colloids.area_fraction", &C::colloids, &ColloidParams::areaFraction, "", closed(0, 0.9),
              "disc area / box area (0 and count = 0: no colloids; the study uses 0.04)"),
       integer("colloids.count", &C::colloids, &ColloidParams::count, "", closed(0, 1e7),
-              "exact number of discs (> 0 overrides area_fraction)"),
-      number("colloids.diameter", &C::colloids, &ColloidParams::diameter, "a0", aboveZero(1000),
-             "sigma_cc, disc diameter"),
+              "exact number of discs (> 0 overrides area_fraction; with the insertion gap they may cover at most "
+              "45 % of the box)"),
+      number("colloids.diameter", &C::colloids, &ColloidParams::diameter, "a0", closed(0.5, 1000),
+             "sigma_cc, disc diameter (at least half a cell: smaller discs are not resolved by the solvent)"),
       number("colloids.mass", &C::colloids, &ColloidParams::mass, "m", closed(0, 1e9),
-             "disc mass M (0 = displaced fluid, rho pi sigma^2/4)"),
+             "disc mass M (0 = displaced fluid, rho pi sigma^2/4; else at least 0.001)"),
       number("colloids.eps_cc", &C::colloids, &ColloidParams::epsCC, "kT", aboveZero(1e4),
              "depth of the double-Yukawa pair well"),
       number("colloids.well_gap", &C::colloids, &ColloidParams::wellGap, "a0", aboveZero(100),
@@ -243,11 +263,13 @@ std::vector<Key> makeKeys() {
       number("colloids.k_attractive", &C::colloids, &ColloidParams::kAttractive, "1/a0", aboveZero(1000),
              "k_A, screening of the attractive Yukawa (< k_R)"),
       number("colloids.cutoff", &C::colloids, &ColloidParams::cutoff, "a0", aboveZero(1000),
-             "pair cut-off: potential and force shifted to 0 there"),
+             "pair cut-off: potential and force shifted to 0 there (beyond diameter + well_gap, below half the "
+             "periodic box)"),
       number("colloids.eps_cs", &C::colloids, &ColloidParams::epsCS, "kT", aboveZero(1e4),
              "eps_cs of the 48-24 colloid-solvent repulsion"),
-      number("colloids.sigma_cs", &C::colloids, &ColloidParams::sigmaCS, "a0", aboveZero(1000),
-             "s of the 48-24 colloid-solvent repulsion"),
+      number("colloids.sigma_cs", &C::colloids, &ColloidParams::sigmaCS, "a0", aboveZero(100),
+             "s of the 48-24 colloid-solvent repulsion (the discs' solvent exclusion may cover at most half the "
+             "box)"),
       integer("colloids.md_steps", &C::colloids, &ColloidParams::mdSteps, "", closed(1, 10000),
               "N_MD, MD steps per collision (dt_MD = dt_c/N_MD)"),
       integer("colloids.pair_substeps", &C::colloids, &ColloidParams::pairSubsteps, "", closed(1, 1000),
@@ -257,7 +279,7 @@ std::vector<Key> makeKeys() {
              "coated: mirror-image well; repulsive"),
       integer("colloids.coverage_segments", &C::colloids, &ColloidParams::coverageSegments, "", closed(1, 1e7),
               "segments along y for the wall coverage (at most 10 per cell)"),
-      number("colloids.insert_gap", &C::colloids, &ColloidParams::insertGap, "a0", closed(0, 1000),
+      number("colloids.insert_gap", &C::colloids, &ColloidParams::insertGap, "a0", closed(0, 100),
              "minimum surface gap at insertion, between discs and to the walls"),
       number("colloids.external_force", &C::colloids, &ColloidParams::externalForce, "kT/a0", closed(-1000, 1000),
              "constant force on every disc along +y (0 = none; e.g. a mobility measurement)"),
@@ -284,10 +306,12 @@ std::string Range::text() const {
   return std::string(loOpen ? "(" : "[") + formatRangeEnd(lo) + ", " + formatRangeEnd(hi) + (hiOpen ? ")" : "]");
 }
 
-std::string Range::requirement() const {
-  if (hi >= kHuge) return std::string(loOpen ? "be > " : "be >= ") + formatRangeEnd(lo);
-  return "lie in " + text();
+std::string Range::phrase() const {
+  if (hi >= kHuge) return std::string(loOpen ? "> " : ">= ") + formatRangeEnd(lo);
+  return "in " + text();
 }
+
+std::string Range::requirement() const { return (hi >= kHuge ? "be " : "lie ") + phrase(); }
 
 void Key::check(const Config& c) const {
   if (kind != Kind::Number && kind != Kind::Integer) return;

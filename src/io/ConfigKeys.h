@@ -28,6 +28,8 @@ struct Range {
   /// What an error message asks for: "lie in [2, 100000]", or "be >= 0" when
   /// there is no practical upper limit.
   std::string requirement() const;
+  /// "in [2, 100000]", or ">= 0" when there is no practical upper limit.
+  std::string phrase() const;
 };
 
 struct Key {
