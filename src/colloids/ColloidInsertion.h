@@ -20,7 +20,12 @@ namespace clogsim {
 /// ConfigError if they do not fit.
 Colloids insertColloids(const Box& box, const SolventParams& solvent, const ColloidParams& p, std::uint64_t seed);
 
-/// Re-draws solvent particles that lie within `reach` of a colloid centre.
+/// Draws per solvent particle before relocateSolvent gives up.
+inline constexpr int kMaxRelocationDraws = 100000;
+
+/// Re-draws solvent particles that lie within `reach` of a colloid centre;
+/// throws ConfigError when one finds no room in kMaxRelocationDraws draws.
+/// Both loops call StopSignal::checkStop (SIGINT / SIGTERM end them).
 void relocateSolvent(const Box& box, std::uint64_t seed, const Colloids& colloids, double reach, SolventParticles& p);
 
 }  // namespace clogsim

@@ -6,6 +6,7 @@
 #include "colloids/ColloidInsertion.h"
 #include "colloids/SolventRepulsion.h"
 #include "core/Random.h"
+#include "core/StopSignal.h"
 
 namespace clogsim {
 
@@ -19,6 +20,7 @@ State makeInitialState(const Config& config) {
   const double lx = config.box.lx, ly = config.box.ly;
   const std::uint64_t seed = config.run.seed;
   for (std::size_t i = 0; i < n; ++i) {
+    if (i % (1u << 20) == 0) StopSignal::checkStop("solvent fill");
     const auto id = static_cast<std::uint32_t>(i);
     Rng pos(seed, RngStream::InitPosition, 0, id);
     p.x[i] = std::min(pos.uniform() * lx, std::nextafter(lx, 0.0));
