@@ -1,4 +1,4 @@
-add_library(clogsim_core STATIC CsvAppender.cpp CsvTable.cpp Files.cpp StopSignal.cpp Threads.cpp)
+add_library(clogsim_core STATIC CsvAppender.cpp CsvTable.cpp Files.cpp StopSignal.cpp SystemMemory.cpp Threads.cpp)
 clogsim_layer(clogsim_core core)
 add_dependencies(clogsim_core clogsim_revision)
 target_include_directories(clogsim_core PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -7,8 +7,11 @@
 #include <string>
 
 #include "colloids/DoubleYukawa.h"
+#include "colloids/SolventRepulsion.h"
 #include "core/Errors.h"
+#include "core/SystemMemory.h"
 #include "io/ConfigKeys.h"
+#include "sim/MemoryEstimate.h"
 
 namespace clogsim {
 namespace {
@@ -72,6 +75,9 @@ void validateDriving(const Config& c) {
 
 // The pair well's own consistency: checked whether or not colloids are on.
 void validatePairShape(const ColloidParams& p) {
+  require(p.mass == 0.0 || p.mass >= kMinDiscMass,
+          "colloids.mass = " + num(p.mass) + " must be 0 (the displaced fluid) or at least " + num(kMinDiscMass) +
+              " m");
   require(p.cutoff > p.diameter + p.wellGap,
           "colloids.cutoff = " + num(p.cutoff) + " must lie beyond the well at colloids.diameter + colloids.well_gap");
   try {
@@ -80,6 +86,27 @@ void validatePairShape(const ColloidParams& p) {
     throw ConfigError("colloids.k_repulsive = " + num(p.kRepulsive) + ", colloids.k_attractive = " +
                       num(p.kAttractive) + ", colloids.well_gap = " + num(p.wellGap) + ": " + e.what());
   }
+}
+
+// What the discs need of the box: no pair reaching its own periodic image,
+// and room for the solvent outside the colloid-solvent repulsion.
+void validateColloidRoom(const Config& c) {
+  const ColloidParams& p = c.colloids;
+  const Box& box = c.box;
+  const double half = 0.5 * (box.walls() ? box.ly : std::min(box.lx, box.ly));
+  const std::string halfText = box.walls() ? "box.ly / 2 = " + num(half) : "min(box.lx, box.ly) / 2 = " + num(half);
+  require(p.cutoff < half, "colloids.cutoff = " + num(p.cutoff) + " must be below half the periodic box (" +
+                               halfText + " a0): a disc would feel its own periodic image");
+  const double reach = SolventRepulsion(p.epsCS, p.sigmaCS).reach();
+  require(reach < half, "colloids.sigma_cs = " + num(p.sigmaCS) + " gives a solvent exclusion radius of " +
+                            num(std::round(reach * 1e3) / 1e3) + " a0, not below half the periodic box (" + halfText +
+                            " a0); lower colloids.sigma_cs");
+  const double excluded = static_cast<double>(colloidCount(c)) * std::numbers::pi * reach * reach / box.area();
+  require(excluded <= kMaxSolventExclusion,
+          "colloids.sigma_cs = " + num(p.sigmaCS) + ": the " + std::to_string(colloidCount(c)) +
+              (colloidCount(c) == 1 ? " disc" : " discs") + " would keep the solvent out of up to " + num(std::round(excluded * 1000) / 10) +
+              " % of the box (at most " + num(100 * kMaxSolventExclusion) +
+              " %); lower colloids.sigma_cs or the number of discs");
 }
 
 void validateColloids(const Config& c) {
@@ -107,15 +134,28 @@ void validateColloids(const Config& c) {
                             " is too high to insert at random without overlap: discs with the insertion gap would "
                             "cover " +
                             num(std::round(fill * 1000) / 10) + " % of the box (at most 45 %)");
+  validateColloidRoom(c);
   require(std::fabs(bodyForce(c)) * c.solvent.dt * c.solvent.dt < 1.0,
           "solvent.body_force is too large for the colloid coupling (g dt_c^2 / 2 must stay below 0.5 a0)");
 }
 
 }  // namespace
 
+void validateMemory(const Config& c, std::uint64_t availableBytes) {
+  if (availableBytes == 0) return;  // unknown: nothing to compare with
+  const MemoryEstimate m = estimateMemory(c);
+  require(m.total() <= static_cast<double>(availableBytes),
+          "this box needs " + formatBytes(m.total()) + ", " + formatBytes(static_cast<double>(availableBytes)) +
+              " are available (" + std::to_string(solventParticleCount(c)) + " solvent particles of box.lx * box.ly * "
+              "solvent.density: " + formatBytes(m.solvent) + "; cells " + formatBytes(m.cells) + ", fields " +
+              formatBytes(m.fields) + ", colloids " + formatBytes(m.colloids) +
+              "); make the box smaller or lower solvent.density");
+}
+
 void validate(const Config& c) {
   for (const config::Key& k : config::keys()) k.check(c);
   validateBoxAndSolvent(c);
+  validateMemory(c, availableMemoryBytes());
   validateRunAndOutput(c);
   validateDriving(c);
   validateColloids(c);
