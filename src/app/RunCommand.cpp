@@ -12,11 +12,13 @@
 #include "app/ExitCodes.h"
 #include "catalyst/CatalystRun.h"
 #include "core/Files.h"
+#include "core/SystemMemory.h"
 #include "core/Threads.h"
 #include "io/Checkpoint.h"
 #include "io/ConfigKeys.h"
 #include "io/Restart.h"
 #include "io/RunRecord.h"
+#include "sim/MemoryEstimate.h"
 #include "sim/Simulation.h"
 #include "study/PhysicalUnits.h"
 #include "vtkio/VtkColloidWriter.h"
@@ -35,6 +37,7 @@ struct RunOptions {
   std::string output, restart;
   std::vector<std::string> catalystScripts;  ///< --catalyst, in the order given
   bool overwrite = false, progress = false, quiet = false;
+  bool check = false;  ///< --check: validate only, write nothing
 };
 
 std::string defaultOutputDir(const std::vector<std::string>& configFiles) {
@@ -68,14 +71,42 @@ void writeRunUnits(const Config& c, const std::string& dir) {
   m.writeFile((fs::path(dir) / "units.toml").string());
 }
 
-// A new run: the config of the command line, a fresh folder.
-std::unique_ptr<Simulation> newRun(const RunOptions& o, std::string& dir) {
+// Every check of a new run that needs no allocation: the config (memory
+// estimate included), the build, the scripts, the output folder.
+Config checkedNewRun(const RunOptions& o, std::string& dir) {
   const Config config = resolveConfig(o.common);
   requireFrameRendering(config);
   catalyst::checkScripts(o.catalystScripts);
   if (dir.empty()) dir = defaultOutputDir(o.common.configFiles);
   if (!o.overwrite && fs::exists(fs::path(dir) / "config.toml"))
     throw IoError("output folder '" + dir + "' already holds a run; choose another --output or pass --overwrite");
+  return config;
+}
+
+// clogsim run --check: the checks of a run (or of a restart), then what it would hold; nothing is written.
+int checkOnly(const RunOptions& o) {
+  std::string dir = o.output;
+  Config config;
+  if (o.restart.empty()) {
+    config = checkedNewRun(o, dir);
+  } else {
+    const Restart r = openRestart(o.restart, [&](Config& c) { applyOptions(c, o.common); });
+    requireFrameRendering(r.config);
+    catalyst::checkScripts(o.catalystScripts);
+    config = r.config;
+    dir = r.runDir;
+  }
+  const MemoryEstimate m = estimateMemory(config);
+  const std::uint64_t available = availableMemoryBytes();
+  std::printf("config ok: %zu solvent particles, %zu discs, about %s of memory (%s available); would write %s\n",
+              solventParticleCount(config), colloidCount(config), formatBytes(m.total()).c_str(),
+              available ? formatBytes(static_cast<double>(available)).c_str() : "unknown", dir.c_str());
+  return exit_code::kOk;
+}
+
+// A new run: the config of the command line, a fresh folder.
+std::unique_ptr<Simulation> newRun(const RunOptions& o, std::string& dir) {
+  const Config config = checkedNewRun(o, dir);
   auto sim = std::make_unique<Simulation>(config);  // colloid insertion can still fail: before anything is written
   prepareOutputDirectory(dir);
   // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
@@ -143,6 +174,9 @@ class RunCommand : public Command {
     cmd_->add_flag("--overwrite", o_.overwrite, "replace the files of an earlier run in the output folder");
     cmd_->add_flag("--progress", o_.progress, "print progress even when stderr is not a terminal");
     cmd_->add_flag("-q,--quiet", o_.quiet, "no progress and no summary");
+    cmd_->add_flag("--check", o_.check,
+                   "only check the config (or the restart) and the memory it needs, print what the run would hold, "
+                   "write nothing; exit 0 when it would start, 2 on bad input");
     cmd_->add_option("--restart", o_.restart,
                      "continue the run in this folder from its newest checkpoint (or from this checkpoint file); "
                      "--set may change " + config::restartKeysText());
@@ -154,6 +188,7 @@ class RunCommand : public Command {
   }
   bool chosen() const override { return cmd_->parsed(); }
   int run() override {
+    if (o_.check) return checkOnly(o_);
     std::string dir = o_.output;
     std::unique_ptr<Simulation> sim = o_.restart.empty() ? newRun(o_, dir) : continuedRun(o_, dir);
     addOutputs(*sim, dir, o_.catalystScripts);
