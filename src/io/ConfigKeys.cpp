@@ -38,7 +38,7 @@ double parseDouble(const std::string& key, const std::string& text, const Range&
   const Read r = readDouble(text, v);
   if (r == Read::OutOfRange) throw outOfRange(key, text, range);
   if (r != Read::Ok)
-    throw ConfigError("'" + key + "' must be a finite number " + range.phrase() + ", got '" + text + "'");
+    throw ConfigError("'" + key + "' must be a number " + range.phrase() + ", got '" + text + "'");
   return v;
 }
 
