@@ -28,8 +28,10 @@
 #include "RenderBench.h"
 #include "RunFolder.h"
 #include "RunPlots.h"
+#include "core/CliChecks.h"
 #include "core/CsvTable.h"
 #include "core/Files.h"
+#include "core/StopSignal.h"
 #include "io/PvdIndex.h"
 
 namespace clogsim::render {
@@ -61,8 +63,8 @@ struct RenderCommands::Options {
 namespace {
 
 void addSizeOptions(CLI::App* cmd, int& width, int& height) {
-  cmd->add_option("--width", width, "image width in pixels")->check(CLI::Range(64, 8192));
-  cmd->add_option("--height", height, "image height in pixels")->check(CLI::Range(64, 8192));
+  cmd->add_option("--width", width, "image width in pixels")->check(cli::numberIn(64, 8192));
+  cmd->add_option("--height", height, "image height in pixels")->check(cli::numberIn(64, 8192));
 }
 
 // A run folder means its `file`; anything else is taken as the CSV itself.
@@ -355,7 +357,7 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
   o.movie->add_option("DIR", o.input, "folder of PNG frames, or a run folder with frames/")->required();
   o.movie->add_option("-o,--output", o.output, "movie file (default: DIR/movie.mp4)");
   o.movie->add_option("-r,--fps", o.movieOptions.frameRate, "frames per second")
-      ->check(CLI::PositiveNumber)
+      ->check(cli::positive())
       ->capture_default_str();
   o.movie->add_option("--ffmpeg", o.movieOptions.ffmpeg,
                       "ffmpeg program (default: $CLOGSIM_FFMPEG, else ffmpeg on PATH)");
@@ -371,22 +373,22 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
                        "PNG file (default: RUN_DIR/<view>.png), or the frames' folder with --all "
                        "(default: RUN_DIR/frames_<view>)");
   CLI::Option* stepOption = o.render->add_option("--step", o.step, "the saved step to draw (default: the last)")
-                                ->check(CLI::NonNegativeNumber);
+                                ->check(cli::nonNegative());
   o.render->add_flag("--all", o.all, "one PNG per saved step, frame_<step>.png, for clogsim movie")
       ->excludes(stepOption);
   o.render->add_option("--frames", o.montageFrames, "montage: number of times shown")
-      ->check(CLI::Range(1, 64))
+      ->check(cli::numberIn(1, 64))
       ->capture_default_str();
   o.render->add_option("--window-start", o.microscope.windowStart, "microscope, montage: a0 along the capillary at the left edge")
       ->capture_default_str();
   o.render->add_option("--window-length", o.microscope.windowLength,
                        "microscope, montage: a0 of capillary shown (default: all of it)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::nonNegative());
   o.render->add_option("--um-per-a0", o.microscope.umPerA0, "micrometres per a0 (2: R = 3 um = 1.5 a0)")
-      ->check(CLI::PositiveNumber)
+      ->check(cli::positive())
       ->capture_default_str();
   o.render->add_option("--grain", o.microscope.grain, "microscope: grain, of full scale (e.g. 0.02; 0 = none)")
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(cli::numberIn(0.0, 0.5));
   o.render->add_option("--seed", o.microscope.grainSeed, "microscope: seed of the grain")->capture_default_str();
   addSizeOptions(o.render, o.width, o.height);
 
@@ -399,7 +401,7 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
       o.compareImage->add_option("--time-h", o.timeH, "physical time, h: the nearest saved step (needs "
                                                       "output.seconds_per_time)");
   o.compareImage->add_option("--step", o.step, "the saved step (default: the last)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(cli::nonNegative())
       ->excludes(timeOption);
   o.compareImage->add_option("-o,--output", o.output,
                              "side-by-side PNG (default: RUN_DIR/compare_<image name>.png); the CSV goes "
@@ -408,14 +410,14 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
       ->capture_default_str();
   o.compareImage->add_option("--window-length", o.microscope.windowLength,
                              "a0 of capillary shown (default: all of it)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::nonNegative());
   o.compareImage->add_option("--um-per-a0", o.microscope.umPerA0, "micrometres per a0")
-      ->check(CLI::PositiveNumber)
+      ->check(cli::positive())
       ->capture_default_str();
   addSizeOptions(o.compareImage, o.width, o.height);
 
   o.bench = bench.add_subcommand("render", "frames per second of each view (flow, profile and series plots)");
-  o.bench->add_option("-n,--frames", o.benchOptions.frames, "timed frames per view")->check(CLI::PositiveNumber);
+  o.bench->add_option("-n,--frames", o.benchOptions.frames, "timed frames per view")->check(cli::positive());
   addSizeOptions(o.bench, o.benchOptions.width, o.benchOptions.height);
   o.bench->add_option("--save", o.benchOptions.saveDir, "folder to write each view's last frame to, as PNG");
 }

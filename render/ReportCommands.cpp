@@ -23,6 +23,7 @@
 #include "ImageIO.h"
 #include "ReportFigures.h"
 #include "RunFolder.h"
+#include "core/CliChecks.h"
 #include "core/Errors.h"
 #include "core/Files.h"
 #include "study/ReportPage.h"
@@ -293,8 +294,8 @@ ReportCommands::ReportCommands(CLI::App& app) : o_(std::make_unique<Options>()) 
                        "laboratory log to overlay and rank against (time_<s|min|h>, dp_<unit>, q_<unit>; "
                        "src/study/ExperimentLog.h)");
   o.report->add_option("--title", o.title, "title of the page (default: the study folder)");
-  o.report->add_option("--width", o.width, "plot width in pixels (the run grid too)")->check(CLI::Range(320, 4096));
-  o.report->add_option("--height", o.height, "plot height in pixels")->check(CLI::Range(180, 4096));
+  o.report->add_option("--width", o.width, "plot width in pixels (the run grid too)")->check(cli::numberIn(320, 4096));
+  o.report->add_option("--height", o.height, "plot height in pixels")->check(cli::numberIn(180, 4096));
 }
 
 ReportCommands::~ReportCommands() = default;

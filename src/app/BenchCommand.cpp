@@ -4,6 +4,7 @@
 #include "app/Bench.h"
 #include "app/CliConfig.h"
 #include "app/Command.h"
+#include "core/CliChecks.h"
 
 namespace clogsim {
 namespace {
@@ -13,13 +14,13 @@ class BenchCommand : public Command {
   explicit BenchCommand(CLI::App& bench) {
     srd_ = bench.add_subcommand("srd", "SRD solvent: particle-steps/s and bytes per particle");
     addConfigOptions(srd_, opts_);
-    srd_->add_option("-n,--steps", params_.steps, "timed steps")->check(CLI::PositiveNumber);
-    srd_->add_option("--warmup", params_.warmup, "untimed steps before timing")->check(CLI::NonNegativeNumber);
+    srd_->add_option("-n,--steps", params_.steps, "timed steps")->check(cli::positive());
+    srd_->add_option("--warmup", params_.warmup, "untimed steps before timing")->check(cli::nonNegative());
     colloids_ = bench.add_subcommand("colloids", "SRD-MD with colloids (4 % area fraction unless set): MD steps/s");
     addConfigOptions(colloids_, opts_);
-    colloids_->add_option("-n,--steps", params_.steps, "timed collision steps")->check(CLI::PositiveNumber);
+    colloids_->add_option("-n,--steps", params_.steps, "timed collision steps")->check(cli::positive());
     colloids_->add_option("--warmup", params_.warmup, "untimed collision steps before timing")
-        ->check(CLI::NonNegativeNumber);
+        ->check(cli::nonNegative());
   }
   bool chosen() const override { return srd_->parsed() || colloids_->parsed(); }
   int run() override {

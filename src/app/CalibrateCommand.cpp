@@ -8,6 +8,7 @@
 
 #include "app/CliConfig.h"
 #include "app/Command.h"
+#include "core/CliChecks.h"
 #include "core/Files.h"
 #include "io/ConfigFile.h"
 #include "io/ConfigValidation.h"
@@ -64,16 +65,16 @@ class CalibrateCommand : public Command {
     cmd_->add_option("-o,--output", output_, "config fragment to write (load it with a second --config)")
         ->capture_default_str();
     cmd_->add_option("--colloids", colloids_, "discs measured at once, unless the config sets colloids")
-        ->check(CLI::Range(1, 1000))
+        ->check(cli::numberIn(1, 1000))
         ->capture_default_str();
     cmd_->add_option("--warmup", warmup_, "collision steps before sampling")
-        ->check(CLI::NonNegativeNumber)
+        ->check(cli::nonNegative())
         ->capture_default_str();
     cmd_->add_option("-n,--steps", steps_, "sampled collision steps")
-        ->check(CLI::PositiveNumber)
+        ->check(cli::positive())
         ->capture_default_str();
     cmd_->add_option("--lags", lags_, "VACF lags integrated, collision steps")
-        ->check(CLI::PositiveNumber)
+        ->check(cli::positive())
         ->capture_default_str();
     cmd_->add_option("--tau-d-seconds", tauDSeconds_, "physical tau_D = R^2/D, s (the experiment: 124 s)")
         ->capture_default_str();

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/CliChecks.h"
 #include "core/Threads.h"
 
 namespace clogsim {
@@ -13,7 +14,7 @@ void addConfigOptions(CLI::App* app, CommonOptions& o) {
                   "TOML config file (repeatable, applied in order; every key: clogsim keys)");
   app->add_option("-s,--set", o.sets, "override a config key: section.key=value (repeatable)");
   app->add_option("-t,--threads", o.threads, "OpenMP threads (default: run.threads, else all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::nonNegative());
 }
 
 void applyOptions(Config& c, const CommonOptions& o) {

@@ -7,6 +7,7 @@
 #include "app/Bench.h"
 #include "app/CliConfig.h"
 #include "app/Command.h"
+#include "core/CliChecks.h"
 #include "io/ConfigValidation.h"
 #include "sim/CleanReference.h"
 
@@ -29,9 +30,9 @@ class MeasureCommand : public Command {
     vacf_ = measure.add_subcommand("vacf",
                                    "velocity autocorrelation and diffusion coefficient of colloids (one disc unless set)");
     addConfigOptions(vacf_, vacfOpts_);
-    vacf_->add_option("--warmup", warmup_, "collision steps before sampling")->check(CLI::NonNegativeNumber);
-    vacf_->add_option("-n,--steps", steps_, "sampled collision steps")->check(CLI::PositiveNumber);
-    vacf_->add_option("--lags", lags_, "lags of the VACF, in collision steps")->check(CLI::PositiveNumber);
+    vacf_->add_option("--warmup", warmup_, "collision steps before sampling")->check(cli::nonNegative());
+    vacf_->add_option("-n,--steps", steps_, "sampled collision steps")->check(cli::positive());
+    vacf_->add_option("--lags", lags_, "lags of the VACF, in collision steps")->check(cli::positive());
     potential_ = measure.add_subcommand("potential",
                                         "the colloid pair potential for eps_cc = 2, 5, 10, 20, 50 kT as CSV");
     addConfigOptions(potential_, potentialOpts_);
