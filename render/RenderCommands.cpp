@@ -1,7 +1,6 @@
 #include "RenderCommands.h"
 
 #include <vtkImageData.h>
-#include <vtkObject.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -430,9 +429,6 @@ bool RenderCommands::chosen() const {
 
 int RenderCommands::run() {
   Options& o = *o_;
-  // VTK reports its own errors (an unreadable PNG, ...) as multi-line dumps on
-  // stderr; ours are one line and thrown, so VTK's are silenced.
-  vtkObject::GlobalWarningDisplayOff();
   if (*o.plotProfile) {
     const CsvTable table = CsvTable::read(csvOf(o.input, "profile.csv"));
     const std::string output = o.output.empty() ? (fs::path(folderOf(o.input)) / "profile.png").string() : o.output;

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 #include <vtkImageData.h>
-#include <vtkObject.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -303,7 +302,6 @@ ReportCommands::~ReportCommands() = default;
 bool ReportCommands::chosen() const { return static_cast<bool>(*o_->report); }
 
 int ReportCommands::run() {
-  vtkObject::GlobalWarningDisplayOff();
   const Options& o = *o_;
   return writeReport(o.inputs, o.output, o.log, o.title, o.width, o.height);
 }

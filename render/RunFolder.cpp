@@ -23,6 +23,7 @@
 
 #include "core/Files.h"
 #include "io/PvdIndex.h"
+#include "vtkio/VtkMessages.h"
 
 namespace clogsim::render {
 namespace fs = std::filesystem;
@@ -75,7 +76,7 @@ class ReaderErrors {
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);  // VTK also logs errors to stderr itself
   }
   ~ReaderErrors() {
-    vtkLogger::SetStderrVerbosity(verbosity_);
+    vtkLogger::SetStderrVerbosity(static_cast<vtkLogger::Verbosity>(vtkmessages::stderrVerbosity()));
     vtkObject::SetGlobalWarningDisplay(display_);
     vtkOutputWindow::SetInstance(previous_);
     previous_->UnRegister(nullptr);
@@ -97,7 +98,6 @@ class ReaderErrors {
  private:
   vtkOutputWindow* previous_;
   int display_;
-  vtkLogger::Verbosity verbosity_ = vtkLogger::GetCurrentVerbosityCutoff();
   vtkNew<CapturingOutputWindow> window_;
 };
 

@@ -5,12 +5,14 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "app/Command.h"
 #include "app/ExitCodes.h"
 #include "core/Errors.h"
 #include "core/Files.h"
 #include "core/StopSignal.h"
+#include "vtkio/VtkMessages.h"
 
 namespace {
 
@@ -27,8 +29,20 @@ void ensureSpinWait(char** argv) {
   ::execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
 }
 
-int reportError(const char* what, int code) {
-  std::fprintf(stderr, "clogsim: error: %s\n", what);
+// `text` on one line: line breaks (CLI11's and VTK's texts have some) become "; ".
+std::string oneLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
+  std::string out;
+  for (char c : text) {
+    if (c == '\r') continue;
+    out += c == '\n' ? std::string("; ") : std::string(1, c);
+  }
+  return out;
+}
+
+// The one line of every error.
+int reportError(const std::string& what, int code) {
+  std::fprintf(stderr, "clogsim: error: %s\n", oneLine(what).c_str());
   return code;
 }
 
@@ -38,6 +52,7 @@ int main(int argc, char** argv) {
   ensureSpinWait(argv);
   // From the start, so that a SIGTERM during set-up also ends in a checkpoint after the first step.
   StopSignal::install();
+  vtkmessages::quiet();  // VTK's messages kept, not printed (CLOGSIM_VTK_VERBOSE=1 shows them)
   CLI::App app{"clogsim: SRD-MD simulation of colloidal asphaltene deposition in capillary flow"};
   app.set_version_flag("-V,--version", versionString());
   app.require_subcommand(1);
@@ -51,8 +66,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "clogsim: error: %s (see clogsim --help)\n", e.what());
-    return exit_code::kBadInput;
+    return reportError(std::string(e.what()) + " (see clogsim --help)", exit_code::kBadInput);
   }
   try {
     for (const auto& c : commands)

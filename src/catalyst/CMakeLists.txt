@@ -44,7 +44,8 @@ if(_catalyst_found)
   # ParaView's side, a module the program loads only for --catalyst
   # (CatalystBackend.h): linking its 300 libraries into clogsim would add a
   # second to the start of every command. Built next to clogsim. It includes
-  # only this folder's headers (and core/Errors.h) and links no clogsim library.
+  # only this folder's headers (and core/Errors.h, vtkio/VtkMessages.h's inline
+  # verboseRequested) and links no clogsim library.
   add_library(clogsim_catalyst_paraview MODULE CatalystParaView.cpp CatalystGrids.cpp CatalystMessages.cpp)
   clogsim_layer(clogsim_catalyst_paraview catalyst)
   # libvtkPythonInterpreter leaves libpython to the program (pvpython links

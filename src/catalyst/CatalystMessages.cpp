@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/Errors.h"
+#include "vtkio/VtkMessages.h"
 
 namespace clogsim::catalyst {
 namespace {
@@ -110,9 +111,9 @@ MessageScope::MessageScope(MessageLog& log) : log_(log) {
   previousWindow_ = previous;
   vtkOutputWindow::SetInstance(window);
   // Catalyst's classes log straight to loguru's stderr sink; the callback above
-  // keeps those lines for the log instead. clogsim itself leaves the stderr
-  // verbosity at its default (INFO), which is what is restored.
-  previousStderr_ = vtkLogger::VERBOSITY_INFO;
+  // keeps those lines for the log instead. What is restored is clogsim's own
+  // stderr verbosity: off, unless CLOGSIM_VTK_VERBOSE=1 (vtkio/VtkMessages.h).
+  previousStderr_ = vtkmessages::verboseRequested() ? vtkLogger::VERBOSITY_INFO : vtkLogger::VERBOSITY_OFF;
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   activeLog = &log_;
 }

@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkStringArray.h>
@@ -18,6 +19,7 @@
 #include <limits>
 
 #include "core/Files.h"
+#include "vtkio/VtkMessages.h"
 
 namespace clogsim {
 namespace fs = std::filesystem;
@@ -63,9 +65,16 @@ void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path) 
   w->SetCompressorTypeToZLib();
   w->SetCompressionLevel(1);  // several times faster than 9, and noisy data hardly compresses better
   w->SetHeaderTypeToUInt64();
+  const vtkmessages::ErrorWatch vtkSays;
   if (w->Write() != 1 || w->GetErrorCode() != 0) {
+    const unsigned long code = w->GetErrorCode();
     std::remove(tmp.c_str());
-    throw IoError("cannot write '" + path + "'");
+    // The writers' error code is errno (ENOSPC for a full disk) or one of vtkErrorCode's.
+    std::string why = vtkSays.first();
+    if (code > 0 && code < vtkErrorCode::FirstVTKErrorCode) why = std::strerror(static_cast<int>(code));
+    else if (code == vtkErrorCode::OutOfDiskSpaceError) why = "the disk is full";
+    else if (code == vtkErrorCode::CannotOpenFileError) why = "cannot create the file";
+    throw IoError("cannot write '" + path + "'" + (why.empty() ? "" : ": " + why));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
