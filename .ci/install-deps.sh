@@ -14,6 +14,7 @@ packages=(
   libhdf5-dev                            # checkpoints and trajectories
   paraview-dev python3-paraview          # VTK 9.2 (ParaView 5.11) and pvpython
   libosmesa6-dev                         # off-screen OpenGL without X
+  libpng-dev zlib1g-dev                  # reading PNG files (render/PngFile.cpp)
   ffmpeg                                 # movies
   lammps openmpi-bin                     # the reference benchmark (fix srd)
   libopenmpi-dev                         # MPI headers: ParaView's VTK (charts) looks for MPI at configure time

@@ -34,21 +34,26 @@ foreach(_dep GLEW::GLEW TIFF::TIFF MPI::MPI_C)
   endif()
 endforeach()
 
+# PNG files are read with libpng's simplified API and their chunks checked
+# with zlib's crc32 (render/PngFile.cpp): libpng-dev, zlib1g-dev.
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
 add_library(clogsim_render STATIC
   BaselineCheck.cpp DemoScene.cpp DepositKymograph.cpp DiscSet.cpp FlowView.cpp FrameWriter.cpp HeadlessGL.cpp
   ImageCompare.cpp ImageIO.cpp LabelCanvas.cpp LinePlot.cpp MicrographCompare.cpp MicroscopeView.cpp Montage.cpp
-  MovieEncoder.cpp RenderBench.cpp RenderCommands.cpp ReportCommands.cpp ReportFigures.cpp RunFolder.cpp
-  RunPlots.cpp)
+  MovieEncoder.cpp PngFile.cpp RenderBench.cpp RenderCommands.cpp ReportCommands.cpp ReportFigures.cpp
+  RunFolder.cpp RunPlots.cpp)
 clogsim_layer(clogsim_render render)
 target_include_directories(clogsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                           SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 # Order matters: libOSMesa must come before the VTK libraries (which bring the
 # glvnd GL libraries as dependencies) so that plain gl* calls bind to OSMesa.
 target_link_libraries(clogsim_render PUBLIC ${OSMESA_LIBRARY} ${VTK_LIBRARIES} clogsim_study clogsim_vtkio
-                                      PRIVATE CLI11::CLI11)
+                                      PRIVATE CLI11::CLI11 PNG::PNG ZLIB::ZLIB)
 # Every program linking this exports the GLX answers of HeadlessGL.cpp, so
 # that GLEW (a shared library) binds to them rather than to libGLX. GNU ld
 # already does so when it sees libGLEW (through VTK's DT_NEEDED) at link

@@ -1,18 +1,18 @@
 #include "ImageIO.h"
 
 #include <vtkImageData.h>
-#include <vtkImageExtractComponents.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
-#include <filesystem>
+#include <cstring>
 
+#include "PngFile.h"
 #include "core/Files.h"
+#include "vtkio/VtkMessages.h"
 
 namespace clogsim::render {
 
@@ -33,10 +33,12 @@ void writePng(vtkImageData* image, const std::string& path) {
   writer->SetInputData(image);
   writer->WriteToMemoryOn();
   writer->AddText("Software", versionString().c_str());
+  const vtkmessages::ErrorWatch vtkSays;
   writer->Write();
   vtkUnsignedCharArray* bytes = writer->GetResult();
   if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0) {
-    throw IoError("cannot encode PNG for '" + path + "'");
+    const std::string why = vtkSays.first();
+    throw IoError("cannot encode PNG for '" + path + "'" + (why.empty() ? "" : ": " + why));
   }
   writeFileAtomic(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
                                     static_cast<std::size_t>(bytes->GetNumberOfValues())));
@@ -52,26 +54,11 @@ vtkSmartPointer<vtkImageData> filledImage(int w, int h, unsigned char grey) {
 }
 
 vtkSmartPointer<vtkImageData> readPng(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw IoError("cannot read PNG '" + path + "': no such file");
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(path.c_str())) throw IoError("'" + path + "' is not a PNG file");
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* read = reader->GetOutput();
-  const int components = read->GetNumberOfScalarComponents();
-  if (reader->GetErrorCode() != 0 || read->GetScalarType() != VTK_UNSIGNED_CHAR || components < 3) {
-    throw IoError("'" + path + "' is not an 8-bit RGB or RGBA PNG");
-  }
+  const PngPixels px = decodePng(path, PngWanted::Rgb8);  // checked first, libpng's errors as IoError
   auto image = vtkSmartPointer<vtkImageData>::New();
-  if (components == 3) {
-    image->DeepCopy(read);
-  } else {
-    vtkNew<vtkImageExtractComponents> rgb;
-    rgb->SetInputData(read);
-    rgb->SetComponents(0, 1, 2);
-    rgb->Update();
-    image->DeepCopy(rgb->GetOutput());
-  }
+  image->SetDimensions(px.width, px.height, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::memcpy(image->GetScalarPointer(), px.data.data(), px.data.size());
   return image;
 }
 

@@ -23,7 +23,9 @@ void writePng(vtkImageData* image, const std::string& path);
 /// A new w x h RGB image, every channel of every pixel set to `grey`.
 vtkSmartPointer<vtkImageData> filledImage(int w, int h, unsigned char grey);
 
-/// Reads a PNG file as RGB (an alpha channel is dropped). Throws clogsim::IoError.
+/// Reads an 8-bit PNG file as RGB (grey and palette images expanded, an alpha
+/// channel dropped), checked first as PngFile.h says. Throws clogsim::IoError
+/// naming the file for anything unreadable, damaged or too large.
 vtkSmartPointer<vtkImageData> readPng(const std::string& path);
 
 }  // namespace clogsim::render

@@ -1,22 +1,30 @@
 #include "MicrographCompare.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkImageReader2.h>
 #include <vtkImageReader2Factory.h>
 #include <vtkNew.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
 #include "HeadlessGL.h"
 #include "ImageIO.h"
 #include "LabelCanvas.h"
+#include "PngFile.h"
 #include "core/Files.h"
+#include "vtkio/VtkMessages.h"
 
 namespace clogsim::render {
 
@@ -57,23 +65,90 @@ GreyImage toGrey(vtkImageData* image) {
   return g;
 }
 
-GreyImage readMicrograph(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (!fs::is_regular_file(path)) throw IoError("cannot read the micrograph '" + path + "': no such file");
+namespace {
+
+bool looksLikePng(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return true;
+  char head[8] = {};
+  std::ifstream(path, std::ios::binary).read(head, sizeof head);
+  return std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
+// PNG micrographs: checked and decoded by PngFile (8 or 16 bits, grey or colour kept).
+GreyImage readPngMicrograph(const std::string& path) {
+  const PngPixels px = decodePng(path, PngWanted::Native);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(px.width, px.height, 1);
+  image->AllocateScalars(px.sixteenBit ? VTK_UNSIGNED_SHORT : VTK_UNSIGNED_CHAR, px.channels);
+  std::memcpy(image->GetScalarPointer(), px.data.data(), px.data.size());
+  return toGrey(image);
+}
+
+// VTK's readers report a damaged file (a truncated JPEG, ...) as an error or
+// warning event of the reader; this keeps the first one's text. An observed
+// event is not printed by VTK: with CLOGSIM_VTK_VERBOSE=1 it is passed on.
+void keepMessage(vtkObject*, unsigned long event, void* clientData, void* callData) {
+  auto* kept = static_cast<std::string*>(clientData);
+  const char* text = static_cast<const char*>(callData);
+  if (!text) return;
+  if (kept->empty()) kept->assign(text);
+  if (vtkmessages::isQuiet()) return;
+  if (event == vtkCommand::ErrorEvent) vtkOutputWindow::GetInstance()->DisplayErrorText(text);
+  else vtkOutputWindow::GetInstance()->DisplayWarningText(text);
+}
+
+// The reader's own words, on one line, without VTK's "file, line, class (0x...): " prefix.
+std::string vtkReason(std::string text) {
+  const auto colon = text.rfind("): ");
+  if (colon != std::string::npos) text = text.substr(colon + 3);
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && (text.back() == ' ' || text.back() == '.')) text.pop_back();
+  return text;
+}
+
+// Other formats through VTK's reader factory, the size checked before decoding.
+GreyImage readVtkMicrograph(const std::string& path) {
   vtkNew<vtkImageReader2Factory> factory;
   vtkSmartPointer<vtkImageReader2> reader;
   reader.TakeReference(factory->CreateImageReader2(path.c_str()));
   if (!reader) throw IoError("'" + path + "' is not an image VTK can read (PNG, JPEG, TIFF, BMP, PNM)");
+  std::string message;
+  vtkNew<vtkCallbackCommand> keep;
+  keep->SetCallback(keepMessage);
+  keep->SetClientData(&message);
+  reader->AddObserver(vtkCommand::ErrorEvent, keep);
+  reader->AddObserver(vtkCommand::WarningEvent, keep);
   reader->SetFileName(path.c_str());
-  reader->Update();
+  reader->UpdateInformation();
+  const int* e = reader->GetDataExtent();
+  const double pixels = (e[1] - e[0] + 1.0) * (e[3] - e[2] + 1.0) * (e[5] - e[4] + 1.0);
+  if (message.empty() && pixels > static_cast<double>(kMaxPngPixels))
+    throw IoError("'" + path + "' is not a readable image: its header says " + std::to_string(e[1] - e[0] + 1) +
+                  " x " + std::to_string(e[3] - e[2] + 1) + " pixels, more than the limit of " +
+                  std::to_string(kMaxPngPixels / 1'000'000) + " megapixels");
+  if (message.empty()) reader->Update();
   vtkImageData* img = reader->GetOutput();
   int dims[3] = {0, 0, 0};
   if (img) img->GetDimensions(dims);
-  if (reader->GetErrorCode() != 0 || !img || dims[0] < 2 || dims[1] < 2 || !img->GetPointData()->GetScalars())
-    throw IoError("'" + path + "' could not be decoded as an image");
+  if (!message.empty() || reader->GetErrorCode() != 0 || !img || dims[0] < 2 || dims[1] < 2 ||
+      !img->GetPointData()->GetScalars())
+    throw IoError("'" + path + "' could not be decoded as an image" +
+                  (message.empty() ? "" : " (" + vtkReason(message) + ")"));
   if (dims[2] != 1) throw IoError("'" + path + "' is a 3-D image stack, not one micrograph");
+  return toGrey(img);
+}
+
+}  // namespace
+
+GreyImage readMicrograph(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::is_directory(path)) throw IoError("cannot read the micrograph '" + path + "': it is a folder");
+  if (!fs::is_regular_file(path)) throw IoError("cannot read the micrograph '" + path + "': no such file");
   try {
-    return toGrey(img);
+    return looksLikePng(path) ? readPngMicrograph(path) : readVtkMicrograph(path);
   } catch (const std::invalid_argument&) {
     throw IoError("'" + path + "' has pixels of a type other than 8 or 16 bits");
   }

@@ -47,8 +47,11 @@ struct GreyImage {
 };
 
 /// Reads a PNG, JPEG (or other format VTK's reader factory knows: TIFF, BMP,
-/// PNM), grey or colour, 8 or 16 bits; alpha is ignored. Throws IoError
-/// naming the file when it is missing or not a readable image.
+/// PNM), grey or colour, 8 or 16 bits; alpha is ignored. A PNG (by its name
+/// or its signature) is checked and decoded by PngFile.h; the other formats
+/// by VTK, their header's size checked against kMaxPngPixels before
+/// decoding, any error or warning of VTK's reader refusing the file.
+/// Throws IoError naming the file when it is missing or not a readable image.
 GreyImage readMicrograph(const std::string& path);
 
 /// The luminance of an RGB(A) or grey unsigned char / unsigned short image.

@@ -118,7 +118,7 @@ TEST_CASE("clogsim movie: no frames, an unreadable frame, a bad option are clear
   std::ofstream(dir / "bad" / "frame_1.png") << "not a png";
   CHECK(test::runClogsim("movie -q " + (dir / "bad").string(), nullptr, &err) != 0);
   CHECK(lines(err) == 1);
-  CHECK(err.find("frame_1.png' is not a PNG file") != std::string::npos);
+  CHECK(err.find("frame_1.png' is not a readable PNG: no PNG signature") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "bad" / "movie.mp4"));
 
   writeFrames(dir / "sizes", 2, 64, 64);

@@ -184,7 +184,9 @@ TEST_CASE("compare-image: bad input is one line and a non-zero exit", "[render][
   };
   fails("--image " + (dir / "missing.png").string() + " " + run.string(), "no such file");
   test::writeText((dir / "text.png").string(), "not a picture\n");
-  fails("--image " + (dir / "text.png").string() + " " + run.string(), "not an image");
+  fails("--image " + (dir / "text.png").string() + " " + run.string(), "is not a readable PNG");
+  test::writeText((dir / "text.jpg").string(), "not a picture\n");
+  fails("--image " + (dir / "text.jpg").string() + " " + run.string(), "not an image");
   fails("--image " + synth.string() + " " + run.string() + " --time-h 5", "outside the run");
   fails("--image " + synth.string() + " " + run.string() + " --time-h -1", "outside the run");
   fails("--image " + synth.string() + " " + run.string() + " --step 70", "70");
