@@ -1,6 +1,7 @@
 #include "MovieEncoder.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,6 +24,7 @@
 
 #include "ImageIO.h"
 #include "core/Files.h"
+#include "core/StopSignal.h"
 
 extern char** environ;
 
@@ -118,90 +120,161 @@ std::string lastLines(const std::string& path) {
   return last.empty() ? "no message" : last;
 }
 
-// Runs ffmpeg with the raw RGB frames on its standard input.
+// The files an encoder writes before the movie is complete (the .partial
+// movie, ffmpeg's log): removed however the encoding ends, unless kept.
+class PartialFiles {
+ public:
+  explicit PartialFiles(std::vector<std::string> paths) : paths_(std::move(paths)) {}
+  ~PartialFiles() {
+    std::error_code ec;
+    for (const std::string& p : paths_) fs::remove(p, ec);
+  }
+  PartialFiles(const PartialFiles&) = delete;
+  PartialFiles& operator=(const PartialFiles&) = delete;
+
+ private:
+  std::vector<std::string> paths_;
+};
+
+// SIGPIPE ignored while it lives: a dying ffmpeg gives EPIPE to report, not death.
+class IgnoreSigpipe {
+ public:
+  IgnoreSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    ::sigaction(SIGPIPE, &ignore, &previous_);
+  }
+  ~IgnoreSigpipe() { ::sigaction(SIGPIPE, &previous_, nullptr); }
+  IgnoreSigpipe(const IgnoreSigpipe&) = delete;
+  IgnoreSigpipe& operator=(const IgnoreSigpipe&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
+// ffmpeg as a child reading raw frames on its standard input. A child still
+// running when this is destroyed (an error, SIGINT or SIGTERM) is killed and
+// reaped. Waiting for it, and writing to it, ask StopSignal::checkStop.
+class FfmpegChild {
+ public:
+  FfmpegChild(std::vector<std::string> args, const std::string& log) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    int fds[2];
+    if (::pipe(fds) != 0) throw IoError(std::string("cannot create a pipe to ffmpeg: ") + std::strerror(errno));
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+    posix_spawn_file_actions_addclose(&actions, fds[1]);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int spawned = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[0]);
+    if (spawned != 0) {
+      ::close(fds[1]);
+      pid_ = -1;
+      throw IoError("cannot start '" + args[0] + "': " + std::strerror(spawned));
+    }
+    fd_ = fds[1];
+    ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);  // so that a full pipe cannot block a stop
+  }
+  ~FfmpegChild() {
+    closeInput();
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      int status = 0;
+      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+  }
+  FfmpegChild(const FfmpegChild&) = delete;
+  FfmpegChild& operator=(const FfmpegChild&) = delete;
+
+  /// Writes all of `data`; false when ffmpeg stopped reading.
+  bool write(const std::vector<unsigned char>& data) {
+    std::size_t written = 0;
+    while (written < data.size()) {
+      StopSignal::checkStop("encoding the movie");
+      const ssize_t n = ::write(fd_, data.data() + written, data.size() - written);
+      if (n > 0) {
+        written += static_cast<std::size_t>(n);
+      } else if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
+        pollfd p{fd_, POLLOUT, 0};
+        ::poll(&p, 1, 100);  // a signal or 0.1 s: then checkStop again
+      } else {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// Closes its input and waits for it to finish; true when it exited with 0.
+  bool finish() {
+    closeInput();
+    int status = 0;
+    for (;;) {
+      const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+      if (r == pid_) break;
+      if (r < 0 && errno != EINTR) throw IoError(std::string("waiting for ffmpeg: ") + std::strerror(errno));
+      StopSignal::checkStop("encoding the movie");
+      ::poll(nullptr, 0, 20);
+    }
+    pid_ = -1;
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }
+
+ private:
+  void closeInput() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  pid_t pid_ = -1;
+  int fd_ = -1;
+};
+
+std::vector<std::string> ffmpegArgs(const std::string& ffmpeg, const Frame& first, double frameRate,
+                                    const std::string& partial) {
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.6g", frameRate);
+  const std::string size = std::to_string(first.width) + "x" + std::to_string(first.height);
+  return {ffmpeg, "-hide_banner", "-nostdin", "-loglevel", "error", "-y",
+          "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-framerate", rate, "-i", "pipe:0",
+          // Players (and yuv420p itself) need even dimensions: odd ones lose one pixel.
+          "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2",
+          "-c:v", "libx264", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-r", rate, "-f", "mp4", partial};
+}
+
+// VTK images are stored bottom row first; video is top row first.
+void topRowFirst(const Frame& f, std::vector<unsigned char>& rows) {
+  const std::size_t stride = static_cast<std::size_t>(f.width) * 3;
+  rows.resize(stride * f.height);
+  const auto* src = static_cast<const unsigned char*>(f.image->GetScalarPointer());
+  for (int y = 0; y < f.height; ++y) std::memcpy(rows.data() + stride * (f.height - 1 - y), src + stride * y, stride);
+}
+
+// Runs ffmpeg with the raw RGB frames on its standard input. A bad frame, a
+// failing ffmpeg or a stop signal kill ffmpeg; the caller removes `partial`.
 void encodeWithFfmpeg(const std::string& ffmpeg, const std::vector<std::string>& frames,
                       const std::string& partial, const MovieOptions& options, MovieResult& result) {
   const Frame first = loadFrame(frames[0], 0, nullptr);
   result.width = first.width / 2 * 2;
   result.height = first.height / 2 * 2;
-  char rate[32];
-  std::snprintf(rate, sizeof rate, "%.6g", options.frameRate);
-  const std::string size = std::to_string(first.width) + "x" + std::to_string(first.height);
-  std::vector<std::string> args = {
-      ffmpeg, "-hide_banner", "-nostdin", "-loglevel", "error", "-y",
-      "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-framerate", rate, "-i", "pipe:0",
-      // Players (and yuv420p itself) need even dimensions: odd ones lose one pixel.
-      "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2",
-      "-c:v", "libx264", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-r", rate, "-f", "mp4", partial};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  int pipeFds[2];
-  if (::pipe(pipeFds) != 0) throw IoError(std::string("cannot create a pipe to ffmpeg: ") + std::strerror(errno));
   const std::string log = partial + ".log";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipeFds[0], STDIN_FILENO);
-  posix_spawn_file_actions_addclose(&actions, pipeFds[1]);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(pipeFds[0]);
-  if (spawned != 0) {
-    ::close(pipeFds[1]);
-    throw IoError("cannot start '" + ffmpeg + "': " + std::strerror(spawned));
-  }
-
-  // A dying ffmpeg must give us EPIPE to report, not kill us with SIGPIPE.
-  struct sigaction ignore {}, previous {};
-  ignore.sa_handler = SIG_IGN;
-  ::sigaction(SIGPIPE, &ignore, &previous);
+  const PartialFiles logFile({log});
+  const IgnoreSigpipe ignoreSigpipe;
+  FfmpegChild child(ffmpegArgs(ffmpeg, first, options.frameRate, partial), log);
   Progress progress(options.progress, static_cast<int>(frames.size()));
-  std::string failure;
   std::vector<unsigned char> rows;
-  for (std::size_t i = 0; i < frames.size() && failure.empty(); ++i) {
-    Frame f;
-    try {
-      f = i == 0 ? first : loadFrame(frames[i], static_cast<int>(i), &first);
-    } catch (const IoError& e) {
-      failure = e.what();
-      break;
-    }
-    // VTK images are stored bottom row first; video is top row first.
-    const std::size_t stride = static_cast<std::size_t>(f.width) * 3;
-    rows.resize(stride * f.height);
-    const auto* src = static_cast<const unsigned char*>(f.image->GetScalarPointer());
-    for (int y = 0; y < f.height; ++y)
-      std::memcpy(rows.data() + stride * (f.height - 1 - y), src + stride * y, stride);
-    std::size_t written = 0;
-    while (written < rows.size()) {
-      const ssize_t n = ::write(pipeFds[1], rows.data() + written, rows.size() - written);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        failure = "ffmpeg stopped reading frames";
-        break;
-      }
-      written += static_cast<std::size_t>(n);
-    }
-    if (failure.empty()) progress.frame(static_cast<int>(i + 1));
+  bool reading = true;
+  for (std::size_t i = 0; i < frames.size() && reading; ++i) {
+    StopSignal::checkStop("encoding the movie");
+    topRowFirst(i == 0 ? first : loadFrame(frames[i], static_cast<int>(i), &first), rows);
+    reading = child.write(rows);
+    if (reading) progress.frame(static_cast<int>(i + 1));
   }
-  ::close(pipeFds[1]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  ::sigaction(SIGPIPE, &previous, nullptr);
-  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  const std::string message = lastLines(log);
-  std::error_code ec;
-  fs::remove(log, ec);
-  if (!failure.empty() || !ok) {
-    fs::remove(partial, ec);
-    if (!failure.empty() && failure != "ffmpeg stopped reading frames") throw IoError(failure);
-    throw IoError("ffmpeg failed (" + message + ")");
-  }
+  if (!child.finish() || !reading) throw IoError("ffmpeg failed (" + lastLines(log) + ")");
   result.encoder = "ffmpeg libx264";
   result.frames = static_cast<int>(frames.size());
 }
@@ -223,6 +296,7 @@ void encodeWithTheora(const std::vector<std::string>& frames, const std::string&
   writer->Start();
   Progress progress(options.progress, static_cast<int>(frames.size()));
   for (std::size_t i = 0; i < frames.size(); ++i) {
+    StopSignal::checkStop("encoding the movie");
     const Frame f = i == 0 ? first : loadFrame(frames[i], static_cast<int>(i), &first);
     // Keep the even part (the top row and right column go for odd sizes).
     const std::size_t from = static_cast<std::size_t>(f.width) * 3, to = static_cast<std::size_t>(result.width) * 3;
@@ -249,19 +323,26 @@ std::vector<std::string> MovieEncoder::listFrames(const std::string& dir) {
   return frames;
 }
 
+std::string MovieEncoder::requestedFfmpeg(const MovieOptions& options) {
+  if (!options.ffmpeg.empty()) return options.ffmpeg;
+  const char* env = std::getenv("CLOGSIM_FFMPEG");
+  return env ? env : "";
+}
+
 std::string MovieEncoder::findFfmpeg(const MovieOptions& options) {
-  std::string name = options.ffmpeg;
-  if (name.empty()) {
-    const char* env = std::getenv("CLOGSIM_FFMPEG");
-    name = env && *env ? env : "ffmpeg";
-  }
-  if (name.find('/') != std::string::npos) return ::access(name.c_str(), X_OK) == 0 ? name : "";
+  const std::string requested = requestedFfmpeg(options);
+  const std::string name = requested.empty() ? "ffmpeg" : requested;
+  auto executable = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+  };
+  if (name.find('/') != std::string::npos) return executable(name) ? name : "";
   const char* path = std::getenv("PATH");
   std::istringstream dirs(path ? path : "/usr/bin:/bin");
   std::string d;
   while (std::getline(dirs, d, ':')) {
     const fs::path candidate = fs::path(d.empty() ? "." : d) / name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    if (executable(candidate)) return candidate.string();
   }
   return "";
 }
@@ -271,7 +352,13 @@ MovieResult MovieEncoder::encode(const std::vector<std::string>& frames, const s
   if (!(options.frameRate > 0.0)) throw std::invalid_argument("the frame rate must be > 0");
   if (frames.empty()) throw IoError("no frames to encode");
   MovieResult result;
-  const std::string ffmpeg = findFfmpeg(options);
+  const std::string ffmpeg = findFfmpeg(options), requested = requestedFfmpeg(options);
+  if (ffmpeg.empty() && !requested.empty()) {
+    const std::string by = options.ffmpeg.empty() ? "CLOGSIM_FFMPEG" : "--ffmpeg";
+    throw ConfigError(by + " '" + requested + "' is not an executable file" +
+                      (requested.find('/') == std::string::npos ? " on PATH" : "") + " (without " + by +
+                      ", a missing ffmpeg means an Ogg Theora movie written by VTK)");
+  }
   fs::path target = output;
   if (ffmpeg.empty()) {
     target.replace_extension(".ogv");
@@ -280,17 +367,9 @@ MovieResult MovieEncoder::encode(const std::vector<std::string>& frames, const s
   }
   if (target.has_parent_path()) prepareOutputDirectory(target.parent_path().string());
   const std::string partial = target.string() + ".partial";
-  if (ffmpeg.empty()) {
-    try {
-      encodeWithTheora(frames, partial, options, result);
-    } catch (...) {
-      std::error_code ec;
-      fs::remove(partial, ec);
-      throw;
-    }
-  } else {
-    encodeWithFfmpeg(ffmpeg, frames, partial, options, result);
-  }
+  const PartialFiles partialMovie({partial});  // gone once renamed; removed on any error or stop
+  if (ffmpeg.empty()) encodeWithTheora(frames, partial, options, result);
+  else encodeWithFfmpeg(ffmpeg, frames, partial, options, result);
   std::error_code ec;
   fs::rename(partial, target, ec);
   if (ec) throw IoError("cannot rename '" + partial + "' to '" + target.string() + "': " + ec.message());

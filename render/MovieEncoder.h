@@ -6,11 +6,15 @@
 // +faststart). The frames are decoded here, checked (readable, one size)
 // and piped to ffmpeg as raw RGB, so a bad frame is reported by name before
 // anything is encoded and ffmpeg never guesses file-name patterns.
-// Without ffmpeg (not on PATH, or the configured path missing): VTK's
-// vtkOggTheoraWriter writes an Ogg Theora .ogv instead, and says so.
+// Without ffmpeg on PATH, VTK's vtkOggTheoraWriter writes an Ogg Theora .ogv
+// instead, and says so. An ffmpeg named by --ffmpeg or CLOGSIM_FFMPEG that is
+// not an executable file is a ConfigError, never a silent fallback.
 //
-// The output appears atomically: it is written under a temporary name and
-// renamed once complete.
+// The output appears atomically: it is written under a temporary name
+// (<output>.partial, ffmpeg's messages in <output>.partial.log) and renamed
+// once complete. A bad frame, a failing ffmpeg or SIGINT / SIGTERM
+// (StopSignal::checkStop, asked for every frame and while waiting for
+// ffmpeg: Interrupted) kill ffmpeg and remove both temporary files.
 #include <string>
 #include <vector>
 
@@ -38,12 +42,17 @@ class MovieEncoder {
   /// Throws IoError when there are none.
   static std::vector<std::string> listFrames(const std::string& dir);
 
-  /// The ffmpeg executable `options` points at, or "" when it does not exist.
+  /// What --ffmpeg (options.ffmpeg) or else CLOGSIM_FFMPEG names; "" when neither does.
+  static std::string requestedFfmpeg(const MovieOptions& options);
+
+  /// The ffmpeg executable `options` points at (the requested one, else
+  /// "ffmpeg" on PATH), or "" when it is not an executable file.
   static std::string findFfmpeg(const MovieOptions& options);
 
   /// Encodes `frames` into `output`. Throws IoError for an unreadable frame, a
-  /// frame of another size or a failed encoder; std::invalid_argument for a
-  /// frame rate <= 0.
+  /// frame of another size or a failed encoder; ConfigError for a requested
+  /// ffmpeg that is missing; Interrupted on SIGINT / SIGTERM;
+  /// std::invalid_argument for a frame rate <= 0.
   static MovieResult encode(const std::vector<std::string>& frames, const std::string& output,
                             const MovieOptions& options);
 };

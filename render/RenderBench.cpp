@@ -21,6 +21,7 @@
 #include "LinePlot.h"
 #include "RunPlots.h"
 #include "core/Files.h"
+#include "core/StopSignal.h"
 
 namespace clogsim::render {
 namespace {
@@ -31,7 +32,10 @@ using Clock = std::chrono::steady_clock;
 double framesPerSecond(int n, const std::function<void(int)>& frame) {
   frame(-1);
   const auto t0 = Clock::now();
-  for (int i = 0; i < n; ++i) frame(i);
+  for (int i = 0; i < n; ++i) {
+    StopSignal::checkStop("the render benchmark");
+    frame(i);
+  }
   return n / std::chrono::duration<double>(Clock::now() - t0).count();
 }
 

@@ -159,6 +159,7 @@ int RenderCommands::renderRun(Options& o) {
   double topSpeed = 0.0;
   std::vector<double> speeds;
   for (const SeriesEntry& e : chosen) {
+    StopSignal::checkStop("reading the run's series");
     if (flow) {
       const std::vector<double> v = readSpeedField(e.path).values;
       speeds.insert(speeds.end(), v.begin(), v.end());
@@ -205,6 +206,7 @@ int RenderCommands::renderRun(Options& o) {
     microscopeView = std::make_unique<MicroscopeView>(context, o.microscope);
   }
   for (const SeriesEntry& e : chosen) {
+    StopSignal::checkStop("rendering frames");
     const std::string label = timeLabel(e.time, info.secondsPerTime);
     vtkSmartPointer<vtkImageData> image;
     if (flow) {
@@ -359,7 +361,8 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
       ->check(cli::positive())
       ->capture_default_str();
   o.movie->add_option("--ffmpeg", o.movieOptions.ffmpeg,
-                      "ffmpeg program (default: $CLOGSIM_FFMPEG, else ffmpeg on PATH)");
+                      "ffmpeg program (default: $CLOGSIM_FFMPEG, else ffmpeg on PATH, else VTK's Ogg "
+                      "Theora); one named here or in $CLOGSIM_FFMPEG must exist");
   o.movie->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
 
   o.render = app.add_subcommand("render", "views of a run's saved series as PNG: flow, microscope, deposits, montage");

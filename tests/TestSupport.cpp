@@ -43,9 +43,10 @@ std::string tempDir(const std::string& name) {
   return d.string();
 }
 
-int runClogsim(const std::string& args, std::string* out, std::string* err) {
+int runClogsim(const std::string& args, std::string* out, std::string* err, const std::string& prefix) {
   const std::string d = tempDir("cli-capture");
-  const std::string cmd = std::string(CLOGSIM_BINARY) + " " + args + " >" + d + "/out 2>" + d + "/err </dev/null";
+  const std::string cmd = (prefix.empty() ? "" : prefix + " ") + std::string(CLOGSIM_BINARY) + " " + args + " >" + d +
+                          "/out 2>" + d + "/err </dev/null";
   const int status = std::system(cmd.c_str());
   if (out) *out = readText(d + "/out");
   if (err) *err = readText(d + "/err");

@@ -69,8 +69,11 @@ inline double kineticEnergy(const SolventParticles& p) {
 /// (restores the thread count afterwards): for same-seed comparisons.
 State stateAfter(const Config& config, std::int64_t steps, int threads);
 
-/// Runs the clogsim binary with `args`; returns the exit code and fills stderr/stdout text.
-int runClogsim(const std::string& args, std::string* out = nullptr, std::string* err = nullptr);
+/// Runs the clogsim binary with `args`; returns the exit code (-1 when a signal
+/// ended it) and fills stderr/stdout text. `prefix`: a command put before the
+/// binary, such as "env CLOGSIM_VTK_VERBOSE=1".
+int runClogsim(const std::string& args, std::string* out = nullptr, std::string* err = nullptr,
+               const std::string& prefix = "");
 
 /// The whole content of a file ("" if it cannot be read), and a file written with `text`.
 std::string readText(const std::string& path);

@@ -88,9 +88,9 @@ TEST_CASE("clogsim movie falls back to Ogg Theora without ffmpeg", "[render][mov
   const fs::path dir = test::tempDir("movie-theora");
   writeFrames(dir / "frames", 10, 120, 80);
   std::string out, err;
-  REQUIRE(test::runClogsim("movie " + (dir / "frames").string() + " -q --fps 5 --ffmpeg /nonexistent/ffmpeg -o " +
-                               (dir / "m.mp4").string(),
-                           &out, &err) == 0);
+  // No ffmpeg on PATH and none named (a named one must exist: test_hardening_images.cpp).
+  REQUIRE(test::runClogsim("movie " + (dir / "frames").string() + " -q --fps 5 -o " + (dir / "m.mp4").string(),
+                           &out, &err, "env -u CLOGSIM_FFMPEG PATH=/nonexistent") == 0);
   INFO(out << err);
   CHECK(err.find("ffmpeg not found") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "m.mp4"));
@@ -99,11 +99,6 @@ TEST_CASE("clogsim movie falls back to Ogg Theora without ffmpeg", "[render][mov
   CHECK(p["width"] == "120");
   CHECK(p["height"] == "80");
   CHECK(p["nb_read_frames"] == "10");
-  // The same through the environment variable.
-  REQUIRE(std::system(("CLOGSIM_FFMPEG=/nonexistent/ffmpeg " + std::string(CLOGSIM_BINARY) + " movie " +
-                       (dir / "frames").string() + " -q -o " + (dir / "env2.mp4").string() + " 2>/dev/null")
-                          .c_str()) == 0);
-  CHECK(fs::exists(dir / "env2.ogv"));
 }
 
 TEST_CASE("clogsim movie: no frames, an unreadable frame, a bad option are clear errors", "[render][movie]") {
