@@ -10,6 +10,7 @@
 #include <vtkImageData.h>
 
 #include <catch2/catch.hpp>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 
@@ -84,8 +85,17 @@ TEST_CASE("ParaView flow views (Catalyst view.py in situ, study_views.py after t
   const std::string cmd = "env -u DISPLAY " + xvfbRun() + "pvbatch " CLOGSIM_SOURCE_DIR
                           "/pipelines/paraview/study_views.py " + run + " --save " + views +
                           " --size 640x360 >" + dir + "/pvbatch.log 2>&1";
+  // ParaView under Xvfb now and then aborts while it creates its GLX window
+  // (SIGABRT before the script runs, more often on a loaded machine): that
+  // start is tried up to three times; any other failure counts at once.
+  int status = 0;
+  for (int attempt = 1; attempt <= 3; ++attempt) {
+    status = std::system(cmd.c_str());
+    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGABRT)) break;
+    WARN("pvbatch aborted at start under Xvfb (attempt " << attempt << ")");
+  }
   INFO(test::readText(dir + "/pvbatch.log"));
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  REQUIRE(status == 0);
   const auto after = render::readPng(views + "/flow_colloids.png");
   r = test::baselines().compare(after, "paraview_study_flow");
   INFO(r.message);
