@@ -161,6 +161,26 @@ TEST_CASE("SIGTERM ends the set-up loops with Interrupted", "[config][signal]") 
   CHECK_NOTHROW(Simulation(c));
 }
 
+TEST_CASE("SIGTERM during the clean reference run of k0 ends the run at once, with nothing to continue",
+          "[config][signal]") {
+  // Exit 143 within seconds, and the same folder takes a new run without --overwrite.
+  const std::string dir = test::tempDir("sigterm-k0");
+  const std::string args = " run -q --set box.lx=20 --set box.ly=30 --set solvent.body_force=0.001 "
+                           "--set flow.k0=reference --set flow.k0_steps=100000000 -o " + dir + "/run";
+  const std::string cmd = std::string(CLOGSIM_BINARY) + args + " 2>" + dir + "/err & pid=$!; sleep 2; "
+                          "kill -TERM $pid; i=0; while kill -0 $pid 2>/dev/null && [ $i -lt 200 ]; do sleep 0.1; i=$((i+1)); done; "
+                          "kill -KILL $pid 2>/dev/null; wait $pid; echo $? >" + dir + "/rc";
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 20.0);
+  CHECK(test::readText(dir + "/rc") == "143\n");
+  const std::string err = test::readText(dir + "/err");
+  INFO("stderr: " << err);
+  CHECK(test::lineCount(err) == 1);
+  CHECK(err.find("clogsim: stopped by SIGTERM during the clean reference run of k0") == 0);
+  CHECK(test::runClogsim("run -q --set box.lx=20 --set box.ly=30 --set run.steps=20 -o " + dir + "/run") == 0);
+}
+
 TEST_CASE("the memory estimate is checked against what is available", "[config][memory]") {
   Config c;
   c.box.lx = 10000;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/StopSignal.h"
 #include "core/Units.h"
 #include "sim/Observables.h"
 #include "sim/Progress.h"
@@ -40,6 +41,7 @@ CleanFlow cleanChannelFlow(const Config& config, bool progressOn) {
   double sum = 0.0;
   std::int64_t samples = 0;
   for (std::int64_t i = 1; i <= relax + averaged; ++i) {
+    StopSignal::checkStop("the clean reference run of k0, before the run wrote anything; run the command again");
     sim.advance(1);
     if (i > relax && i % every == 0) {
       sum += measureFlow(sim.state()).meanVy;
