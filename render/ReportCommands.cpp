@@ -22,6 +22,7 @@
 #include "ImageIO.h"
 #include "ReportFigures.h"
 #include "RunFolder.h"
+#include "core/StopSignal.h"
 #include "core/CliChecks.h"
 #include "core/Errors.h"
 #include "core/Files.h"
@@ -130,7 +131,10 @@ int writeReport(const std::vector<std::string>& inputs, std::string output,
   std::map<std::string, int> labelUses;
   for (const study::ReportRun& r : runs) ++labelUses[r.label()];
   std::vector<RunViews> views;
-  for (const study::ReportRun& r : runs) views.push_back(readViews(r, labelUses[r.label()] > 1));
+  for (const study::ReportRun& r : runs) {
+    StopSignal::checkStop("the report (nothing written)");
+    views.push_back(readViews(r, labelUses[r.label()] > 1));
+  }
 
   const bool oneStudy = inputs.size() == 1 && !fs::is_regular_file(fs::path(inputs.front()) / "config.toml");
   if (output.empty()) output = oneStudy ? (fs::path(inputs.front()) / "report").string() : "report";
@@ -214,6 +218,7 @@ int writeReport(const std::vector<std::string>& inputs, std::string output,
     {
       OffscreenContext context(960, 540);
       for (std::size_t i = 0; i < runs.size(); ++i) {
+        StopSignal::checkStop("the report (the old report, if any, is kept)");
         const study::ReportRun& r = runs[i];
         study::ReportRunFiles f;
         const fs::path sub = fs::path("runs") / folderName(r.name);

@@ -161,24 +161,45 @@ TEST_CASE("SIGTERM ends the set-up loops with Interrupted", "[config][signal]") 
   CHECK_NOTHROW(Simulation(c));
 }
 
+namespace {
+
+// `clogsim <args>` sent SIGTERM after two seconds (SIGKILL if it still runs 20 s
+// later); its exit status and stderr.
+struct Stopped {
+  std::string rc, err;
+};
+Stopped stopAfterTwoSeconds(const std::string& dir, const std::string& args) {
+  const std::string cmd = std::string(CLOGSIM_BINARY) + " " + args + " >/dev/null 2>" + dir +
+                          "/err & pid=$!; sleep 2; kill -TERM $pid; i=0; "
+                          "while kill -0 $pid 2>/dev/null && [ $i -lt 200 ]; do sleep 0.1; i=$((i+1)); done; "
+                          "kill -KILL $pid 2>/dev/null; wait $pid; echo $? >" + dir + "/rc";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  return {test::readText(dir + "/rc"), test::readText(dir + "/err")};
+}
+
+}  // namespace
+
 TEST_CASE("SIGTERM during the clean reference run of k0 ends the run at once, with nothing to continue",
           "[config][signal]") {
-  // Exit 143 within seconds, and the same folder takes a new run without --overwrite.
   const std::string dir = test::tempDir("sigterm-k0");
-  const std::string args = " run -q --set box.lx=20 --set box.ly=30 --set solvent.body_force=0.001 "
-                           "--set flow.k0=reference --set flow.k0_steps=100000000 -o " + dir + "/run";
-  const std::string cmd = std::string(CLOGSIM_BINARY) + args + " 2>" + dir + "/err & pid=$!; sleep 2; "
-                          "kill -TERM $pid; i=0; while kill -0 $pid 2>/dev/null && [ $i -lt 200 ]; do sleep 0.1; i=$((i+1)); done; "
-                          "kill -KILL $pid 2>/dev/null; wait $pid; echo $? >" + dir + "/rc";
-  const auto t0 = std::chrono::steady_clock::now();
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 20.0);
-  CHECK(test::readText(dir + "/rc") == "143\n");
-  const std::string err = test::readText(dir + "/err");
-  INFO("stderr: " << err);
-  CHECK(test::lineCount(err) == 1);
-  CHECK(err.find("clogsim: stopped by SIGTERM during the clean reference run of k0") == 0);
+  const Stopped s = stopAfterTwoSeconds(dir, "run -q --set box.lx=20 --set box.ly=30 --set solvent.body_force=0.001 "
+                                             "--set flow.k0=reference --set flow.k0_steps=100000000 -o " + dir + "/run");
+  INFO("stderr: " << s.err);
+  CHECK(s.rc == "143\n");  // 137: still running 20 s after the signal
+  CHECK(test::lineCount(s.err) == 1);
+  CHECK(s.err.find("clogsim: stopped by SIGTERM during the clean reference run of k0") == 0);
+  // The same folder takes a new run without --overwrite.
   CHECK(test::runClogsim("run -q --set box.lx=20 --set box.ly=30 --set run.steps=20 -o " + dir + "/run") == 0);
+}
+
+TEST_CASE("SIGTERM stops the commands without a checkpoint too: bench, measure vacf", "[config][signal]") {
+  const std::string dir = test::tempDir("sigterm-commands");
+  for (const char* args : {"bench srd --steps 100000000", "measure vacf --set box.lx=20 --set box.ly=20 --set run.steps=100000000"}) {
+    const Stopped s = stopAfterTwoSeconds(dir, args);
+    INFO(args << "\nstderr: " << s.err);
+    CHECK(s.rc == "143\n");
+    CHECK(s.err.find("clogsim: stopped by SIGTERM during ") != std::string::npos);
+  }
 }
 
 TEST_CASE("the memory estimate is checked against what is available", "[config][memory]") {

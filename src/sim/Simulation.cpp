@@ -37,7 +37,10 @@ void Simulation::setCheckpointer(std::unique_ptr<Checkpointer> checkpointer) {
 }
 
 void Simulation::advance(std::int64_t steps) {
-  for (std::int64_t i = 0; i < steps; ++i) integrator_.step(state_);
+  for (std::int64_t i = 0; i < steps; ++i) {
+    StopSignal::checkStop("the simulation (nothing of it is kept)");
+    integrator_.step(state_);
+  }
 }
 
 RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
