@@ -2,7 +2,7 @@
 # its own folder and of the folders before it in this list, never of one
 # after it: the physics knows nothing of config files, the simulation nothing
 # of HDF5 or VTK, the library nothing of the command line.
-#   core      Box, errors, files, CSV, counter-based random numbers, threads, units
+#   core      Box, errors, files, CSV, counter-based random numbers, threads, units, stop signal, memory
 #   geometry  the channel: where the walls are and every rule that follows
 #   solvent   SRD particles, cell list, streaming, collision, thermostat, driving
 #   colloids  discs, potentials, MD with the near solvent, wall binding
