@@ -360,11 +360,7 @@ MovieResult MovieEncoder::encode(const std::vector<std::string>& frames, const s
                       ", a missing ffmpeg means an Ogg Theora movie written by VTK)");
   }
   fs::path target = output;
-  if (ffmpeg.empty()) {
-    target.replace_extension(".ogv");
-    std::fprintf(stderr, "clogsim: ffmpeg not found; writing Ogg Theora with VTK instead: %s\n",
-                 target.string().c_str());
-  }
+  if (ffmpeg.empty()) target.replace_extension(".ogv");
   if (target.has_parent_path()) prepareOutputDirectory(target.parent_path().string());
   const std::string partial = target.string() + ".partial";
   const PartialFiles partialMovie({partial});  // gone once renamed; removed on any error or stop
@@ -374,6 +370,9 @@ MovieResult MovieEncoder::encode(const std::vector<std::string>& frames, const s
   fs::rename(partial, target, ec);
   if (ec) throw IoError("cannot rename '" + partial + "' to '" + target.string() + "': " + ec.message());
   result.path = target.string();
+  // Said once the movie is there, so that a failure is still the one line of its error.
+  if (ffmpeg.empty())
+    std::fprintf(stderr, "clogsim: ffmpeg not found; wrote Ogg Theora with VTK instead: %s\n", result.path.c_str());
   return result;
 }
 

@@ -99,6 +99,13 @@ TEST_CASE("clogsim movie falls back to Ogg Theora without ffmpeg", "[render][mov
   CHECK(p["width"] == "120");
   CHECK(p["height"] == "80");
   CHECK(p["nb_read_frames"] == "10");
+  // A damaged frame without ffmpeg: the error is the only line.
+  fs::resize_file(dir / "frames" / "frame_4.png", 40);
+  CHECK(test::runClogsim("movie " + (dir / "frames").string() + " -q --fps 5 -o " + (dir / "n.mp4").string(),
+                         &out, &err, "env -u CLOGSIM_FFMPEG PATH=/nonexistent") == 3);
+  INFO(err);
+  CHECK(test::lineCount(err) == 1);
+  CHECK(err.rfind("clogsim: error: ", 0) == 0);
 }
 
 TEST_CASE("clogsim movie: no frames, an unreadable frame, a bad option are clear errors", "[render][movie]") {
