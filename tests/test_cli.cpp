@@ -54,6 +54,16 @@ TEST_CASE("bad input is rejected with one clear line and nothing written", "[cli
   expectRejected("--set nokey", "section.key=value");
 }
 
+TEST_CASE("a mistyped command is named, with the list of commands", "[cli]") {
+  std::string err;
+  CHECK(test::runClogsim("rnu --set box.lx=20", nullptr, &err) == 2);
+  INFO(err);
+  CHECK(test::lineCount(err) == 1);
+  CHECK(err.rfind("clogsim: error: unknown command 'rnu'; the commands are: run, ", 0) == 0);
+  CHECK(test::runClogsim("", nullptr, &err) == 2);
+  CHECK(err.find("A subcommand is required") != std::string::npos);
+}
+
 TEST_CASE("an unwritable output directory is an error that writes nothing", "[cli]") {
   const std::string dir = test::tempDir("cli-unwritable");
   const fs::path file = fs::path(dir) / "a-file";

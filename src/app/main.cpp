@@ -46,6 +46,17 @@ int reportError(const std::string& what, int code) {
   return code;
 }
 
+// "unknown command 'rnu'; the commands are: ..." when the first argument names no command.
+std::string unknownCommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == argv[1]) return "";
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  return std::string("unknown command '") + argv[1] + "'; the commands are: " + names;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,6 +77,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    if (const std::string unknown = unknownCommand(app, argc, argv); !unknown.empty())
+      return reportError(unknown, exit_code::kBadInput);
     return reportError(std::string(e.what()) + " (see clogsim --help)", exit_code::kBadInput);
   }
   try {
