@@ -258,7 +258,7 @@ TEST_CASE("command-line errors are one prefixed line with readable bounds", "[cl
       {"run --threads -1", "-1 is not >= 0"},
       {"bench srd -n 0", "0 is not > 0"},
       {"compare-image " + dir.string(), "--image is required"},
-      {"no-such-command", "A subcommand is required"},
+      {"no-such-command", "unknown command 'no-such-command'; the commands are: run, "},
       {"", "A subcommand is required"},
   };
   for (const auto& [args, what] : cases) {
