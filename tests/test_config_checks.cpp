@@ -194,7 +194,7 @@ TEST_CASE("SIGTERM during the clean reference run of k0 ends the run at once, wi
 
 TEST_CASE("SIGTERM stops the commands without a checkpoint too: bench, measure vacf", "[config][signal]") {
   const std::string dir = test::tempDir("sigterm-commands");
-  for (const char* args : {"bench srd --steps 100000000", "measure vacf --set box.lx=20 --set box.ly=20 --set run.steps=100000000"}) {
+  for (const char* args : {"bench srd --steps 100000000", "measure vacf --set box.lx=20 --set box.ly=20 --steps 100000000"}) {
     const Stopped s = stopAfterTwoSeconds(dir, args);
     INFO(args << "\nstderr: " << s.err);
     CHECK(s.rc == "143\n");
