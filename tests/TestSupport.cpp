@@ -1,5 +1,7 @@
 #include "TestSupport.h"
 
+#include "io/Checkpoint.h"
+
 #include <omp.h>
 
 #include "sim/Simulation.h"
@@ -41,6 +43,26 @@ std::string tempDir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();
+}
+
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = readText(e.path().string());
+  return m;
+}
+
+std::string dataRows(const fs::path& csv) {
+  std::istringstream in(readText(csv.string()));
+  std::string line, rows;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') rows += line + "\n";
+  return rows;
+}
+
+void resealCheckpoint(const std::string& path) {
+  const std::string image = readText(path).substr(Checkpoint::kHeaderBytes);
+  writeText(path, Checkpoint::header(image) + image);
 }
 
 int runClogsim(const std::string& args, std::string* out, std::string* err, const std::string& prefix) {

@@ -2,6 +2,8 @@
 // Shared helpers of the test suite: small configs and simple statistics.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -83,5 +85,13 @@ inline int lineCount(const std::string& s) { return static_cast<int>(std::count(
 
 /// A fresh empty temporary directory for one test.
 std::string tempDir(const std::string& name);
+
+/// Every file of a folder (relative name) with its content: to check that nothing changed.
+std::map<std::string, std::string> snapshot(const std::filesystem::path& dir);
+/// The lines of a CSV series that are not '#' comments.
+std::string dataRows(const std::filesystem::path& csv);
+/// After an edit of a checkpoint with HDF5 itself: a new header with the
+/// checksum of the edited content, so that a check after the checksum is tested.
+void resealCheckpoint(const std::string& path);
 
 }  // namespace clogsim::test

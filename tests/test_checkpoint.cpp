@@ -18,22 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Every file of a folder with its content: to check that nothing changed.
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = test::readText(e.path());
-  return m;
-}
-
-std::string dataRows(const fs::path& csv) {
-  std::istringstream in(test::readText(csv));
-  std::string line, rows;
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#') rows += line + "\n";
-  return rows;
-}
-
 // A small capillary with every output on, at intervals that do not divide the
 // restart step (sorting every 20, field files every 50 averaging samples every
 // 10: the stop at 110 falls mid-average).
@@ -105,7 +89,7 @@ TEST_CASE("restart is exact: N straight == N/2 + checkpoint + restart + N/2, on 
     const fs::path &a = r.straight, &b = r.split;
     requireSameState(r.atEnd, r.splitAtEnd);
     // The outputs continue rather than restart: same rows, same files after the stop.
-    CHECK(dataRows(a / "timeseries.csv") == dataRows(b / "timeseries.csv"));
+    CHECK(test::dataRows(a / "timeseries.csv") == test::dataRows(b / "timeseries.csv"));
     CHECK(test::readText(a / "profile.csv") == test::readText(b / "profile.csv"));
     CHECK(test::readText(a / "fields.pvd") == test::readText(b / "fields.pvd"));
     for (const char* f : {"fields/fields_000000000150.vti", "fields/fields_000000000200.vti"})
@@ -149,8 +133,8 @@ TEST_CASE("colloid restart is exact: solvent and colloids bitwise, series contin
     CHECK(half.colloids.x != ca.colloids.x);
     INFO("stuck at 110: " << stuck(half.colloids) << ", at 220: " << stuck(ca.colloids));
     CHECK(stuck(ca.colloids) > 0);
-    CHECK(dataRows(a / "timeseries.csv") == dataRows(b / "timeseries.csv"));
-    CHECK(dataRows(a / "coverage.csv") == dataRows(b / "coverage.csv"));
+    CHECK(test::dataRows(a / "timeseries.csv") == test::dataRows(b / "timeseries.csv"));
+    CHECK(test::dataRows(a / "coverage.csv") == test::dataRows(b / "coverage.csv"));
     // Files written after the restart (earlier ones hold the first half's run.steps in Config).
     for (const char* f : {"fields.pvd", "colloids.pvd", "deposits.pvd", "colloids/colloids_000000000150.vtu",
                           "colloids/colloids_000000000200.vtu", "deposits/deposits_000000000150.vti",
@@ -190,7 +174,7 @@ void sigtermContinuesExactly(const std::string& name, const std::string& args) {
   REQUIRE(test::runClogsim("run " + args + " --set run.steps=" + steps + " -o " + straight.string()) == 0);
   requireSameState(Checkpoint::read(Checkpoint::find(run.string())),
                    Checkpoint::read(Checkpoint::find(straight.string())));
-  CHECK(dataRows(run / "timeseries.csv") == dataRows(straight / "timeseries.csv"));
+  CHECK(test::dataRows(run / "timeseries.csv") == test::dataRows(straight / "timeseries.csv"));
 }
 
 }  // namespace
@@ -245,7 +229,7 @@ namespace {
 
 // Runs a restart that must fail: one line naming `expect`, non-zero exit, the folder untouched.
 void expectRestartRejected(const fs::path& run, const std::string& args, const std::string& expect) {
-  const auto before = snapshot(run);
+  const auto before = test::snapshot(run);
   std::string err;
   const int rc = test::runClogsim("run -q --restart " + args, nullptr, &err);
   INFO("args: " << args << "\nstderr: " << err);
@@ -253,15 +237,7 @@ void expectRestartRejected(const fs::path& run, const std::string& args, const s
   CHECK(test::lineCount(err) == 1);
   CHECK(err.find("clogsim: error:") == 0);
   CHECK(err.find(expect) != std::string::npos);
-  CHECK(snapshot(run) == before);
-}
-
-// After an edit with HDF5 itself: a new header with the checksum of the edited
-// content, so that the check under test is the one after the checksum.
-void reseal(const std::string& path) {
-  const std::string bytes = test::readText(path);
-  const std::string image = bytes.substr(Checkpoint::kHeaderBytes);
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << Checkpoint::header(image) << image;
+  CHECK(test::snapshot(run) == before);
 }
 
 void setFormatVersion(const std::string& path, int version) {
@@ -272,7 +248,7 @@ void setFormatVersion(const std::string& path, int version) {
   REQUIRE(H5Awrite(a, H5T_NATIVE_INT, &version) >= 0);
   H5Aclose(a);
   H5Fclose(f);
-  reseal(path);
+  test::resealCheckpoint(path);
 }
 
 }  // namespace
@@ -316,7 +292,7 @@ TEST_CASE("bad checkpoints and contradicting command lines are refused, nothing 
     REQUIRE(f >= 0);
     REQUIRE(H5Ldelete(f, "colloids", H5P_DEFAULT) >= 0);
     H5Fclose(f);
-    reseal(c);
+    test::resealCheckpoint(c);
   });
   expectRestartRejected(noColloids, noColloids.string() + " --set run.steps=100", "no group /colloids");
   expectRestartRejected(run, (fs::path(dir) / "missing").string(), "neither a run folder nor a checkpoint");

@@ -32,21 +32,6 @@ const std::string kArgs =
     "--set output.vtk_interval=50 --set output.field_sample_interval=10 --set run.warmup=40";
 const std::string kColloids = " --set colloids.count=6 --set colloids.insert_gap=0.05 --set run.seed=4";
 
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = test::readText(e.path().string());
-  return m;
-}
-
-std::string dataRows(const fs::path& csv) {
-  std::istringstream in(test::readText(csv.string()));
-  std::string line, rows;
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#') rows += line + "\n";
-  return rows;
-}
-
 // The state and every partial sum but the profile's error blocks (sized from run.steps).
 bool sameContent(const CheckpointData& a, const CheckpointData& b) {
   if (a.step != b.step || a.configToml != b.configToml) return false;
@@ -136,13 +121,11 @@ void editArray(const std::string& path, const char* name, const std::function<vo
   H5Sclose(space);
   H5Dclose(ds);
   H5Fclose(f);
-  const std::string bytes = test::readText(path);
-  const std::string image = bytes.substr(Checkpoint::kHeaderBytes);
-  test::writeText(path, Checkpoint::header(image) + image);
+  test::resealCheckpoint(path);
 }
 
 void expectRefused(const fs::path& run, const std::string& expect) {
-  const auto before = snapshot(run);
+  const auto before = test::snapshot(run);
   std::string err;
   const int rc = test::runClogsim("run -q --restart " + (run / "checkpoints" / "checkpoint_000000000060.h5").string() +
                                       " --set run.steps=100",
@@ -152,7 +135,7 @@ void expectRefused(const fs::path& run, const std::string& expect) {
   CHECK(test::lineCount(err) == 1);
   CHECK(err.rfind("clogsim: error: checkpoint '", 0) == 0);
   CHECK(err.find(expect) != std::string::npos);
-  CHECK(snapshot(run) == before);
+  CHECK(test::snapshot(run) == before);
 }
 
 }  // namespace
@@ -205,20 +188,20 @@ TEST_CASE("a damaged newest checkpoint: the restart falls back to the older one 
     CHECK(fs::exists(newest.string() + ".refused"));
     const std::string end = "checkpoints/checkpoint_000000000180.h5";
     CHECK(sameContent(Checkpoint::read((run / end).string()), Checkpoint::read((straight / end).string())));
-    CHECK(dataRows(run / "timeseries.csv") == dataRows(straight / "timeseries.csv"));
+    CHECK(test::dataRows(run / "timeseries.csv") == test::dataRows(straight / "timeseries.csv"));
     CHECK(test::readText((run / "fields.pvd").string()) == test::readText((straight / "fields.pvd").string()));
   }
   SECTION("with both damaged nothing is usable: one line, nothing changed") {
     std::string old = test::readText(older.string());
     old[old.size() / 2] ^= 0x01;
     test::writeText(older.string(), old);
-    const auto before = snapshot(run);
+    const auto before = test::snapshot(run);
     std::string err;
     CHECK(test::runClogsim("run -q --restart " + run.string() + " --set run.steps=180", nullptr, &err) == 3);
     INFO("stderr: " << err);
     CHECK(test::lineCount(err) == 1);
     CHECK(err.rfind("clogsim: error: restart: no usable checkpoint in '" + run.string() + "'", 0) == 0);
-    CHECK(snapshot(run) == before);
+    CHECK(test::snapshot(run) == before);
   }
 }
 
@@ -245,7 +228,7 @@ TEST_CASE("a restart rebuilds the series index from the files, cuts the CSV back
   CHECK(err.find("removed 2 temporary files") != std::string::npos);
   CHECK(!fs::exists(run / "timeseries.csv.tmp.4242"));
   CHECK(!fs::exists(run / "checkpoints" / "checkpoint_000000000999.h5.tmp.77"));
-  CHECK(dataRows(run / "timeseries.csv") == dataRows(straight / "timeseries.csv"));
+  CHECK(test::dataRows(run / "timeseries.csv") == test::dataRows(straight / "timeseries.csv"));
   CHECK(test::readText((run / "fields.pvd").string()) == test::readText((straight / "fields.pvd").string()));
   const bool sameFile = test::readText((run / "fields/fields_000000000150.vti").string()) ==
                         test::readText((straight / "fields/fields_000000000150.vti").string());
@@ -301,5 +284,5 @@ TEST_CASE("a full disk: one line naming the file and the free space, and the run
   REQUIRE(test::runClogsim("run " + args + " -o " + straight.string()) == 0);
   const std::string end = "checkpoints/checkpoint_000000000400.h5";
   CHECK(sameContent(Checkpoint::read((run / end).string()), Checkpoint::read((straight / end).string())));
-  CHECK(dataRows(run / "timeseries.csv") == dataRows(straight / "timeseries.csv"));
+  CHECK(test::dataRows(run / "timeseries.csv") == test::dataRows(straight / "timeseries.csv"));
 }
