@@ -2,10 +2,14 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "app/MemoryBandwidth.h"
 #include "core/Files.h"
 #include "io/ConfigKeys.h"
 #include "io/ConfigValidation.h"
@@ -13,6 +17,45 @@
 #include "sim/Simulation.h"
 
 namespace clogsim {
+namespace {
+
+using Phases = std::vector<std::pair<std::string, double>>;
+
+/// The per-phase table of the timed steps: `before` and `after` are the
+/// integrator's phase totals around them, `wall` their wall time.
+void printPhases(const Phases& before, const Phases& after, std::int64_t steps, double wall) {
+  std::printf("%-42s %10s %7s\n", "phase (per collision step)", "ms/step", "share");
+  double sum = 0.0;
+  const double perStep = 1e3 / static_cast<double>(steps);
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    const double s = after[k].second - before[k].second;
+    sum += s;
+    std::printf("  %-40s %10.4f %6.1f %%\n", after[k].first.c_str(), s * perStep, 100.0 * s / wall);
+  }
+  const double rest = std::max(0.0, wall - sum);
+  std::printf("  %-40s %10.4f %6.1f %%\n", "outside the phases (loop, stop check)", rest * perStep, 100.0 * rest / wall);
+  std::printf("  %-40s %10s %7s\n", "output", "-", "-");
+  std::printf("  (a bench writes nothing; a run's summary.txt gives its output share)\n");
+  std::printf("  %-40s %10.4f %6.1f %%\n", "total", wall * perStep, 100.0);
+}
+
+/// The memory traffic of the model against the triad bandwidth measured now.
+void printBandwidthFraction(double bytesPerParticleStep, double particleStepsPerSecond) {
+  const int threads = omp_get_max_threads();
+  const Bandwidth dram = measureTriad(std::size_t{256} << 20, threads, 5);
+  const Bandwidth cache = measureTriad(std::size_t{4} << 20, threads, 5);
+  const double gbs = bytesPerParticleStep * particleStepsPerSecond / 1e9;
+  std::printf("bytes moved per particle-step: %.0f (model: every array each pass touches, once)\n",
+              bytesPerParticleStep);
+  std::printf("memory traffic: %.1f GB/s = %.0f %% of the triad bandwidth from memory (%.1f GB/s, %d thread%s), "
+              "%.0f %% of the in-cache triad (%.1f GB/s over 3 x 4 MiB)\n",
+              gbs, 100.0 * gbs / dram.gbPerSecond, dram.gbPerSecond, threads, threads == 1 ? "" : "s", 100.0 * gbs / cache.gbPerSecond,
+              cache.gbPerSecond);
+  std::printf("bandwidth limit at this traffic: %.0f M particle-steps/s (memory), %.0f M (cache)\n",
+              dram.gbPerSecond * 1e9 / bytesPerParticleStep / 1e6, cache.gbPerSecond * 1e9 / bytesPerParticleStep / 1e6);
+}
+
+}  // namespace
 
 int benchSrd(const Config& config, const BenchOptions& options) {
   Simulation sim(config);
@@ -23,6 +66,7 @@ int benchSrd(const Config& config, const BenchOptions& options) {
               config.solvent.alphaDeg,
               config.solvent.thermostat == Thermostat::None ? "none" : "mbs", omp_get_max_threads());
   sim.advance(options.warmup);
+  const Phases before = sim.integrator().phaseSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   sim.advance(options.steps);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -32,6 +76,8 @@ int benchSrd(const Config& config, const BenchOptions& options) {
   std::printf("particle-steps/s: %.1f M\n", stepsPerSecond * static_cast<double>(n) / 1e6);
   std::printf("bytes per particle: %.1f\n", sim.integrator().bytesPerParticle(n));
   std::printf("threads: %d\n", omp_get_max_threads());
+  printPhases(before, sim.integrator().phaseSeconds(), options.steps, s);
+  printBandwidthFraction(sim.integrator().bytesMovedPerParticleStep(n), stepsPerSecond * static_cast<double>(n));
   return 0;
 }
 
@@ -53,6 +99,7 @@ int benchColloids(Config config, const BenchOptions& options) {
   const ColloidDynamics* md = sim.integrator().colloidDynamics();
   const double near0 = md->meanNear() * static_cast<double>(md->intervals());
   const std::int64_t i0 = md->intervals();
+  const Phases before = sim.integrator().phaseSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   sim.advance(options.steps);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -70,6 +117,9 @@ int benchColloids(Config config, const BenchOptions& options) {
               static_cast<long long>(md->substeppedParticles()), static_cast<long long>(md->substeps()),
               md->maxSubstepsUsed());
   std::printf("threads: %d\n", omp_get_max_threads());
+  std::printf("bytes per particle: %.1f\n", sim.integrator().bytesPerParticle(n));
+  printPhases(before, sim.integrator().phaseSeconds(), options.steps, s);
+  printBandwidthFraction(sim.integrator().bytesMovedPerParticleStep(n), collisions * static_cast<double>(n));
   return 0;
 }
 

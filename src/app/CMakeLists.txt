@@ -1,7 +1,7 @@
 # The command-line program: one file per command (Command.h).
 add_executable(clogsim
   main.cpp Commands.cpp Bench.cpp BenchCommand.cpp CalibrateCommand.cpp CliConfig.cpp CompareCommand.cpp
-  DarcyCommand.cpp InspectCommand.cpp KeysCommand.cpp MeasureCommand.cpp NumberOptions.cpp RunCommand.cpp
+  DarcyCommand.cpp InspectCommand.cpp KeysCommand.cpp MeasureCommand.cpp MemoryBandwidth.cpp NumberOptions.cpp RunCommand.cpp
   StudyCommand.cpp UnitsCommand.cpp)
 clogsim_layer(clogsim app)
 # build/clogsim, where the README, the pipelines and the tests expect it.

@@ -29,6 +29,7 @@ ColloidDynamics::ColloidDynamics(const Channel& channel, const SolventParams& so
 }
 
 void ColloidDynamics::beginInterval(const Colloids& c) {
+  clock_.start();
   const std::size_t n = c.size();
   double vmax = 0.0, mmin = 1e300;
   for (std::size_t i = 0; i < n; ++i) {
@@ -40,6 +41,7 @@ void ColloidDynamics::beginInterval(const Colloids& c) {
   y0_.assign(c.y.begin(), c.y.end());
   listed_ = &c;
   reach_.build(c, cs_.reach() + margin_ + skinCap_);
+  clock_.lap(kBookkeeping);
 }
 
 bool ColloidDynamics::isNearSlow(double x, double y, double speed) const {
@@ -59,24 +61,33 @@ bool ColloidDynamics::isNearSlow(double x, double y, double speed) const {
 
 void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vector<std::uint32_t>& near,
                                 std::int64_t mdStep) {
+  clock_.start();
   near_.gather(p, near);
   subcycling_.beginInterval(near.size(), c.size());
+  clock_.lap(kBookkeeping);
   fast_.compute(c, fastX_, fastY_);
+  clock_.lap(kPairs);
   computeSlowForces(c);
   subcycling_.choose(c, reach_, near_);
+  clock_.lap(kNearSolvent);
   const double hh = 0.5 * h_;
   for (int s = 0; s < nmd_; ++s) {
     const std::int64_t done = mdStep + s + 1;  // MD steps done at the end of this one
     kickColloids(slowX_, slowY_, hh, c);
+    clock_.lap(kBookkeeping);
     innerSteps(c, done);
+    clock_.lap(kPairs);
     advanceNearSolvent(c, near, mdStep + s);
     computeSlowForces(c);
     if (subcycling_.any()) applyImpulseCorrections(c);
+    clock_.lap(kNearSolvent);
     kickColloids(slowX_, slowY_, hh, c);
     binding_.captureAll(c, done);
+    clock_.lap(kBookkeeping);
     halfKickNearSolvent();
     if (subcycling_.any()) subcycling_.finishStep(near_);
     if (s + 1 < nmd_) subcycling_.choose(c, reach_, near_);
+    clock_.lap(kNearSolvent);
   }
   for (std::size_t i = 0; i < c.size(); ++i) {  // the total force, for output
     c.fx[i] = fastX_[i] + slowX_[i];
@@ -86,6 +97,7 @@ void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vec
   checkMargin(c);
   ++intervals_;
   nearSum_ += static_cast<std::int64_t>(near.size());
+  clock_.lap(kBookkeeping);
 }
 
 void ColloidDynamics::kickColloids(const std::vector<double>& fx, const std::vector<double>& fy, double dt,

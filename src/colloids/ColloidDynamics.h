@@ -103,6 +103,7 @@
 #include "colloids/SolventSubcycling.h"
 #include "colloids/WallBinding.h"
 #include "colloids/WallPotential.h"
+#include "core/PhaseClock.h"
 #include "geometry/Channel.h"
 #include "solvent/CellList.h"
 #include "solvent/SolventParams.h"
@@ -152,6 +153,14 @@ class ColloidDynamics {
   void setMaxSubsteps(int k) { subcycling_.setMaxSubsteps(k); }
   static constexpr int kMaxSubsteps = SolventSubcycling::kMaxSubsteps;
 
+  /// Where the MD's wall time goes (accumulated over every interval):
+  /// colloid-solvent forces and the near solvent's own steps (sub-cycling
+  /// included); the colloids' pair and wall forces with their inner r-RESPA
+  /// steps; and the bookkeeping (reach lists, gather and scatter, kicks,
+  /// capture, margin check).
+  enum MdPhase : std::size_t { kNearSolvent, kPairs, kBookkeeping, kMdPhases };
+  const PhaseClock& times() const { return clock_; }
+
  private:
   bool isNearSlow(double x, double y, double speed) const;
   // The steps of one MD step, in order (integrate() is the recipe).
@@ -181,6 +190,7 @@ class ColloidDynamics {
   std::vector<double> x0_, y0_;       // colloid positions at the start of the interval
   std::vector<double> fastX_, fastY_, slowX_, slowY_;  // colloid forces: pairs + walls, solvent
   NearSolvent near_;
+  PhaseClock clock_{kMdPhases};
   std::int64_t violations_ = 0, intervals_ = 0, nearSum_ = 0;
 };
 

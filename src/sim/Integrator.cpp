@@ -1,5 +1,8 @@
 #include "sim/Integrator.h"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <exception>
 
 #include "core/Random.h"
@@ -33,9 +36,13 @@ void Integrator::step(State& state) {
   ColloidDynamics* md = dynamics_.get();
   if (md) md->beginInterval(state.colloids);
   std::exception_ptr failure;
+  PhaseClock& clock = clock_;
+  clock.start();
 
 #pragma omp parallel
   {
+    // Thread 0 reads the clock after each work-sharing loop's barrier.
+    const bool timing = omp_get_thread_num() == 0;
     // 1 + 3a. Stream and bin, one fixed chunk of particles per iteration.
 #pragma omp for schedule(static, 1)
     for (int k = 0; k < SrdCollision::kChunks; ++k) {
@@ -59,6 +66,7 @@ void Integrator::step(State& state) {
         collision_.bin(k, p, i, shift);
       }
     }
+    if (timing) clock.lap(kStreamBin);
     if (md) {
       // 1b. MD of the colloids with the near solvent (one thread, fixed order).
 #pragma omp single
@@ -72,20 +80,68 @@ void Integrator::step(State& state) {
           failure = std::current_exception();  // rethrown after the parallel region
         }
       }
+      if (timing) clock.lap(kMd);
 #pragma omp for schedule(static, 1)
       for (int k = 0; k < SrdCollision::kChunks; ++k)
         for (std::uint32_t i : near_[k]) collision_.bin(k, p, i, shift);
+      if (timing) clock.lap(kBinNear);
     }
     // 3b. One rotation (and thermostat factor) per cell.
     collision_.computeRotations(config_.run.seed, state.step);
+    if (timing) clock.lap(kCellRotations);
     // 3c. Rotate every particle.
 #pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < sn; ++i) collision_.rotate(p, static_cast<std::size_t>(i));
+    if (timing) clock.lap(kRotate);
   }
   if (failure) std::rethrow_exception(failure);
   ++state.step;
   const int every = config_.solvent.sortInterval;
-  if (every > 0 && state.step % static_cast<std::uint64_t>(every) == 0) cells_.sort(p);
+  if (every > 0 && state.step % static_cast<std::uint64_t>(every) == 0) {
+    cells_.sort(p);
+    clock.lap(kSort);
+  }
+}
+
+std::vector<std::pair<std::string, double>> Integrator::phaseSeconds() const {
+  const double virtualParticles = collision_.virtualParticleSeconds();
+  std::vector<std::pair<std::string, double>> out;
+  out.emplace_back(dynamics_ ? "stream + cell sums + near test (fused)" : "stream + cell sums (fused)",
+                   clock_.seconds(kStreamBin));
+  if (dynamics_) {
+    // The MD runs on one thread; its own clock splits it (the MD phase's
+    // remainder is the wait at the barrier after it, a few microseconds).
+    const PhaseClock& md = dynamics_->times();
+    out.emplace_back("colloid near-solvent forces", md.seconds(ColloidDynamics::kNearSolvent));
+    out.emplace_back("colloid pair + wall forces", md.seconds(ColloidDynamics::kPairs));
+    const double mdOwn = md.seconds(ColloidDynamics::kNearSolvent) + md.seconds(ColloidDynamics::kPairs) +
+                         md.seconds(ColloidDynamics::kBookkeeping);
+    out.emplace_back("colloid bookkeeping",
+                     md.seconds(ColloidDynamics::kBookkeeping) + std::max(0.0, clock_.seconds(kMd) - mdOwn));
+    out.emplace_back("cell sums of the near solvent", clock_.seconds(kBinNear));
+  }
+  out.emplace_back("cell rotations + thermostat", std::max(0.0, clock_.seconds(kCellRotations) - virtualParticles));
+  out.emplace_back("virtual wall particles", virtualParticles);
+  out.emplace_back("rotate particles", clock_.seconds(kRotate));
+  out.emplace_back("sort", clock_.seconds(kSort));
+  return out;
+}
+
+double Integrator::bytesMovedPerParticleStep(std::size_t particles) const {
+  // Model: each pass streams the arrays it touches once. Particles (8-byte
+  // x, y, vx, vy and a 4-byte cell): stream + bin reads 32 and writes 36;
+  // the rotation reads vx, vy, cell (20) and writes vx, vy (16). Cells
+  // (per chunk: n, px, py, v2 = 32 bytes; rotation 32): the bins read and
+  // write their chunk's sums, the rotation pass reads and zeroes every
+  // chunk's and writes the rotation, and the particles' rotation reads it.
+  // The sort every sort_interval steps reads x, y (16), writes and re-reads
+  // the 4-byte cells (8) and moves four arrays (64).
+  const double perParticle = 32.0 + 36.0 + 20.0 + 16.0;
+  const double cellBytes = SrdCollision::kChunks * (2.0 * 32.0) + SrdCollision::kChunks * (2.0 * 32.0) + 2.0 * 32.0;
+  const double perCell = cellBytes * static_cast<double>(collision_.cells().cellCount());
+  const int every = config_.solvent.sortInterval;
+  const double sort = every > 0 ? (16.0 + 8.0 + 64.0) / every : 0.0;
+  return perParticle + sort + perCell / static_cast<double>(particles);
 }
 
 double Integrator::bytesPerParticle(std::size_t particles) const {

@@ -16,8 +16,12 @@
 // take N_MD velocity-Verlet steps together, and those particles are binned
 // after them. The collision itself is unchanged (colloids do not take part).
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "colloids/ColloidDynamics.h"
+#include "core/PhaseClock.h"
 #include "sim/State.h"
 #include "solvent/CellList.h"
 #include "solvent/SrdCollision.h"
@@ -37,6 +41,14 @@ class Integrator {
   /// Bytes the integrator holds per solvent particle (its scratch and cells).
   double bytesPerParticle(std::size_t particles) const;
 
+  /// Wall time per phase of the step since construction, in step order:
+  /// (name, seconds). Phases that run together in one pass are named as one.
+  std::vector<std::pair<std::string, double>> phaseSeconds() const;
+  /// Estimate of the bytes one step moves between the cores and memory per
+  /// solvent particle: every array a pass reads or writes, once per pass
+  /// (the model is in Integrator.cpp).
+  double bytesMovedPerParticleStep(std::size_t particles) const;
+
   /// The colloid MD, or null when colloids are off.
   const ColloidDynamics* colloidDynamics() const { return dynamics_.get(); }
 
@@ -49,6 +61,8 @@ class Integrator {
   std::unique_ptr<ColloidDynamics> dynamics_;
   std::vector<std::uint32_t> near_[SrdCollision::kChunks];  // near solvent of each chunk
   std::vector<std::uint32_t> nearAll_;
+  enum StepPhase : std::size_t { kStreamBin, kMd, kBinNear, kCellRotations, kRotate, kSort, kStepPhases };
+  PhaseClock clock_{kStepPhases};
 };
 
 }  // namespace clogsim

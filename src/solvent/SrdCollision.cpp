@@ -1,12 +1,19 @@
 #include "solvent/SrdCollision.h"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/Units.h"
 #include "solvent/WallFiller.h"
 
 namespace clogsim {
+namespace {
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
 
 SrdCollision::SrdCollision(const Channel& channel, const SolventParams& params)
     : cells_(channel), params_(params) {
@@ -59,8 +66,13 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
   const bool mirror = fill && params_.wallFill == WallFill::Mirror;
   if (mirror) {
 #pragma omp single
-    computeWallReferences();  // before any tile zeroes its sums (implicit barrier)
+    {
+      const Clock::time_point t0 = Clock::now();
+      computeWallReferences();  // before any tile zeroes its sums (implicit barrier)
+      virtualSeconds_ += secondsSince(t0);
+    }
   }
+  const bool timing = omp_get_thread_num() == 0;
 #pragma omp for schedule(static)
   for (std::ptrdiff_t tile = 0; tile < tiles; ++tile) {
     const std::ptrdiff_t c0 = tile * kTile;
@@ -93,6 +105,7 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
       }
     }
     if (fill) {  // the wall-cut columns
+      const Clock::time_point t0 = timing ? Clock::now() : Clock::time_point{};
       const int ncx = cells_.columns();
       int column = cells_.columnOfCell(static_cast<std::size_t>(c0));  // one division per tile
       for (int j = 0; j < len; ++j) {
@@ -107,6 +120,7 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
         }
         if (++column == ncx) column = 0;
       }
+      if (timing) virtualSeconds_ += secondsSince(t0);
     }
     alignas(64) double ux[kTile], uy[kTile], e[kTile], scale[kTile];
     for (int j = 0; j < len; ++j) {  // vectorised: no branches

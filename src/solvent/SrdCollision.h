@@ -62,6 +62,12 @@ class SrdCollision {
     p.vy[i] = r.uy + r.s * dx + r.c * dy;
   }
 
+  /// Wall time spent on the virtual wall particles (the mirror references
+  /// and the fill of the wall-cut cells) by the thread that does it on one
+  /// thread or by thread 0 of the shared tile loop, s: the wall-clock share of
+  /// that work in computeRotations.
+  double virtualParticleSeconds() const { return virtualSeconds_; }
+
   /// Bytes held per cell.
   static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(CellSums) + sizeof(CellRotation); }
   std::size_t bytes() const { return cells_.cellCount() * bytesPerCell(); }
@@ -85,6 +91,7 @@ class SrdCollision {
   // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
   void computeWallReferences();
   std::vector<WallReference> wallRef_;
+  double virtualSeconds_ = 0.0;
 };
 
 }  // namespace clogsim
