@@ -30,8 +30,17 @@ struct Box {
     }
     return u;
   }
-  /// Minimum-image separation along a periodic axis of length L.
-  static double minimumImage(double d, double L) { return d - L * std::round(d / L); }
+  /// Minimum-image separation along a periodic axis of length L:
+  /// d - L round(d / L). The common cases |d / L| < 1.5 are branches that
+  /// give exactly the same value without a call to round() (it is not
+  /// inlined, and this sits in the innermost colloid loops).
+  static double minimumImage(double d, double L) {
+    const double q = d / L;
+    if (q > -0.5 && q < 0.5) return d;
+    if (q >= 0.5 && q < 1.5) return d - L;
+    if (q <= -0.5 && q > -1.5) return d + L;
+    return d - L * std::round(q);
+  }
 };
 
 }  // namespace clogsim
