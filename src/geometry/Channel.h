@@ -20,6 +20,8 @@
 //       v(x) = g x (W - x) / (2 nu),  mean g W^2 / (12 nu),  centre g W^2 / (8 nu),
 //     and its slowest flow mode, which decays in tau = W^2 / (pi^2 nu).
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <numbers>
 
 #include "core/Box.h"
@@ -64,6 +66,31 @@ class Channel {
     }
     y = Box::wrap(y + vy * t + 0.5 * g * t * t, ly_);
     vy += g * t;
+  }
+
+  /// stream() for the particles [0, n) of the arrays whose skip[i] is 0,
+  /// in two passes with the same arithmetic: a pass the compiler vectorises
+  /// moves every particle that crosses no wall and no more than one period
+  /// (nearly all), and stream() itself then moves the rest. skip may be
+  /// null (move all); `scratch` holds n flags.
+  void streamBlock(double* x, double* y, double* vx, double* vy, const std::uint8_t* skip, std::size_t n,
+                   double dt, double g, std::uint8_t* scratch) const {
+    const double lx = lx_, ly = ly_;
+    for (std::size_t i = 0; i < n; ++i) {  // vectorised: selects, no branches
+      const double xn = x[i] + vx[i] * dt;
+      const double yn = y[i] + vy[i] * dt + 0.5 * g * dt * dt;  // as stream() writes it
+      // Box::wrap for one period, as selects.
+      const double xw = xn >= lx ? xn - lx : (xn < 0.0 ? xn + lx : xn);
+      const double yw = yn >= ly ? yn - ly : (yn < 0.0 ? yn + ly : yn);
+      const bool xok = walls_ ? (xn >= 0.0 && xn <= lx) : (xw >= 0.0 && xw < lx);
+      const bool ok = (skip == nullptr || skip[i] == 0) && xok && yw >= 0.0 && yw < ly;
+      scratch[i] = static_cast<std::uint8_t>(!ok);
+      x[i] = ok ? (walls_ ? xn : xw) : x[i];
+      y[i] = ok ? yw : y[i];
+      vy[i] = ok ? vy[i] + g * dt : vy[i];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (scratch[i] && (skip == nullptr || skip[i] == 0)) stream(x[i], y[i], vx[i], vy[i], dt, g);
   }
 
   // ---- the collision grid ----------------------------------------------------

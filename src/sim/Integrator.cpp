@@ -48,22 +48,23 @@ void Integrator::step(State& state) {
     for (int k = 0; k < SrdCollision::kChunks; ++k) {
       std::size_t b, e;
       SrdCollision::chunkRange(k, n, b, e);
-      if (!md) {
-        for (std::size_t i = b; i < e; ++i) {
-          streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], channel_, sp);
-          collision_.bin(k, p, i, shift);
-        }
-        continue;
-      }
+      // In blocks that stay in the first-level cache: the near test (with
+      // colloids), the vectorised streaming, then the cells and sums.
       std::vector<std::uint32_t>& near = near_[k];
       near.clear();
-      for (std::size_t i = b; i < e; ++i) {
-        if (md->isNear(p.x[i], p.y[i], p.vx[i], p.vy[i])) {
-          near.push_back(static_cast<std::uint32_t>(i));
-          continue;
+      std::uint8_t skip[kBlock], scratch[kBlock];
+      for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
+        const std::size_t e0 = std::min(e, b0 + kBlock), len = e0 - b0;
+        if (md) {
+          for (std::size_t i = b0; i < e0; ++i) {
+            const bool isNear = md->isNear(p.x[i], p.y[i], p.vx[i], p.vy[i]);
+            skip[i - b0] = static_cast<std::uint8_t>(isNear);
+            if (isNear) near.push_back(static_cast<std::uint32_t>(i));
+          }
         }
-        streamParticle(p.x[i], p.y[i], p.vx[i], p.vy[i], channel_, sp);
-        collision_.bin(k, p, i, shift);
+        const std::uint8_t* s = md ? skip : nullptr;
+        channel_.streamBlock(&p.x[b0], &p.y[b0], &p.vx[b0], &p.vy[b0], s, len, sp.dt, sp.g, scratch);
+        collision_.binRange(k, p, b0, e0, shift, s);
       }
     }
     if (timing) clock.lap(kStreamBin);

@@ -61,6 +61,7 @@ class Integrator {
   std::unique_ptr<ColloidDynamics> dynamics_;
   std::vector<std::uint32_t> near_[SrdCollision::kChunks];  // near solvent of each chunk
   std::vector<std::uint32_t> nearAll_;
+  static constexpr std::size_t kBlock = 256;  ///< particles per block of the streaming pass
   enum StepPhase : std::size_t { kStreamBin, kMd, kBinNear, kCellRotations, kRotate, kSort, kStepPhases };
   PhaseClock clock_{kStepPhases};
 };

@@ -51,6 +51,30 @@ class SrdCollision {
     a.py += vy;
     a.v2 += vx * vx + vy * vy;
   }
+  /// bin() for the particles [b, e) in two passes: the cells first (a loop
+  /// the compiler vectorises), then the sums in particle order, so the
+  /// result is bitwise that of bin() one by one. Particles b + j with
+  /// skip[j] != 0 are left out (skip may be null); their cell is garbage
+  /// until they are binned with bin().
+  void binRange(int k, SolventParticles& p, std::size_t b, std::size_t e, const GridShift& s,
+                const std::uint8_t* skip = nullptr) {
+    const double* x = p.x.data();
+    const double* y = p.y.data();
+    std::uint32_t* cell = p.cell.data();
+    for (std::size_t i = b; i < e; ++i) cell[i] = cells_.cellOf(x[i], y[i], s);
+    CellSums* sums = sums_[k].data();
+    const double* vxs = p.vx.data();
+    const double* vys = p.vy.data();
+    for (std::size_t i = b; i < e; ++i) {
+      if (skip && skip[i - b]) continue;
+      CellSums& a = sums[cell[i]];
+      const double vx = vxs[i], vy = vys[i];
+      a.n += 1.0;
+      a.px += vx;
+      a.py += vy;
+      a.v2 += vx * vx + vy * vy;
+    }
+  }
   /// Turns the sums into one rotation per cell and zeroes the sums (call
   /// inside a parallel region).
   void computeRotations(std::uint64_t seed, std::uint64_t step);
