@@ -131,6 +131,20 @@ class ColloidDynamics {
     if (reach_.none(x, y) && v2 * dtc_ * dtc_ <= fastTravel2_) return false;  // the common case
     return isNearSlow(x, y, std::sqrt(v2));
   }
+  /// isNear() for particles [0, n) of the arrays into near[i] (0 or 1): a
+  /// vectorised pass does the common case (no colloid listed in the cell and
+  /// slower than the lists' skin), the rest take isNear() itself.
+  void markNear(const double* x, const double* y, const double* vx, const double* vy, std::size_t n,
+                std::uint8_t* near) const {
+    const std::uint8_t* listed = reach_.listedFlags();
+    const double dt = dtc_, fast2 = fastTravel2_;
+    for (std::size_t i = 0; i < n; ++i) {  // vectorised
+      const double v2 = vx[i] * vx[i] + vy[i] * vy[i];
+      near[i] = static_cast<std::uint8_t>((listed[reach_.cellOf(x[i], y[i])] != 0) | (v2 * dt * dt > fast2));
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (near[i]) near[i] = static_cast<std::uint8_t>(isNearSlow(x[i], y[i], std::sqrt(vx[i] * vx[i] + vy[i] * vy[i])));
+  }
   /// N_MD steps of the colloids and the near solvent particles `near`
   /// (indices into p). `mdStep`: MD steps done before.
   void integrate(Colloids& c, SolventParticles& p, const std::vector<std::uint32_t>& near, std::int64_t mdStep);

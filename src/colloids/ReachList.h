@@ -18,6 +18,9 @@ class ReachList {
 
   /// Lists every colloid of `c` in the cells its disc of `radius` overlaps.
   void build(const Colloids& c, double radius);
+  std::size_t cellOf(double x, double y) const { return cells_.fixedCellOf(x, y); }
+  /// Per fixed cell, a nonzero flag where some colloid is listed (valid after build()).
+  const std::uint8_t* listedFlags() const { return listed_.data(); }
   /// No colloid can reach the cell of (x, y).
   bool none(double x, double y) const {
     const std::size_t k = cells_.fixedCellOf(x, y);
@@ -40,6 +43,7 @@ class ReachList {
  private:
   const CellList& cells_;
   std::vector<std::uint32_t> start_, entries_, fill_;
+  std::vector<std::uint8_t> listed_;
 };
 
 }  // namespace clogsim

@@ -56,11 +56,9 @@ void Integrator::step(State& state) {
       for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
         const std::size_t e0 = std::min(e, b0 + kBlock), len = e0 - b0;
         if (md) {
-          for (std::size_t i = b0; i < e0; ++i) {
-            const bool isNear = md->isNear(p.x[i], p.y[i], p.vx[i], p.vy[i]);
-            skip[i - b0] = static_cast<std::uint8_t>(isNear);
-            if (isNear) near.push_back(static_cast<std::uint32_t>(i));
-          }
+          md->markNear(&p.x[b0], &p.y[b0], &p.vx[b0], &p.vy[b0], len, skip);
+          for (std::size_t j = 0; j < len; ++j)
+            if (skip[j]) near.push_back(static_cast<std::uint32_t>(b0 + j));
         }
         const std::uint8_t* s = md ? skip : nullptr;
         channel_.streamBlock(&p.x[b0], &p.y[b0], &p.vx[b0], &p.vy[b0], s, len, sp.dt, sp.g, scratch);
