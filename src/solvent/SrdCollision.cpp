@@ -130,7 +130,7 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
       uy[j] = (py[j] * m + vpy[j]) / mass;
     }
     if (thermostat) {
-      for (int j = 0; j < len; ++j) {  // vectorised: no branches
+      for (int j = 0; j < len; ++j) {  // no branches, but std::log keeps it scalar (GCC 12, no fast-math)
         // Relative kinetic energy of the real particles about u, and its
         // canonical draw: Gamma(n - 1) = -log(product of n - 1 uniforms) in
         // a bulk cell (d/2 (n - 1) degrees of freedom, d = 2).
