@@ -34,8 +34,8 @@ add_test(NAME paraview_run_restart COMMAND clogsim run -q --restart ${CLOGSIM_PV
 add_test(NAME paraview_check_run
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
                  ${CMAKE_SOURCE_DIR}/pipelines/paraview/check_run.py ${CLOGSIM_PV_RUN})
-set_tests_properties(paraview_run_first_half PROPERTIES FIXTURES_SETUP paraview_run)
-set_tests_properties(paraview_run_restart PROPERTIES FIXTURES_SETUP paraview_run DEPENDS paraview_run_first_half)
+set_tests_properties(paraview_run_first_half PROPERTIES FIXTURES_SETUP "paraview_run;paraview_run_half")
+set_tests_properties(paraview_run_restart PROPERTIES FIXTURES_SETUP paraview_run FIXTURES_REQUIRED paraview_run_half)
 set_tests_properties(paraview_check_run PROPERTIES FIXTURES_REQUIRED paraview_run)
 # The same with colloids: the colloid and deposit series too, continued by a restart.
 set(CLOGSIM_PV_COLLOID_RUN ${CMAKE_CURRENT_BINARY_DIR}/paraview-colloid-run)
@@ -47,9 +47,9 @@ add_test(NAME paraview_colloid_run_restart
 add_test(NAME paraview_check_colloid_run
          COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
                  ${CMAKE_SOURCE_DIR}/pipelines/paraview/check_run.py ${CLOGSIM_PV_COLLOID_RUN})
-set_tests_properties(paraview_colloid_run_first_half PROPERTIES FIXTURES_SETUP paraview_colloid_run)
+set_tests_properties(paraview_colloid_run_first_half PROPERTIES FIXTURES_SETUP "paraview_colloid_run;paraview_colloid_run_half")
 set_tests_properties(paraview_colloid_run_restart PROPERTIES FIXTURES_SETUP paraview_colloid_run
-                     DEPENDS paraview_colloid_run_first_half)
+                     FIXTURES_REQUIRED paraview_colloid_run_half)
 set_tests_properties(paraview_check_colloid_run PROPERTIES FIXTURES_REQUIRED paraview_colloid_run)
 
 # ---- ParaView Catalyst in situ ----
@@ -80,9 +80,9 @@ if(CLOGSIM_HAVE_CATALYST)
            COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
                    ${CMAKE_SOURCE_DIR}/pipelines/catalyst/check_extracts.py ${CLOGSIM_CATALYST_RUN}
                    --steps 100,200 --absent 50,150,250 --need-contour --saved-state)
-  set_tests_properties(catalyst_extracts_first_half PROPERTIES FIXTURES_SETUP catalyst_extracts)
+  set_tests_properties(catalyst_extracts_first_half PROPERTIES FIXTURES_SETUP "catalyst_extracts;catalyst_extracts_half")
   set_tests_properties(catalyst_extracts_restart PROPERTIES FIXTURES_SETUP catalyst_extracts
-                       DEPENDS catalyst_extracts_first_half)
+                       FIXTURES_REQUIRED catalyst_extracts_half)
   set_tests_properties(catalyst_extracts_match_series PROPERTIES FIXTURES_REQUIRED catalyst_extracts)
 else()
   message(STATUS "tests: the Catalyst tests are skipped (this build has no ParaView Catalyst)")
