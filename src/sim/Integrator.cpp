@@ -91,6 +91,7 @@ void Integrator::step(State& state) {
     // 3c. Rotate every particle.
 #pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < sn; ++i) collision_.rotate(p, static_cast<std::size_t>(i));
+    collision_.endCollision();  // the rotations' slots zeroed for the next step's sums
     if (timing) clock.lap(kRotate);
   }
   if (failure) std::rethrow_exception(failure);
@@ -130,13 +131,15 @@ double Integrator::bytesMovedPerParticleStep(std::size_t particles) const {
   // Model: each pass streams the arrays it touches once. Particles (8-byte
   // x, y, vx, vy and a 4-byte cell): stream + bin reads 32 and writes 36;
   // the rotation reads vx, vy, cell (20) and writes vx, vy (16). Cells
-  // (per chunk: n, px, py, v2 = 32 bytes; rotation 32): the bins read and
-  // write their chunk's sums, the rotation pass reads and zeroes every
-  // chunk's and writes the rotation, and the particles' rotation reads it.
+  // (a 32-byte slot per chunk; chunk 0's holds the rotation after the sums):
+  // the bins read and write their chunk's sums, the rotation pass reads
+  // every chunk's, zeroes the others and writes the rotation over chunk 0's,
+  // the particles' rotation reads it and endCollision zeroes it.
   // The sort every sort_interval steps reads x, y (16), writes and re-reads
   // the 4-byte cells (8) and moves four arrays (64).
   const double perParticle = 32.0 + 36.0 + 20.0 + 16.0;
-  const double cellBytes = SrdCollision::kChunks * (2.0 * 32.0) + SrdCollision::kChunks * (2.0 * 32.0) + 2.0 * 32.0;
+  const double cellBytes = SrdCollision::kChunks * (2.0 * 32.0) + SrdCollision::kChunks * 32.0 +
+                           (SrdCollision::kChunks - 1) * 32.0 + 32.0 + 32.0 + 32.0;
   const double perCell = cellBytes * static_cast<double>(collision_.cells().cellCount());
   const int every = config_.solvent.sortInterval;
   const double sort = every > 0 ? (16.0 + 8.0 + 64.0) / every : 0.0;

@@ -20,8 +20,7 @@ SrdCollision::SrdCollision(const Channel& channel, const SolventParams& params)
   const double alpha = units::degToRad(params.alphaDeg);
   cosA_ = std::cos(alpha);
   sinA_ = std::sin(alpha);
-  for (auto& s : sums_) s.assign(cells_.cellCount(), CellSums{0, 0, 0, 0});
-  rotation_.assign(cells_.cellCount(), CellRotation{0, 0, 1, 0});
+  for (auto& s : slots_) s.assign(cells_.cellCount(), Slot{{0, 0, 0, 0}});
   wallRef_.assign(static_cast<std::size_t>(2 * cells_.rows()), WallReference{});
 }
 
@@ -36,10 +35,10 @@ void SrdCollision::computeWallReferences() {
         if (d == 0) continue;  // not the cell itself: no feedback on its own particles
         const int r = ((row + d) % rows + rows) % rows;
         const std::size_t c = static_cast<std::size_t>(r) * ncx + column;
-        for (const auto& chunk : sums_) {
-          n += chunk[c].n;
-          px += chunk[c].px;
-          py += chunk[c].py;
+        for (const auto& chunk : slots_) {
+          n += chunk[c].w[kN];
+          px += chunk[c].w[kPx];
+          py += chunk[c].w[kPy];
         }
       }
       wallRef_[2 * row + wall] = n > 0 ? WallReference{px / n, py / n, n} : WallReference{};
@@ -81,19 +80,16 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
     alignas(64) double n[kTile], px[kTile], py[kTile], v2[kTile];
     alignas(64) double vn[kTile], vpx[kTile], vpy[kTile];  // virtual particles: count, momentum
     for (int j = 0; j < len; ++j) {
-      CellSums t = sums_[0][c0 + j];
+      Slot t = slots_[0][c0 + j];
       for (int k = 1; k < kChunks; ++k) {
-        const CellSums& o = sums_[k][c0 + j];
-        t.n += o.n;
-        t.px += o.px;
-        t.py += o.py;
-        t.v2 += o.v2;
+        Slot& o = slots_[k][c0 + j];
+        for (int w = 0; w < 4; ++w) t.w[w] += o.w[w];
+        o = Slot{{0, 0, 0, 0}};  // ready for the next step (chunk 0's slot: endCollision)
       }
-      for (auto& chunk : sums_) chunk[c0 + j] = CellSums{0, 0, 0, 0};  // ready for the next step
-      n[j] = t.n;
-      px[j] = t.px;
-      py[j] = t.py;
-      v2[j] = t.v2;
+      n[j] = t.w[kN];
+      px[j] = t.w[kPx];
+      py[j] = t.w[kPy];
+      v2[j] = t.w[kV2];
       vn[j] = vpx[j] = vpy[j] = 0.0;
     }
     for (int sub = 0; sub < (thermostat ? 2 : 1); ++sub) {  // words 1-7 only feed the thermostat
@@ -157,9 +153,20 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
         }
       }
       const double sign = (words[0][j] & 1u) ? 1.0 : -1.0;
-      rotation_[c0 + j] = CellRotation{ux[j], uy[j], scale[j] * cosA_, sign * scale[j] * sinA_};
+      Slot& r = slots_[0][c0 + j];  // its sums were read above
+      r.w[kUx] = ux[j];
+      r.w[kUy] = uy[j];
+      r.w[kCos] = scale[j] * cosA_;
+      r.w[kSin] = sign * scale[j] * sinA_;
     }
   }
+}
+
+void SrdCollision::endCollision() {
+  const auto ncell = static_cast<std::ptrdiff_t>(cells_.cellCount());
+  Slot* r = slots_[0].data();
+#pragma omp for schedule(static)
+  for (std::ptrdiff_t c = 0; c < ncell; ++c) r[c] = Slot{{0, 0, 0, 0}};
 }
 
 }  // namespace clogsim

@@ -15,6 +15,12 @@
 // (kChunks, independent of the thread count), each into its own cell sums,
 // which are then added in chunk order. The floating-point result is the same
 // on any number of threads.
+//
+// Memory: a cell holds kChunks slots of four doubles. Chunk 0's slot holds
+// the cell's sums while particles are binned and its rotation from
+// computeRotations() until endCollision() zeroes it, so the rotations need
+// no array of their own (32 bytes per cell less: 6.5 per particle at 5 per
+// cell).
 #include <cstdint>
 #include <vector>
 
@@ -44,12 +50,12 @@ class SrdCollision {
   void bin(int k, SolventParticles& p, std::size_t i, const GridShift& s) {
     const std::uint32_t c = cells_.cellOf(p.x[i], p.y[i], s);
     p.cell[i] = c;
-    CellSums& a = sums_[k][c];
+    Slot& a = slots_[k][c];
     const double vx = p.vx[i], vy = p.vy[i];
-    a.n += 1.0;
-    a.px += vx;
-    a.py += vy;
-    a.v2 += vx * vx + vy * vy;
+    a.w[kN] += 1.0;
+    a.w[kPx] += vx;
+    a.w[kPy] += vy;
+    a.w[kV2] += vx * vx + vy * vy;
   }
   /// bin() for the particles [b, e) in two passes: the cells first (a loop
   /// the compiler vectorises), then the sums in particle order, so the
@@ -62,29 +68,33 @@ class SrdCollision {
     const double* y = p.y.data();
     std::uint32_t* cell = p.cell.data();
     for (std::size_t i = b; i < e; ++i) cell[i] = cells_.cellOf(x[i], y[i], s);
-    CellSums* sums = sums_[k].data();
+    Slot* sums = slots_[k].data();
     const double* vxs = p.vx.data();
     const double* vys = p.vy.data();
     for (std::size_t i = b; i < e; ++i) {
       if (skip && skip[i - b]) continue;
-      CellSums& a = sums[cell[i]];
+      Slot& a = sums[cell[i]];
       const double vx = vxs[i], vy = vys[i];
-      a.n += 1.0;
-      a.px += vx;
-      a.py += vy;
-      a.v2 += vx * vx + vy * vy;
+      a.w[kN] += 1.0;
+      a.w[kPx] += vx;
+      a.w[kPy] += vy;
+      a.w[kV2] += vx * vx + vy * vy;
     }
   }
-  /// Turns the sums into one rotation per cell and zeroes the sums (call
-  /// inside a parallel region).
+  /// Turns the sums into one rotation per cell, kept in chunk 0's slot, and
+  /// zeroes the other chunks' sums (call inside a parallel region).
   void computeRotations(std::uint64_t seed, std::uint64_t step);
-  /// Applies the cell rotation to particle i.
+  /// Applies the cell rotation to particle i (between computeRotations()
+  /// and endCollision()).
   void rotate(SolventParticles& p, std::size_t i) const {
-    const CellRotation& r = rotation_[p.cell[i]];
-    const double dx = p.vx[i] - r.ux, dy = p.vy[i] - r.uy;
-    p.vx[i] = r.ux + r.c * dx - r.s * dy;
-    p.vy[i] = r.uy + r.s * dx + r.c * dy;
+    const Slot& r = slots_[0][p.cell[i]];
+    const double dx = p.vx[i] - r.w[kUx], dy = p.vy[i] - r.w[kUy];
+    p.vx[i] = r.w[kUx] + r.w[kCos] * dx - r.w[kSin] * dy;
+    p.vy[i] = r.w[kUy] + r.w[kSin] * dx + r.w[kCos] * dy;
   }
+  /// Zeroes the rotations, ready for the next step's sums (call inside a
+  /// parallel region, after every particle is rotated).
+  void endCollision();
 
   /// Wall time spent on the virtual wall particles (the mirror references
   /// and the fill of the wall-cut cells) by the thread that does it on one
@@ -93,24 +103,23 @@ class SrdCollision {
   double virtualParticleSeconds() const { return virtualSeconds_; }
 
   /// Bytes held per cell.
-  static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(CellSums) + sizeof(CellRotation); }
+  static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(Slot); }
   std::size_t bytes() const { return cells_.cellCount() * bytesPerCell(); }
 
  private:
-  // Per-chunk sums over the particles of one cell: count, momentum / m and
-  // sum of v^2.
-  struct CellSums {
-    double n, px, py, v2;
+  // One chunk's slot of a cell. While binning: the sums over the chunk's
+  // particles of the cell (count, momentum / m, sum of v^2). In chunk 0,
+  // from computeRotations() to endCollision(): the cell's rotation
+  // v' = u + [c -s; s c] (v - u), by +-alpha times the thermostat factor.
+  struct Slot {
+    double w[4];
   };
-  // v' = u + [c -s; s c] (v - u): rotation by +-alpha times the thermostat factor.
-  struct CellRotation {
-    double ux, uy, c, s;
-  };
+  enum SumWord { kN = 0, kPx = 1, kPy = 2, kV2 = 3 };
+  enum RotationWord { kUx = 0, kUy = 1, kCos = 2, kSin = 3 };
   CellList cells_;  // the shifted grid's side of the cell list
   SolventParams params_;
   double cosA_, sinA_;
-  std::vector<CellSums> sums_[kChunks];
-  std::vector<CellRotation> rotation_;
+  std::vector<Slot> slots_[kChunks];
   // Mirror wall fill: reference fluid of the wall cells of each row, index
   // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
   void computeWallReferences();
