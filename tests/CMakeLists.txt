@@ -102,3 +102,6 @@ add_test(NAME blocking_map_figure_and_table
   COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/pipelines/blocking/map.py
           -DRUNS=${CMAKE_SOURCE_DIR}/tests/data/blocking_map/runs.csv -DOUT=${CMAKE_BINARY_DIR}/blocking-map-test
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_blocking_map.cmake)
+# run.sh keeps finished runs' small files in results/ and reuses them.
+add_test(NAME blocking_map_keeps_and_reuses_finished_runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_blocking_results.sh ${CMAKE_SOURCE_DIR}/pipelines/blocking/run.sh)
