@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/ConfigFile.h"
@@ -44,20 +45,27 @@ inline LineFit fitLine(const std::vector<double>& x, const std::vector<double>& 
   return {(sy - slope * sx) / n, slope};
 }
 
-/// Kolmogorov-Smirnov test of a sample against N(0, sd^2): returns the p-value
-/// from the asymptotic Kolmogorov distribution (Stephens' small-n correction).
-inline double ksNormalPValue(std::vector<double> v, double sd) {
+/// Kolmogorov-Smirnov test of a sample against the distribution function
+/// `cdf`: returns the p-value from the asymptotic Kolmogorov distribution
+/// (Stephens' small-n correction).
+template <class Cdf>
+double ksPValue(std::vector<double> v, Cdf cdf) {
   std::sort(v.begin(), v.end());
   const double n = static_cast<double>(v.size());
   double d = 0.0;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const double F = 0.5 * std::erfc(-v[i] / (sd * std::sqrt(2.0)));
+    const double F = cdf(v[i]);
     d = std::max({d, F - static_cast<double>(i) / n, static_cast<double>(i + 1) / n - F});
   }
   const double lambda = (std::sqrt(n) + 0.12 + 0.11 / std::sqrt(n)) * d;
   double p = 0.0;
   for (int k = 1; k <= 100; ++k) p += 2.0 * ((k % 2) ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
   return std::clamp(p, 0.0, 1.0);
+}
+
+/// ksPValue() against N(0, sd^2).
+inline double ksNormalPValue(std::vector<double> v, double sd) {
+  return ksPValue(std::move(v), [sd](double x) { return 0.5 * std::erfc(-x / (sd * std::sqrt(2.0))); });
 }
 
 /// Total kinetic energy sum m v^2 / 2 with m = 1, summed in particle order.

@@ -1,7 +1,7 @@
 #pragma once
-// Analytic transport coefficients of 2-D SRD with random grid shift
+// Analytic transport coefficients of SRD with random grid shift, 2-D first
 // (docs/MODEL.md section 3; Kikuchi et al. 2003, Ihle-Kroll, with Poisson-distributed
-// cell occupation through the factor M - 1 + exp(-M)).
+// cell occupation through the factor M - 1 + exp(-M)), 3-D at the end.
 //
 //   nu_kin = (kT dt / 2m) [ M / ((M - 1 + e^-M) sin^2 alpha) - 1 ]
 //   nu_col = (a0^2 / (12 dt)) (1 - cos alpha) (M - 1 + e^-M) / M
@@ -57,5 +57,31 @@ inline double longTimeTailAmplitude2d(double kT, double rho, double D, double nu
 }
 /// Mean free path lambda = dt sqrt(kT/m).
 inline double meanFreePath(double kT, double m, double dt) { return dt * std::sqrt(kT / m); }
+
+// 3-D SRD with random shift and a rotation about a random axis (Rotation3.h)
+// (Tuezel et al. 2003; Gompper, Ihle, Kroll, Winkler 2009), a0 = 1:
+//   nu_kin = (kT dt / 2m) [ 5M / ((M - 1 + e^-M)(2 - cos alpha - cos 2 alpha)) - 1 ]
+//   nu_col = (1 / (18 dt)) (1 - cos alpha) (M - 1 + e^-M) / M
+//   D      = (kT dt / 2m) [ 3M / ((1 - cos alpha)(M - 1 + e^-M)) - 1 ]
+// rho = M m / a0^3.
+inline double kinematicViscosityKinetic3d(double M, double kT, double m, double dt, double alpha) {
+  return kT * dt / (2.0 * m) * (5.0 * M / (poissonFactor(M) * (2.0 - std::cos(alpha) - std::cos(2.0 * alpha))) - 1.0);
+}
+inline double kinematicViscosityCollisional3d(double M, double dt, double alpha) {
+  return (1.0 - std::cos(alpha)) * poissonFactor(M) / (18.0 * dt * M);
+}
+inline double kinematicViscosity3d(double M, double kT, double m, double dt, double alpha) {
+  return kinematicViscosityKinetic3d(M, kT, m, dt, alpha) + kinematicViscosityCollisional3d(M, dt, alpha);
+}
+inline double selfDiffusion3d(double M, double kT, double m, double dt, double alpha) {
+  return kT * dt / (2.0 * m) * (3.0 * M / ((1.0 - std::cos(alpha)) * poissonFactor(M)) - 1.0);
+}
+/// Velocity memory of one 3-D collision under molecular chaos, <v' . v> / <v^2>:
+/// a uniform axis averages R to (1 + 2 cos alpha)/3 times the identity, so
+///   gamma = 1 - (2/3)(1 - cos alpha)(M - 1 + e^-M) / M,
+/// and D = (kT dt / m) [1 / (1 - gamma) - 1/2] is selfDiffusion3d().
+inline double velocityMemory3d(double M, double alpha) {
+  return 1.0 - 2.0 / 3.0 * (1.0 - std::cos(alpha)) * poissonFactor(M) / M;
+}
 
 }  // namespace clogsim::srd_theory
