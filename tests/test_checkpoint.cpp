@@ -148,6 +148,27 @@ TEST_CASE("colloid restart is exact: solvent and colloids bitwise, series contin
   requireSameState(straightByThreads[1], straightByThreads[2]);
 }
 
+TEST_CASE("a run that stops once settled stops at the same step after a restart", "[checkpoint][colloids]") {
+  // The colloid capillary above settles (every disc deposited, k/k0 steady
+  // over 10 rows) at step 1450; the split run is stopped at 1400, inside the
+  // two windows the detector compares, so the restart must bring its rows back.
+  const std::string dir = test::tempDir("restart-settled");
+  const std::string args = kColloidArgs +
+                           " --set output.vtk_interval=0 --set run.stop_when_settled=true --set run.settle_window=100"
+                           " --set run.settle_tolerance=0.2 --set flow.k0=given --set flow.k0_value=1";
+  const fs::path straight = fs::path(dir) / "straight", split = fs::path(dir) / "split";
+  REQUIRE(test::runClogsim("run " + args + " --set run.steps=20000 -o " + straight.string()) == 0);
+  const std::string summary = test::readText(straight / "summary.txt");
+  INFO(summary);
+  REQUIRE(summary.find("stopped at step 1450 of 20000: settled") != std::string::npos);
+  REQUIRE(test::runClogsim("run " + args + " --set run.steps=1400 -o " + split.string()) == 0);
+  REQUIRE(test::runClogsim("run -q --restart " + split.string() + " --set run.steps=20000") == 0);
+  CHECK(test::readText(split / "summary.txt").find("stopped at step 1450 of 20000: settled") != std::string::npos);
+  CHECK(test::dataRows(straight / "timeseries.csv") == test::dataRows(split / "timeseries.csv"));
+  requireSameState(Checkpoint::read(Checkpoint::find(straight.string())),
+                   Checkpoint::read(Checkpoint::find(split.string())));
+}
+
 namespace {
 
 // A long run of `args` stopped by SIGTERM half a second after it started
