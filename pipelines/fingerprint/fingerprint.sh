@@ -9,7 +9,10 @@
 # Usage: fingerprint.sh [--clogsim PATH] [--work DIR] [--threads N] [--check FILE]
 # Takes about half a minute on 2 cores. Bitwise identity is expected on one
 # machine; another CPU or libm may round differently, so keep the reference
-# fingerprints of the machine you compare on.
+# fingerprints of the machine you compare on. The runs are short: with
+# -march=native the compiler fuses multiply-adds where it inlines, so a change
+# that moves code between functions can round a rare event (one wall crossing
+# in 10^8 particle-steps) differently and still pass here.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 clogsim="$here/../../build/clogsim"
@@ -22,7 +25,7 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
     --check) check="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "fingerprint.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
