@@ -11,8 +11,8 @@
 # machine; another CPU or libm may round differently, so keep the reference
 # fingerprints of the machine you compare on. The runs are short: with
 # -march=native the compiler fuses multiply-adds where it inlines, so a change
-# that moves code between functions can round a rare event (one wall crossing
-# in 10^8 particle-steps) differently and still pass here.
+# that moves code between functions can round a rare event differently (one
+# wall crossing in 7e8 particle-steps, measured) and still pass here.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 clogsim="$here/../../build/clogsim"
