@@ -24,6 +24,23 @@ std::vector<double> gaussianKernel(double s, int k) {
   return w;
 }
 
+// out = in convolved with `kern` (2k + 1 weights) along one axis of a w x h
+// patch: `step` apart in memory (1 along a row, w along a column), `n` long;
+// outside the patch counts as zero.
+void convolve(const std::vector<double>& in, std::vector<double>& out, int w, int h, const std::vector<double>& kern,
+              int step, int n) {
+  const int k = static_cast<int>(kern.size() / 2);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const int pos = step == 1 ? i : j;  // index along the axis
+      const std::size_t at = static_cast<std::size_t>(j) * w + i;
+      double a = 0.0;
+      for (int d = std::max(-k, -pos); d <= std::min(k, n - 1 - pos); ++d)
+        a += kern[static_cast<std::size_t>(d + k)] * in[at + static_cast<std::ptrdiff_t>(d) * step];
+      out[at] = a;
+    }
+}
+
 // One sphere's optical depth, blurred, added into `tau`.
 void addSphere(const ShadowSphere& s, const ShadowGrid& g, const DepthOfField& dof, std::vector<double>& tau) {
   const double ppa = g.pixelsPerA0;
@@ -45,21 +62,9 @@ void addSphere(const ShadowSphere& s, const ShadowGrid& g, const DepthOfField& d
     }
   if (blur) {  // separable: along x, then along y
     const std::vector<double> kern = gaussianKernel(sigmaPx, k);
-    std::vector<double> tmp(patch.size(), 0.0);
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        double a = 0.0;
-        for (int d = -k; d <= k; ++d)
-          if (i + d >= 0 && i + d < w) a += kern[static_cast<std::size_t>(d + k)] * patch[static_cast<std::size_t>(j) * w + i + d];
-        tmp[static_cast<std::size_t>(j) * w + i] = a;
-      }
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        double a = 0.0;
-        for (int d = -k; d <= k; ++d)
-          if (j + d >= 0 && j + d < h) a += kern[static_cast<std::size_t>(d + k)] * tmp[static_cast<std::size_t>(j + d) * w + i];
-        patch[static_cast<std::size_t>(j) * w + i] = a;
-      }
+    std::vector<double> tmp(patch.size());
+    convolve(patch, tmp, w, h, kern, 1, w);
+    convolve(tmp, patch, w, h, kern, w, h);
   }
   for (int j = std::max(0, j0); j <= std::min(g.ny - 1, j1); ++j)
     for (int i = std::max(0, i0); i <= std::min(g.nx - 1, i1); ++i)
