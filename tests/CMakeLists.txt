@@ -105,3 +105,6 @@ add_test(NAME blocking_map_figure_and_table
 # run.sh keeps finished runs' small files in results/ and reuses them.
 add_test(NAME blocking_map_keeps_and_reuses_finished_runs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_blocking_results.sh ${CMAKE_SOURCE_DIR}/pipelines/blocking/run.sh)
+# compare.py pairs the runs of two maps and sums up how well one predicts the other.
+add_test(NAME blocking_map_compare_boxes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_blocking_compare.sh ${CMAKE_SOURCE_DIR}/pipelines/blocking/compare.py)

@@ -36,4 +36,13 @@ echo "local" > "$work/new/blocking_quick_immobilised/a_done/summary.txt"
 [ "$(cat "$work/new/blocking_quick_immobilised/a_done/summary.txt")" = local ] || fail "a local run was overwritten"
 "$run_sh" --quick --fresh --clogsim "$work/stub" -o "$work/fresh" --results "$res" > /dev/null
 [ ! -e "$work/fresh/blocking_quick_immobilised/a_done" ] || fail "--fresh copied a kept run"
+# The default map keeps its runs in results/<reading>, the large one in
+# results/large_<reading>; each box has its own output folders.
+mkdir -p "$res/immobilised/d_done"
+for f in config.toml units.toml summary.txt timeseries.csv; do echo "$f of d" > "$res/immobilised/d_done/$f"; done
+"$run_sh" --clogsim "$work/stub" -o "$work/def" --results "$res" > /dev/null
+[ "$(cat "$work/def/blocking_immobilised.list")" = "d_done" ] || fail "the default map saw: $(cat "$work/def/blocking_immobilised.list")"
+"$run_sh" --large --clogsim "$work/stub" -o "$work/def" --results "$res" > /dev/null
+[ -f "$work/def/blocking_large_sliding.list" ] && [ ! -s "$work/def/blocking_large_sliding.list" ] ||
+  fail "--large did not run into blocking_large_sliding, or saw runs of another box"
 echo "check_blocking_results: ok"

@@ -5,8 +5,10 @@
 # core each (one thread per run is the most work per core on 2 cores).
 # Resumable: run it again after a stop and finished runs are skipped, a
 # stopped run continues from its checkpoint (clogsim study).
-#   pipelines/blocking/run.sh            # the map's box, 75 x 150: about a day on 2 cores
-#   pipelines/blocking/run.sh --quick    # 50 x 100, discs of diameter 2 (width/diameter 25): 4-6 hours
+#   pipelines/blocking/run.sh            # 50 x 100, discs of diameter 2: 2.4 hours on 2 cores
+#   pipelines/blocking/run.sh --quick    # 25 x 50, discs of diameter 1: a first look in minutes
+#   pipelines/blocking/run.sh --large    # 75 x 150, discs of diameter 3 (the study's): about a day
+# Every box keeps the study's width / diameter of 25.
 # The runs measured before are kept in pipelines/blocking/results/ (each
 # run's config.toml, units.toml, summary.txt and timeseries.csv: what the
 # study needs to skip it and the report to classify it); run.sh copies them
@@ -27,13 +29,14 @@ keep=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) prefix="quick_"; shift ;;
+    --large) prefix="large_"; shift ;;
     --clogsim) clogsim="$2"; shift 2 ;;
     -o) out="$2"; shift 2 ;;
     --fresh) fresh=1; shift ;;
     --results) results="$2"; shift 2 ;;
     --keep) keep=1; shift ;;
     --keep-only) keep=2; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
