@@ -97,6 +97,10 @@ else()
                        PASS_REGULAR_EXPRESSION "clogsim: error: --catalyst: this clogsim was built without ParaView Catalyst")
 endif()
 
+# ---- a blow-up of the colloid MD stops the run with its report, on 1 and 2 threads ----
+add_test(NAME colloid_blow_up_report_any_threads
+  COMMAND ${CMAKE_COMMAND} -DCLOGSIM=$<TARGET_FILE:clogsim> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blow-up-report
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_blow_up_report.cmake)
 # ---- the blocking map's figure and table (pipelines/blocking/map.py) ----
 add_test(NAME blocking_map_figure_and_table
   COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/pipelines/blocking/map.py
