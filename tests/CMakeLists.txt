@@ -97,6 +97,19 @@ else()
                        PASS_REGULAR_EXPRESSION "clogsim: error: --catalyst: this clogsim was built without ParaView Catalyst")
 endif()
 
+# ---- clogsim calibrate warns when the discs are too many to stay apart (5 discs of
+# diameter 3 in 20 x 40: 4.4 % of the area; 1 disc suggested), and not for one disc ----
+set(CLOGSIM_CALIBRATE_ARGS calibrate --set box.lx=20 --set box.ly=40 -n 200 --warmup 0 --lags 20)
+add_test(NAME calibrate_warns_when_discs_crowd
+         COMMAND clogsim ${CLOGSIM_CALIBRATE_ARGS} --set colloids.area_fraction=0.04
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/calibrate-crowded.toml)
+set_tests_properties(calibrate_warns_when_discs_crowd PROPERTIES PASS_REGULAR_EXPRESSION
+  "warning: the config puts 5 discs in the box \\(4.4 % of its area\\).*a cluster's, too low.*colloids.count=1")
+add_test(NAME calibrate_quiet_for_one_disc
+         COMMAND clogsim ${CLOGSIM_CALIBRATE_ARGS} --set colloids.count=1
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/calibrate-one.toml)
+set_tests_properties(calibrate_quiet_for_one_disc PROPERTIES PASS_REGULAR_EXPRESSION "from 1 discs|measured D is"
+                     FAIL_REGULAR_EXPRESSION "warning")
 # ---- a blow-up of the colloid MD stops the run with its report, on 1 and 2 threads ----
 add_test(NAME colloid_blow_up_report_any_threads
   COMMAND ${CMAKE_COMMAND} -DCLOGSIM=$<TARGET_FILE:clogsim> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blow-up-report

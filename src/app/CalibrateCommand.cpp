@@ -2,8 +2,10 @@
 // repulsive walls, no flow) and the time mapping it gives (D, seconds per t0)
 // as a config fragment that later runs load with a second --config.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
 
 #include "app/CliConfig.h"
@@ -13,11 +15,32 @@
 #include "io/ConfigFile.h"
 #include "io/ConfigValidation.h"
 #include "sim/ColloidVacf.h"
+#include "sim/Config.h"
 #include "core/Format.h"
 
 namespace clogsim {
 namespace {
 namespace fs = std::filesystem;
+
+/// Disc area / box area above which calibrate warns that the discs will
+/// meet, and the fraction of the count it suggests instead.
+constexpr double kCrowdedFraction = 0.02, kDiluteFraction = 0.01;
+
+// D is one disc's: discs that meet stick together in the pair well and
+// diffuse as clusters. A preset for runs (4 % area fraction) is far too
+// crowded for that; say so before the long measurement, with a count that
+// covers kDiluteFraction of the box.
+void warnIfCrowded(const Config& c) {
+  const double discArea = std::numbers::pi * c.colloids.diameter * c.colloids.diameter / 4.0;
+  const double n = static_cast<double>(colloidCount(c)), fraction = n * discArea / c.box.area();
+  if (fraction <= kCrowdedFraction) return;
+  const int dilute = std::max(1, static_cast<int>(kDiluteFraction * c.box.area() / discArea));
+  std::fprintf(stderr,
+               "clogsim calibrate: warning: the config puts %.0f discs in the box (%.2g %% of its area): in the "
+               "pair well (eps_cc = %g kT) they meet and stick in clusters, and the D measured is a cluster's, too "
+               "low; for one disc's D measure a few far apart, e.g. --set colloids.count=%d\n",
+               n, 100.0 * fraction, c.colloids.epsCC, dilute);
+}
 
 int calibrate(const CommonOptions& opts, const std::string& output, int colloids,
               std::int64_t warmup, std::int64_t steps, std::int64_t lags, double tauDSeconds) {
@@ -25,6 +48,7 @@ int calibrate(const CommonOptions& opts, const std::string& output, int colloids
   applyOptions(c, opts);
   // A few discs far apart in the capillary at rest; walls repel, so none sticks.
   if (!c.colloids.enabled()) c.colloids.count = colloids;
+  warnIfCrowded(c);
   c.colloids.wall = WallMode::Repulsive;
   c.flow.meanVelocity = c.flow.peclet = 0.0;
   applySetting(c, "solvent.body_force=0");
