@@ -110,6 +110,18 @@ add_test(NAME calibrate_quiet_for_one_disc
                  -o ${CMAKE_CURRENT_BINARY_DIR}/calibrate-one.toml)
 set_tests_properties(calibrate_quiet_for_one_disc PROPERTIES PASS_REGULAR_EXPRESSION "from 1 discs|measured D is"
                      FAIL_REGULAR_EXPRESSION "warning")
+# ---- calibrate and measure k0 take a preset whose flow.k0 is "given" without a value
+# (the blocking map's presets): calibrate has no flow, measure k0 measures it ----
+add_test(NAME calibrate_ignores_the_presets_k0
+         COMMAND clogsim calibrate -c ${CMAKE_SOURCE_DIR}/pipelines/blocking/quick.toml -n 20 --warmup 0 --lags 5
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/calibrate-given-k0.toml)
+set_tests_properties(calibrate_ignores_the_presets_k0 PROPERTIES PASS_REGULAR_EXPRESSION "from 16 discs|measured D is"
+                     FAIL_REGULAR_EXPRESSION "k0_value")
+add_test(NAME measure_k0_measures_whatever_the_preset_says
+         COMMAND clogsim measure k0 -c ${CMAKE_SOURCE_DIR}/pipelines/blocking/quick.toml --set flow.peclet=1
+                 --set flow.colloid_diffusion=0.05 --set flow.k0_steps=50)
+set_tests_properties(measure_k0_measures_whatever_the_preset_says PROPERTIES PASS_REGULAR_EXPRESSION
+                     "k0 = [0-9.e+-]+ \\+- [0-9.e+-]+ a0/t0 \\(reference")
 # ---- a blow-up of the colloid MD stops the run with its report, on 1 and 2 threads ----
 add_test(NAME colloid_blow_up_report_any_threads
   COMMAND ${CMAKE_COMMAND} -DCLOGSIM=$<TARGET_FILE:clogsim> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/blow-up-report

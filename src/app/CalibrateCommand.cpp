@@ -105,6 +105,7 @@ class CalibrateCommand : public Command {
   }
   bool chosen() const override { return cmd_->parsed(); }
   int run() override {
+    opts_.sets.push_back("flow.k0=analytic");  // no flow here: a preset's k0 source does not matter
     resolveConfig(opts_);  // thread set-up and early errors
     return calibrate(opts_, output_, colloids_, warmup_, steps_, lags_, tauDSeconds_);
   }

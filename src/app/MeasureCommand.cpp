@@ -43,6 +43,7 @@ class MeasureCommand : public Command {
   int run() override {
     if (*vacf_) return measureVacf(resolveConfig(vacfOpts_), warmup_, steps_, lags_);
     if (*potential_) return measurePotential(resolveConfig(potentialOpts_));
+    k0Opts_.sets.push_back("flow.k0=reference");  // measured, whatever the preset's flow.k0 says
     return measureK0(resolveConfig(k0Opts_));
   }
 
