@@ -6,21 +6,12 @@ set -euo pipefail
 compare=$1
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 fail() { echo "check_blocking_compare: $*" >&2; exit 1; }
-head="run,status,wall,eps_cc,peclet,seed,outcome,final_k_over_k0"
-cat > "$work/a.csv" <<CSV
-$head
-a1,finished,sticky,5,1,1,wall layer,0.80
-a2,finished,sticky,5,1,2,wall layer,0.60
-a3,finished,sticky,5,2,1,no deposit,0.95
-a4,running,sticky_sliding,10,1,1,wall layer,0.50
-CSV
-cat > "$work/b.csv" <<CSV
-$head
-b1,finished,sticky,5,1,1,wall layer,0.70
-b2,finished,sticky,5,1,2,wall layer,0.70
-b3,finished,sticky,5,2,1,wall layer,0.85
-b4,finished,sticky_sliding,10,1,1,wall layer,0.40
-CSV
+# runs.csv FILE ROW...: a runs.csv with the columns compare.py reads
+runs_csv() { local f=$1; shift; printf '%s\n' "run,status,wall,eps_cc,peclet,seed,outcome,final_k_over_k0" "$@" > "$f"; }
+runs_csv "$work/a.csv" "a1,finished,sticky,5,1,1,wall layer,0.80" "a2,finished,sticky,5,1,2,wall layer,0.60" \
+  "a3,finished,sticky,5,2,1,no deposit,0.95" "a4,running,sticky_sliding,10,1,1,wall layer,0.50"
+runs_csv "$work/b.csv" "b1,finished,sticky,5,1,1,wall layer,0.70" "b2,finished,sticky,5,1,2,wall layer,0.70" \
+  "b3,finished,sticky,5,2,1,wall layer,0.85" "b4,finished,sticky_sliding,10,1,1,wall layer,0.40"
 python3 "$compare" --a "$work/a.csv" --b "$work/b.csv" > "$work/out.md" || fail "compare.py failed"
 # differences +0.10, -0.10, +0.10; seed spread 0.2 (a) and 0 (b); r = 0.025 / sqrt(0.061667 * 0.015)
 for line in "runs in both maps: 3; outcome classes agree in 2 of 3" \
@@ -31,7 +22,7 @@ for line in "runs in both maps: 3; outcome classes agree in 2 of 3" \
   grep -qF -- "$line" "$work/out.md" || fail "output lacks '$line':"$'\n'"$(cat "$work/out.md")"
 done
 grep -q "sticky_sliding" "$work/out.md" && fail "a running run was paired"
-printf '%s\n' "$head" "x,finished,sticky,20,10,1,wall layer,0.5" > "$work/c.csv"
+runs_csv "$work/c.csv" "x,finished,sticky,20,10,1,wall layer,0.5"
 if python3 "$compare" --a "$work/a.csv" --b "$work/c.csv" 2> "$work/err"; then fail "maps with no run in common were accepted"; fi
 grep -q "no finished run in common" "$work/err" || fail "no-common message: $(cat "$work/err")"
 echo "check_blocking_compare: ok"

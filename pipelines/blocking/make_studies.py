@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the study files of the blocking map: one per wall reading and box
-(default: map.toml, 50 x 100; quick: quick.toml, 25 x 50; large: large.toml,
+(default: map.toml, 50 x 100; quick: quick.toml, 50 x 25; large: large.toml,
 75 x 150), each with every well depth, flow Peclet number and seed of the map
 as one [[run]]. Re-run after changing the grid:
     python3 pipelines/blocking/make_studies.py

@@ -6,7 +6,7 @@
 # Resumable: run it again after a stop and finished runs are skipped, a
 # stopped run continues from its checkpoint (clogsim study).
 #   pipelines/blocking/run.sh            # 50 x 100, discs of diameter 2: 2.4 hours on 2 cores
-#   pipelines/blocking/run.sh --quick    # 25 x 50, discs of diameter 1: a first look in minutes
+#   pipelines/blocking/run.sh --quick    # 50 x 25, discs of diameter 2: a first look, 38 minutes
 #   pipelines/blocking/run.sh --large    # 75 x 150, discs of diameter 3 (the study's): about a day
 # Every box keeps the study's width / diameter of 25.
 # The runs measured before are kept in pipelines/blocking/results/ (each
