@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -254,4 +255,40 @@ TEST_CASE("clogsim run --check validates and writes nothing", "[config][cli]") {
                          &err) == 2);
   CHECK(has(err, "run.warmup = 20 must be below run.steps = 10"));
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("the 3-D slot's bad input: one line, exit 2, nothing written", "[config][srd3d]") {
+  CHECK(has(refusal({"box.lz=1"}), "box.lz = 1: a 3-D slot needs at least 3 cells"));
+  CHECK(has(refusal({"box.lz=2"}), "box.lz = 2: a 3-D slot needs at least 3 cells"));
+  CHECK(refusal({"box.lz=3"}).empty());
+  CHECK(has(refusal({"box.z_boundary=\"periodic\""}), "box.z_boundary is a 3-D key and this is a 2-D run"));
+  CHECK(has(refusal({"box.lz=4", "colloids.count=2", "colloids.diameter=5"}),
+            "colloids.diameter = 5 is larger than the depth box.lz = 4"));
+  CHECK(has(refusal({"box.lz=12", "colloids.count=2"}), "colloids in the 3-D slot (box.lz = 12) are not built yet"));
+  // Memory and particle count follow the volume, not the area.
+  Config c;
+  applySetting(c, "box.lz=10");
+  CHECK(solventParticleCount(c) == static_cast<std::size_t>(5 * 75 * 450 * 10));
+  CHECK(estimateMemory(c).solvent > 10.0 * 5 * 75 * 450 * 52);
+  // What does not run 3-D yet says so and writes nothing.
+  const fs::path out = fs::temp_directory_path() / ("clogsim-3d-run-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::string err;
+  CHECK(test::runClogsim("run -q --set box.lz=8 --set box.lx=10 --set box.ly=12 -o " + out.string(), nullptr, &err) ==
+        2);
+  CHECK(has(err, "the 3-D slot runs only in `clogsim bench srd` so far"));
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(test::runClogsim("bench srd --set box.lz=2 --steps 1", nullptr, &err) == 2);
+  CHECK(has(err, "box.lz = 2"));
+}
+
+TEST_CASE("bench srd runs the 3-D slot and prints its figures", "[cli][srd3d]") {
+  std::string out;
+  REQUIRE(test::runClogsim("bench srd --set box.lx=8 --set box.ly=10 --set box.lz=6 --set flow.mean_velocity=0.05 "
+                           "--steps 5 --warmup 1",
+                           &out, nullptr) == 0);
+  CHECK(has(out, "bench srd (3-D slot): box 8 x 10 x 6, x walls, z walls, 2400 particles"));
+  CHECK(has(out, "particle-steps/s:"));
+  CHECK(has(out, "cell rotations + thermostat + virtual particles"));
 }

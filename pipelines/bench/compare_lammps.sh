@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Compare clogsim's SRD solvent speed with LAMMPS's `fix srd` on the same
 # fluid (75 x 450 cells, 5 particles per cell, dt 0.1, random grid shift),
-# on 1 core and on 2 cores, and print both figures and their ratio.
+# on 1 core and on 2 cores, and print both figures and their ratio. With --3d,
+# the same for the 3-D fluid of in.pure3d (30 x 180 x 32 cells, 10 per cell).
 #
 # See pipelines/bench/README.md. Run with --help for the options.
 set -euo pipefail
@@ -9,12 +10,15 @@ shopt -s inherit_errexit  # let failures inside $(...) stop the script too
 
 usage() {
   cat <<'EOF'
-Usage: pipelines/bench/compare_lammps.sh [--steps N] [--repeat R] [--walls]
+Usage: pipelines/bench/compare_lammps.sh [--steps N] [--repeat R] [--walls] [--3d]
 
   --steps N    timed steps per run, for both codes (env NSTEPS, default 1000)
   --repeat R   run every case R times and keep the fastest (env REPEAT, default 1)
   --walls      also time clogsim in its production setup (no-slip walls in x,
                MBS thermostat) as an extra, not like-for-like, row
+               (with --3d: walls in x and z, the slot)
+  --3d         the 3-D fluid: in.pure3d against clogsim's 3-D slot solver
+               (box.lz = 32; 1.73 M particles)
   -h, --help   this text
 
 Environment:
@@ -35,6 +39,8 @@ source "${script_dir}/bench_lib.sh"
 nsteps="${NSTEPS:-1000}"
 repeat="${REPEAT:-1}"
 walls=0
+input=in.pure
+box_args=()  # clogsim's box for the input (the default config is in.pure's)
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -43,6 +49,8 @@ while [[ $# -gt 0 ]]; do
     --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
     --repeat=*) repeat="${1#*=}"; shift ;;
     --walls) walls=1; shift ;;
+    --3d) input=in.pure3d
+          box_args=(--set box.lx=30 --set box.ly=180 --set box.lz=32 --set solvent.density=10); shift ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument: $1" ;;
   esac
@@ -52,13 +60,13 @@ done
 [[ "$repeat" =~ ^[1-9][0-9]*$ ]] || die "--repeat / REPEAT must be a positive integer (got '$repeat')"
 
 # ---- locate everything, fail early and clearly -------------------------------
-bench_setup "$repo_root" in.pure
+bench_setup "$repo_root" "$input"
 
 # ---- helpers --------------------------------------------------------------------
 # lammps_once NP -> "<steps/s> <M particle-steps/s> <atoms>" from the last run.
 lammps_once() {
   local np="$1" out="$work/lammps.np$1.txt"
-  local cmd=("$lmp" -in "$ref_dir/in.pure" -var SORTF 1000 -var NSTEPS "$nsteps" -log none)
+  local cmd=("$lmp" -in "$ref_dir/$input" -var SORTF 1000 -var NSTEPS "$nsteps" -log none)
   if [[ "$np" -gt 1 ]]; then cmd=("$mpirun" "${mpi_flags[@]}" -np "$np" "${cmd[@]}"); fi
   # Run from a scratch folder so nothing is ever written next to the inputs.
   if ! (cd "$work" && OMP_NUM_THREADS=1 "${cmd[@]}") >"$out" 2>&1; then
@@ -75,9 +83,10 @@ lammps_once() {
 #       walls = the default production setup (walls in x, MBS thermostat)
 clogsim_once() {
   local threads="$1" mode="$2" out="$work/clogsim.$2.t$1.txt"
-  local cmd=("$clogsim" bench srd --threads "$threads" --steps "$nsteps" --warmup 100)
+  local cmd=("$clogsim" bench srd --threads "$threads" --steps "$nsteps" --warmup 100 "${box_args[@]}")
   if [[ "$mode" == bulk ]]; then
     cmd+=(--set box.x_boundary=periodic --set solvent.thermostat=none)
+    if [[ "$input" == in.pure3d ]]; then cmd+=(--set box.z_boundary=periodic); fi
   fi
   if ! "${cmd[@]}" >"$out" 2>&1; then
     echo "command: ${cmd[*]}" >&2
@@ -87,7 +96,7 @@ clogsim_once() {
       /^SRD steps\/s:/        { sps = $3 }
       /^particle-steps\/s:/   { mps = $2 }
       /^threads:/             { thr = $2 }
-      /^bench srd:/           { for (i = 1; i < NF; i++) if ($(i + 1) ~ /^particles/) n = $i }
+      /^bench srd/           { for (i = 1; i < NF; i++) if ($(i + 1) ~ /^particles/) n = $i }
       END {
         if (sps == "" || mps == "") { print "clogsim printed no speed lines" > "/dev/stderr"; exit 2 }
         if (thr != "" && thr != want) { printf "clogsim used %s threads, expected %s\n", thr, want > "/dev/stderr"; exit 2 }
@@ -118,9 +127,9 @@ report() {  # report LABEL "<steps/s> <Mps> <n>"
 # ---- run ------------------------------------------------------------------------
 echo "clogsim vs LAMMPS fix srd: $nsteps timed steps per run, best of $repeat"
 echo "  clogsim: $clogsim"
-echo "  LAMMPS:  $(command -v "$lmp"), input $ref_dir/in.pure (-var SORTF 1000)"
+echo "  LAMMPS:  $(command -v "$lmp"), input $ref_dir/$input (-var SORTF 1000)"
 echo "  mpirun:  $mpirun ${mpi_flags[*]:-} -np 2   ($ncores cores seen)"
-echo "  like-for-like clogsim line: --set box.x_boundary=periodic --set solvent.thermostat=none"
+echo "  like-for-like clogsim line: ${box_args[*]:-} --set box.x_boundary=periodic --set solvent.thermostat=none$([[ "$input" == in.pure3d ]] && echo ' --set box.z_boundary=periodic')"
 echo
 
 lmp1="$(best_of lammps_once 1)";       report "LAMMPS fix srd, 1 process" "$lmp1"

@@ -1,7 +1,9 @@
 #pragma once
 // The simulation box: Lx x Ly in units of the SRD cell size a0.
 // y (the flow direction) is always periodic; x is either bounded by two
-// no-slip walls at x = 0 and x = Lx or periodic (a bulk box).
+// no-slip walls at x = 0 and x = Lx or periodic (a bulk box). Lz > 0 makes
+// it the 3-D slot (geometry/Slot.h), Lz cells deep, with walls at z = 0 and
+// z = Lz or periodic in z; Lz = 0 is the 2-D capillary.
 #include <cmath>
 
 namespace clogsim {
@@ -12,11 +14,16 @@ struct Box {
   int lx = 75;   ///< cells across the capillary (x), a0
   int ly = 450;  ///< cells along the capillary (y, flow direction), a0
   XBoundary xBoundary = XBoundary::Walls;
+  int lz = 0;  ///< cells through the depth (z) of a 3-D slot; 0: a 2-D run
+  XBoundary zBoundary = XBoundary::Walls;  ///< 3-D only: walls at z = 0 and z = Lz, or periodic
 
   double widthX() const { return lx; }
   double lengthY() const { return ly; }
   bool walls() const { return xBoundary == XBoundary::Walls; }
   double area() const { return static_cast<double>(lx) * ly; }
+  bool threeD() const { return lz > 0; }
+  /// Cells of the box: Lx Ly in 2-D, Lx Ly Lz in 3-D.
+  double cells() const { return threeD() ? area() * lz : area(); }
 
   /// Wraps a coordinate into [0, L). Handles one or more periods.
   static double wrap(double u, double L) {

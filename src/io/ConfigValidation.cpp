@@ -26,9 +26,29 @@ std::string num(double v) {
   return std::string(buf, res.ptr);
 }
 
+// The 3-D slot: its depth, and what of clogsim takes it so far.
+void validateDepth(const Config& c) {
+  const Box& b = c.box;
+  require(b.lz == 0 || b.lz >= 3, "box.lz = " + std::to_string(b.lz) +
+                                      ": a 3-D slot needs at least 3 cells through its depth (or box.lz = 0 for a "
+                                      "2-D run)");
+  require(b.threeD() || b.zBoundary == XBoundary::Walls,
+          "box.z_boundary is a 3-D key and this is a 2-D run (box.lz = 0): set box.lz >= 3 or drop box.z_boundary");
+  if (!b.threeD()) return;
+  require(b.cells() <= 4.0e8, "box.lx * box.ly * box.lz is too large (at most 4e8 cells)");
+  const ColloidParams& p = c.colloids;
+  if (p.enabled()) {
+    require(p.diameter < b.lz, "colloids.diameter = " + num(p.diameter) + " is larger than the depth box.lz = " +
+                                   std::to_string(b.lz) + " of the slot");
+    throw ConfigError("colloids in the 3-D slot (box.lz = " + std::to_string(b.lz) +
+                      ") are not built yet: drop colloids.* or set box.lz = 0");
+  }
+}
+
 void validateBoxAndSolvent(const Config& c) {
+  validateDepth(c);
   require(c.box.area() <= 4.0e8, "box.lx * box.ly is too large (at most 4e8 cells)");
-  const double n = c.solvent.density * c.box.area();
+  const double n = c.solvent.density * c.box.cells();
   require(n >= 1.0, "solvent.density * box area gives no particle at all");
   require(n < 4.0e9, "too many solvent particles (at most 4e9)");
   // Streaming assumes a particle never crosses the whole channel in one step.

@@ -24,7 +24,7 @@ DrivingReport driving(const Config& c) {
 double bodyForce(const Config& c) { return driving(c).bodyForce; }
 
 std::size_t solventParticleCount(const Config& c) {
-  return static_cast<std::size_t>(std::llround(c.solvent.density * c.box.area()));
+  return static_cast<std::size_t>(std::llround(c.solvent.density * c.box.cells()));
 }
 
 std::size_t colloidCount(const Config& c) {

@@ -6,6 +6,7 @@
 
 #include "solvent/CellList.h"
 #include "solvent/SolventParticles.h"
+#include "solvent/Srd3d.h"
 #include "solvent/SrdCollision.h"
 
 namespace clogsim {
@@ -24,8 +25,14 @@ constexpr double kBytesPerNear = 8.0 * 8 + 2.0 * 4;
 
 MemoryEstimate estimateMemory(const Config& c) {
   MemoryEstimate m;
-  const double particles = c.solvent.density * c.box.area();
-  const double fixedCells = c.box.area(), collisionCells = (c.box.lx + 1.0) * c.box.ly;
+  const double particles = c.solvent.density * c.box.cells();
+  const double fixedCells = c.box.cells();
+  const double collisionCells = (c.box.lx + 1.0) * c.box.ly * (c.box.threeD() ? c.box.lz + 1.0 : 1.0);
+  if (c.box.threeD()) {  // Srd3d.h: six doubles, a cell index, the sort's order and scratch
+    m.solvent = particles * (static_cast<double>(SolventParticles3::bytesPerParticle()) + 12.0);
+    m.cells = collisionCells * static_cast<double>(Srd3dSolvent::bytesPerCell()) + fixedCells * 4.0;
+    return m;
+  }
   m.solvent = particles * static_cast<double>(SolventParticles::bytesPerParticle() + CellList::sortBytesPerParticle());
   m.cells = collisionCells * static_cast<double>(SrdCollision::bytesPerCell()) +
             fixedCells * static_cast<double>(CellList::sortBytesPerCell());

@@ -5,12 +5,16 @@
 
 #include "colloids/ColloidInsertion.h"
 #include "colloids/SolventRepulsion.h"
+#include "core/Errors.h"
 #include "core/Random.h"
 #include "core/StopSignal.h"
 
 namespace clogsim {
 
 State makeInitialState(const Config& config) {
+  if (config.box.threeD())
+    throw ConfigError("box.lz = " + std::to_string(config.box.lz) +
+                      ": the 3-D slot runs only in `clogsim bench srd` so far; set box.lz = 0 for a 2-D run");
   State s;
   s.config = config;
   const std::size_t n = solventParticleCount(config);

@@ -57,4 +57,34 @@ inline VirtualFill fillWallCell(double n, double M, double m, double kT, double 
   return f;
 }
 
+/// The 3-D slot's virtual particles of one wall-cut cell (Srd3d.h): the same
+/// rule with three components; the walls are at rest, so the mirror image of
+/// the reference fluid moves at -u_near in every component.
+struct VirtualFill3 {
+  double count = 0.0;
+  double px = 0.0, py = 0.0, pz = 0.0;  ///< summed momentum, m a0/t0
+};
+struct WallReference3 {
+  double ux = 0.0, uy = 0.0, uz = 0.0;  ///< a0/t0
+  double count = 0.0;
+};
+inline VirtualFill3 fillWallCell3(double n, double M, double m, double kT, Rng& rng,
+                                  const WallReference3* mirror = nullptr) {
+  VirtualFill3 f;
+  if (n >= M || n <= 0.0) return f;
+  f.count = M - n;
+  double sd = std::sqrt(f.count * m * kT);
+  double mx = 0.0, my = 0.0, mz = 0.0;
+  if (mirror && mirror->count > 0.0) {
+    mx = -mirror->ux;
+    my = -mirror->uy;
+    mz = -mirror->uz;
+    sd *= std::sqrt(std::max(0.0, 1.0 - f.count / mirror->count));
+  }
+  f.px = f.count * m * mx + sd * rng.normal();
+  f.py = f.count * m * my + sd * rng.normal();
+  f.pz = f.count * m * mz + sd * rng.normal();
+  return f;
+}
+
 }  // namespace clogsim

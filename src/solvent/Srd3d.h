@@ -1,0 +1,130 @@
+#pragma once
+// The SRD solvent of the 3-D slot (geometry/Slot.h), one collision interval
+// at a time:
+//   1. stream every particle over dt with the body force g along +y,
+//      bouncing back at the walls (Slot::stream), and bin it into the cell
+//      sums of the grid shifted by a random (sx, sy, sz) in [0, 1)^3;
+//   2. per cell, the centre-of-mass velocity u (with the virtual particles of
+//      a wall-cut cell), a rotation by +alpha or -alpha about an axis uniform
+//      on the sphere (Rotation3.h) and, every thermostat_interval steps, the
+//      Maxwell-Boltzmann scaling thermostat: the real particles' relative
+//      kinetic energy E about u is replaced by a draw kT G, G ~ Gamma of shape
+//      (3/2)(n - 1) in a bulk cell and (3/2) n (1 - 1/(n + n_virtual)) in a
+//      wall-cut one, so every velocity relative to u is scaled by sqrt(kT G / E);
+//   3. rotate every velocity, v' = u + s R (v - u) (inside advance(), in the
+//      next step's streaming pass);
+//   4. every sort_interval steps, re-order the particles by fixed cell.
+// Virtual wall particles fill a wall-cut cell (x and z walls, and the corner
+// cells cut by both) up to M with the rule of WallFiller.h (rest or mirror;
+// the mirror's reference fluid is the same column and layer in the
+// wall_mirror_rows rows on either side along y).
+//
+// Random numbers, a pure function of (seed, step, cell) as in 2-D: the grid
+// shift from Rng(seed, GridShift, step, 0) (three uniforms); per cell, one
+// Rng(seed, Collision, step, cell): word 0 bit 0 the sign (set: +alpha), then
+// two uniforms for the axis, then the thermostat's Gamma draw; the virtual
+// particles from Rng(seed, WallFill, step, cell).
+//
+// Determinism: particles are binned in kChunks fixed contiguous chunks, each
+// into its own cell sums, added in chunk order; every other pass is per cell
+// or per particle. The result is bitwise the same on any number of threads.
+//
+// 2-D runs do not come here: their solver (SrdCollision, sim/Integrator) is
+// unchanged, and so are their numbers.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/PhaseClock.h"
+#include "geometry/Slot.h"
+#include "solvent/SolventParams.h"
+
+namespace clogsim {
+
+/// The 3-D solvent as a structure of arrays (positions a0, velocities a0/t0).
+struct SolventParticles3 {
+  std::vector<double> x, y, z, vx, vy, vz;
+  std::vector<std::uint32_t> cell;  ///< scratch: collision cell of this step
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n) {
+    for (auto* a : {&x, &y, &z, &vx, &vy, &vz}) a->resize(n);
+    cell.resize(n);
+  }
+  static constexpr std::size_t bytesPerParticle() { return 6 * sizeof(double) + sizeof(std::uint32_t); }
+};
+
+class Srd3dSolvent {
+ public:
+  static constexpr int kChunks = 2;
+
+  /// A slot filled with round(M V) particles uniform in it, velocities as
+  /// params.initialVelocities says at kT, total momentum zero. g is the body
+  /// force along +y, a0/t0^2. Throws ConfigError for an impossible box.
+  Srd3dSolvent(const SlotBox& box, const SolventParams& params, double g, std::uint64_t seed);
+
+  /// Advances by one collision interval.
+  void step() { advance(1); }
+  /// Advances by `steps` collision intervals. Within the loop, the rotation
+  /// of one step is applied in the next step's streaming pass (one pass over
+  /// the particles less per step, the same arithmetic, the same bits); on
+  /// return every velocity is rotated.
+  void advance(std::int64_t steps);
+
+  const Slot& slot() const { return slot_; }
+  const SolventParams& params() const { return params_; }
+  SolventParticles3& particles() { return p_; }
+  const SolventParticles3& particles() const { return p_; }
+  std::uint64_t stepsDone() const { return step_; }
+  double bodyForce() const { return g_; }
+  GridShift3 gridShift(std::uint64_t step) const;
+
+  /// Bytes held per particle: its arrays, the cell sums and rotations, the sort's scratch.
+  double bytesPerParticle() const;
+  /// Bytes held per collision cell: the chunks' sums and the rotation.
+  static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(Sums) + sizeof(Rotation); }
+  /// Wall time per phase since construction, in step order: (name, seconds).
+  std::vector<std::pair<std::string, double>> phaseSeconds() const;
+
+ private:
+  struct Sums {
+    double n, px, py, pz, v2;  // count, velocity sum, sum of v^2
+  };
+  // v' = u + a w + b (q x w) + q (q . w), w = v - u: Rodrigues' formula with
+  // q = n sqrt(s (1 - cos alpha)), a = s cos alpha, b = +-s sin alpha / |q|
+  // (s: the thermostat's factor). One cache line per cell.
+  struct alignas(64) Rotation {
+    double ux, uy, uz, qx, qy, qz, a, b;
+  };
+  static void rotateParticle(const Rotation& r, double& vx, double& vy, double& vz) {
+    const double wx = vx - r.ux, wy = vy - r.uy, wz = vz - r.uz;
+    const double qw = r.qx * wx + r.qy * wy + r.qz * wz;
+    const double cx = r.qy * wz - r.qz * wy, cy = r.qz * wx - r.qx * wz, cz = r.qx * wy - r.qy * wx;
+    vx = r.ux + r.a * wx + r.b * cx + r.qx * qw;
+    vy = r.uy + r.a * wy + r.b * cy + r.qy * qw;
+    vz = r.uz + r.a * wz + r.b * cz + r.qz * qw;
+  }
+  template <bool kRotateFirst>
+  void streamAndBin(const GridShift3& s);
+  void computeRotations();
+  void zeroSums();
+  void rotatePending();
+  Rotation cellRotation(std::size_t c, bool thermostat, double cosA, double sinA) const;
+  void sortByCell();
+
+  Slot slot_;
+  SolventParams params_;
+  double g_;
+  std::uint64_t seed_;
+  std::uint64_t step_ = 0;
+  bool pending_ = false;  // rot_ still has to be applied to the velocities
+  SolventParticles3 p_;
+  std::vector<Sums> sums_[kChunks];
+  std::vector<Rotation> rot_;
+  std::vector<std::uint32_t> order_, start_;
+  std::vector<double> scratch_;
+  enum Phase : std::size_t { kRotateStreamBin, kStreamBin, kCells, kRotate, kSort, kPhases };
+  PhaseClock clock_{kPhases};
+};
+
+}  // namespace clogsim
