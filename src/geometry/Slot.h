@@ -80,6 +80,33 @@ class Slot {
     vy += g * t;
   }
 
+  /// stream() for the particles [0, n) of the arrays, in two passes with the
+  /// same arithmetic: a pass the compiler vectorises moves every particle
+  /// that reaches no wall and wraps by at most one period (nearly all), then
+  /// stream() moves the rest. `scratch` holds n flags.
+  void streamBlock(double* x, double* y, double* z, double* vx, double* vy, double* vz, std::size_t n, double dt,
+                   double g, std::uint8_t* scratch) const {
+    const double lx = lx_, ly = ly_, lz = lz_;
+    const bool wx = box_.wallsX, wz = box_.wallsZ;
+    for (std::size_t i = 0; i < n; ++i) {  // vectorised: selects, no branches
+      const double xn = x[i] + vx[i] * dt, zn = z[i] + vz[i] * dt;
+      const double yn = y[i] + vy[i] * dt + 0.5 * g * dt * dt;  // as stream() writes it
+      const double xw = xn >= lx ? xn - lx : (xn < 0.0 ? xn + lx : xn);
+      const double yw = yn >= ly ? yn - ly : (yn < 0.0 ? yn + ly : yn);
+      const double zw = zn >= lz ? zn - lz : (zn < 0.0 ? zn + lz : zn);
+      const bool xok = wx ? (xn >= 0.0 && xn <= lx) : (xw >= 0.0 && xw < lx);
+      const bool zok = wz ? (zn >= 0.0 && zn <= lz) : (zw >= 0.0 && zw < lz);
+      const bool ok = xok && zok && yw >= 0.0 && yw < ly;
+      scratch[i] = static_cast<std::uint8_t>(!ok);
+      x[i] = ok ? (wx ? xn : xw) : x[i];
+      z[i] = ok ? (wz ? zn : zw) : z[i];
+      y[i] = ok ? yw : y[i];
+      vy[i] = ok ? vy[i] + g * dt : vy[i];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (scratch[i]) stream(x[i], y[i], z[i], vx[i], vy[i], vz[i], dt, g);
+  }
+
   // ---- the collision grid ----------------------------------------------------
 
   int columns() const { return ncx_; }  ///< cells along x: Lx + 1 with walls, Lx periodic

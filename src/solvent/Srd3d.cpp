@@ -32,7 +32,7 @@ void checkBox(const SlotBox& box, const SolventParams& params) {
 }  // namespace
 
 Srd3dSolvent::Srd3dSolvent(const SlotBox& box, const SolventParams& params, double g, std::uint64_t seed)
-    : slot_(box), params_(params), g_(g), seed_(seed) {
+    : slot_(box), params_(params), g_(g), seed_(seed), key_(Rng::key(seed)) {
   checkBox(box, params);
   const auto n = static_cast<std::size_t>(std::llround(params.density * box.volume()));
   p_.resize(n);
@@ -82,66 +82,60 @@ void Srd3dSolvent::advance(std::int64_t steps) {
   for (std::int64_t k = 0; k < steps; ++k) {
     const GridShift3 s = gridShift(step_);
     clock_.start();
-    if (pending_) {
-      streamAndBin<true>(s);  // the previous step's rotation first
-      clock_.lap(kRotateStreamBin);
-    } else {
-      streamAndBin<false>(s);
-      clock_.lap(kStreamBin);
-    }
+    streamAndBin(s);
+    clock_.lap(kStreamBin);
     computeRotations();
-    zeroSums();
-    pending_ = true;
     clock_.lap(kCells);
+    rotateAndZero();
+    clock_.lap(kRotate);
     ++step_;
     if (params_.sortInterval > 0 && step_ % static_cast<std::uint64_t>(params_.sortInterval) == 0) {
-      rotatePending();  // the sort overwrites the cells the rotation needs
-      clock_.lap(kRotate);
       sortByCell();
       clock_.lap(kSort);
     }
   }
-  clock_.start();
-  rotatePending();
-  clock_.lap(kRotate);
 }
 
-template <bool kRotateFirst>
 void Srd3dSolvent::streamAndBin(const GridShift3& s) {
+  // Blocks of kBlock particles: stream (Slot::streamBlock), then the cells (a
+  // loop the compiler vectorises), then the sums in particle order.
+  constexpr std::size_t kBlock = 256;
   const std::size_t n = p_.size();
   const double dt = params_.dt, g = g_;
-  const Rotation* rot = rot_.data();
 #pragma omp parallel for schedule(static, 1)
   for (int k = 0; k < kChunks; ++k) {
     std::size_t b, e;
     chunkRange(k, n, b, e);
     Sums* sums = sums_[k].data();
-    for (std::size_t i = b; i < e; ++i) {
-      if constexpr (kRotateFirst) rotateParticle(rot[p_.cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
-      slot_.stream(p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], dt, g);
-      const std::uint32_t c = slot_.cellOf(p_.x[i], p_.y[i], p_.z[i], s);
-      p_.cell[i] = c;
-      Sums& a = sums[c];
-      const double vx = p_.vx[i], vy = p_.vy[i], vz = p_.vz[i];
-      a.n += 1.0;
-      a.px += vx;
-      a.py += vy;
-      a.pz += vz;
-      a.v2 += vx * vx + vy * vy + vz * vz;
+    std::uint8_t flags[kBlock];
+    double *x = p_.x.data(), *y = p_.y.data(), *z = p_.z.data();
+    double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data();
+    std::uint32_t* cell = p_.cell.data();
+    for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
+      const std::size_t len = std::min(kBlock, e - b0);
+      slot_.streamBlock(x + b0, y + b0, z + b0, vx + b0, vy + b0, vz + b0, len, dt, g, flags);
+      for (std::size_t i = b0; i < b0 + len; ++i) cell[i] = slot_.cellOf(x[i], y[i], z[i], s);
+      for (std::size_t i = b0; i < b0 + len; ++i) {
+        Sums& a = sums[cell[i]];
+        a.n += 1.0;
+        a.px += vx[i];
+        a.py += vy[i];
+        a.pz += vz[i];
+        a.v2 += vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+      }
     }
   }
 }
 
-Srd3dSolvent::Rotation Srd3dSolvent::cellRotation(std::size_t c, bool thermostat, double cosA,
+Srd3dSolvent::Rotation Srd3dSolvent::cellRotation(int ix, int iy, int iz, bool thermostat, double cosA,
                                                   double sinA) const {
+  const std::size_t c = slot_.cellIndex(ix, iy, iz);
   Sums t = sums_[0][c];
   for (int k = 1; k < kChunks; ++k) {
     const Sums& o = sums_[k][c];
     t = {t.n + o.n, t.px + o.px, t.py + o.py, t.pz + o.pz, t.v2 + o.v2};
   }
   const double m = params_.mass, kT = params_.kT, M = params_.density;
-  int ix, iy, iz;
-  slot_.cellCoordinates(c, ix, iy, iz);
   VirtualFill3 v;
   if (params_.virtualWallParticles && slot_.wallCut(ix, iz) && t.n > 0.0) {
     WallReference3 ref;
@@ -165,12 +159,12 @@ Srd3dSolvent::Rotation Srd3dSolvent::cellRotation(std::size_t c, bool thermostat
   }
   const double mass = t.n + v.count > 0.0 ? (t.n + v.count) * m : m;
   const double ux = (t.px * m + v.px) / mass, uy = (t.py * m + v.py) / mass, uz = (t.pz * m + v.pz) / mass;
-  Rng rng(seed_, RngStream::Collision, step_, static_cast<std::uint32_t>(c));
-  const double sign = (rng.u32() & 1u) ? 1.0 : -1.0;
-  const double u1 = rng.uniform(), u2 = rng.uniform();
-  const Vec3 axis = uniformAxis(u1, u2);
+  const auto words = Rng::block(Rng::counter(RngStream::Collision, step_, static_cast<std::uint32_t>(c), 0), key_);
+  const double sign = (words.v[0] & 1u) ? 1.0 : -1.0;
+  const Vec3 axis = uniformAxis(Rng::unitOpen(words.v[1]), Rng::unitOpen(words.v[2]));
   double scale = 1.0;
   if (thermostat && t.n > 1.0) {
+    Rng rng(seed_, RngStream::Collision, step_, static_cast<std::uint32_t>(c), 1);
     const double e = 0.5 * m * (t.v2 - 2.0 * (ux * t.px + uy * t.py + uz * t.pz) + t.n * (ux * ux + uy * uy + uz * uz));
     const double shape = 1.5 * (v.count > 0.0 ? t.n * (1.0 - 1.0 / (t.n + v.count)) : t.n - 1.0);
     if (e > 0.0) scale = std::sqrt(kT * rng.gamma(shape) / e);
@@ -183,30 +177,35 @@ void Srd3dSolvent::computeRotations() {
   const double alpha = units::degToRad(params_.alphaDeg), cosA = std::cos(alpha), sinA = std::sin(alpha);
   const bool thermostat = params_.thermostat == Thermostat::MaxwellBoltzmannScaling &&
                           step_ % static_cast<std::uint64_t>(params_.thermostatInterval) == 0;
-  const auto ncell = static_cast<std::ptrdiff_t>(slot_.cellCount());
+  const int ncx = slot_.columns(), rows = slot_.rows();
+  const auto lines = static_cast<std::ptrdiff_t>(rows) * slot_.layers();  // rows of cells along x, no divisions inside
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t c = 0; c < ncell; ++c) {
-    bool empty = true;
-    for (const auto& chunk : sums_) empty = empty && chunk[c].n == 0.0;
-    if (!empty) rot_[c] = cellRotation(static_cast<std::size_t>(c), thermostat, cosA, sinA);
+  for (std::ptrdiff_t line = 0; line < lines; ++line) {
+    const int iy = static_cast<int>(line % rows), iz = static_cast<int>(line / rows);
+    const std::size_t c0 = static_cast<std::size_t>(line) * static_cast<std::size_t>(ncx);
+    for (int ix = 0; ix < ncx; ++ix) {
+      bool empty = true;
+      for (const auto& chunk : sums_) empty = empty && chunk[c0 + ix].n == 0.0;
+      if (!empty) rot_[c0 + ix] = cellRotation(ix, iy, iz, thermostat, cosA, sinA);
+    }
   }
 }
 
-void Srd3dSolvent::rotatePending() {
-  if (!pending_) return;
+void Srd3dSolvent::rotateAndZero() {
+  // Measured (2026-12-21): fusing this pass into the next step's streaming
+  // pass, which saves one read and write of the velocities, was 20-30 %
+  // slower on 2 threads (26-28 against 34-39 M particle-steps/s).
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  const Rotation* rot = rot_.data();
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) rotateParticle(rot[p_.cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
-  pending_ = false;
-}
-
-void Srd3dSolvent::zeroSums() {
   const auto ncell = static_cast<std::ptrdiff_t>(slot_.cellCount());
+  const Rotation* rot = rot_.data();
 #pragma omp parallel
-  for (auto& chunk : sums_) {  // ready for the next step's sums
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) rotateParticle(rot[p_.cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
+    for (auto& chunk : sums_) {  // ready for the next step's sums
 #pragma omp for schedule(static) nowait
-    for (std::ptrdiff_t c = 0; c < ncell; ++c) chunk[c] = Sums{0, 0, 0, 0, 0};
+      for (std::ptrdiff_t c = 0; c < ncell; ++c) chunk[c] = Sums{0, 0, 0, 0, 0};
+    }
   }
 }
 
@@ -241,10 +240,9 @@ double Srd3dSolvent::bytesPerParticle() const {
 }
 
 std::vector<std::pair<std::string, double>> Srd3dSolvent::phaseSeconds() const {
-  return {{"rotate (last step's) + stream + bin, one pass", clock_.seconds(kRotateStreamBin)},
-          {"stream + bin (first step of a call)", clock_.seconds(kStreamBin)},
+  return {{"stream + bin (one pass)", clock_.seconds(kStreamBin)},
           {"cell rotations + thermostat + virtual particles", clock_.seconds(kCells)},
-          {"rotate (before a sort and at the end of a call)", clock_.seconds(kRotate)},
+          {"rotate", clock_.seconds(kRotate)},
           {"sort", clock_.seconds(kSort)}};
 }
 

@@ -11,8 +11,7 @@
 //      kinetic energy E about u is replaced by a draw kT G, G ~ Gamma of shape
 //      (3/2)(n - 1) in a bulk cell and (3/2) n (1 - 1/(n + n_virtual)) in a
 //      wall-cut one, so every velocity relative to u is scaled by sqrt(kT G / E);
-//   3. rotate every velocity, v' = u + s R (v - u) (inside advance(), in the
-//      next step's streaming pass);
+//   3. rotate every velocity, v' = u + s R (v - u);
 //   4. every sort_interval steps, re-order the particles by fixed cell.
 // Virtual wall particles fill a wall-cut cell (x and z walls, and the corner
 // cells cut by both) up to M with the rule of WallFiller.h (rest or mirror;
@@ -20,10 +19,11 @@
 // wall_mirror_rows rows on either side along y).
 //
 // Random numbers, a pure function of (seed, step, cell) as in 2-D: the grid
-// shift from Rng(seed, GridShift, step, 0) (three uniforms); per cell, one
-// Rng(seed, Collision, step, cell): word 0 bit 0 the sign (set: +alpha), then
-// two uniforms for the axis, then the thermostat's Gamma draw; the virtual
-// particles from Rng(seed, WallFill, step, cell).
+// shift from Rng(seed, GridShift, step, 0) (three uniforms); per cell, the
+// Philox block (Collision, step, cell, 0): bit 0 of word 0 the sign (set:
+// +alpha), words 1 and 2 the axis (Rng::unitOpen each); the thermostat's
+// Gamma draw from Rng(seed, Collision, step, cell, 1); the virtual particles
+// from Rng(seed, WallFill, step, cell).
 //
 // Determinism: particles are binned in kChunks fixed contiguous chunks, each
 // into its own cell sums, added in chunk order; every other pass is per cell
@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "core/PhaseClock.h"
+#include "core/Random.h"
 #include "geometry/Slot.h"
 #include "solvent/SolventParams.h"
 
@@ -65,10 +66,7 @@ class Srd3dSolvent {
 
   /// Advances by one collision interval.
   void step() { advance(1); }
-  /// Advances by `steps` collision intervals. Within the loop, the rotation
-  /// of one step is applied in the next step's streaming pass (one pass over
-  /// the particles less per step, the same arithmetic, the same bits); on
-  /// return every velocity is rotated.
+  /// Advances by `steps` collision intervals.
   void advance(std::int64_t steps);
 
   const Slot& slot() const { return slot_; }
@@ -104,26 +102,24 @@ class Srd3dSolvent {
     vy = r.uy + r.a * wy + r.b * cy + r.qy * qw;
     vz = r.uz + r.a * wz + r.b * cz + r.qz * qw;
   }
-  template <bool kRotateFirst>
   void streamAndBin(const GridShift3& s);
   void computeRotations();
-  void zeroSums();
-  void rotatePending();
-  Rotation cellRotation(std::size_t c, bool thermostat, double cosA, double sinA) const;
+  void rotateAndZero();
+  Rotation cellRotation(int ix, int iy, int iz, bool thermostat, double cosA, double sinA) const;
   void sortByCell();
 
   Slot slot_;
   SolventParams params_;
   double g_;
   std::uint64_t seed_;
+  Rng::Engine::key_type key_;
   std::uint64_t step_ = 0;
-  bool pending_ = false;  // rot_ still has to be applied to the velocities
   SolventParticles3 p_;
   std::vector<Sums> sums_[kChunks];
   std::vector<Rotation> rot_;
   std::vector<std::uint32_t> order_, start_;
   std::vector<double> scratch_;
-  enum Phase : std::size_t { kRotateStreamBin, kStreamBin, kCells, kRotate, kSort, kPhases };
+  enum Phase : std::size_t { kStreamBin, kCells, kRotate, kSort, kPhases };
   PhaseClock clock_{kPhases};
 };
 
