@@ -9,6 +9,8 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <sstream>
+#include <fstream>
 
 #include "TestSupport.h"
 #include "colloids/ColloidInsertion.h"
@@ -274,13 +276,46 @@ TEST_CASE("the 3-D slot's bad input: one line, exit 2, nothing written", "[confi
   const fs::path out = fs::temp_directory_path() / ("clogsim-3d-run-" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::string err;
-  CHECK(test::runClogsim("run -q --set box.lz=8 --set box.lx=10 --set box.ly=12 -o " + out.string(), nullptr, &err) ==
-        2);
-  CHECK(has(err, "the 3-D slot runs only in `clogsim bench srd` so far"));
+  CHECK(test::runClogsim("measure k0 --set box.lz=8 --set box.lx=10 --set box.ly=12 --set flow.mean_velocity=0.1",
+                         nullptr, &err) == 2);
+  CHECK(has(err, "of the 3-D slot only its solvent runs so far"));
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
-  CHECK_FALSE(fs::exists(out));
+  for (const char* bad : {" --set flow.peclet=5 --set flow.colloid_diffusion=0.05",
+                          " --set box.x_boundary=\"periodic\" --set box.z_boundary=\"periodic\" --set flow.mean_velocity=0.1",
+                          " --set output.frame_interval=100", " --set colloids.count=2"}) {
+    CHECK(test::runClogsim("run -q --set box.lz=8 --set box.lx=10 --set box.ly=12 -o " + out.string() + bad, nullptr,
+                           &err) == 2);
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+  }
   CHECK(test::runClogsim("bench srd --set box.lz=2 --steps 1", nullptr, &err) == 2);
   CHECK(has(err, "box.lz = 2"));
+}
+
+TEST_CASE("clogsim run of a 3-D slot: its folder, time series and summary", "[cli][srd3d]") {
+  const fs::path out = fs::temp_directory_path() / ("clogsim-3d-slot-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::string text;
+  REQUIRE(test::runClogsim("run --set box.lx=10 --set box.ly=16 --set box.lz=6 --set solvent.density=10 "
+                           "--set flow.mean_velocity=0.1 --set run.steps=1200 --set output.interval=20 "
+                           "--set output.vtk_interval=600 -o " + out.string(),
+                           &text, nullptr) == 0);
+  for (const char* f : {"config.toml", "timeseries.csv", "summary.txt", "fields.pvd", "fields/fields_000000000600.vti",
+                        "fields/fields_000000001200.vti"})
+    CHECK(fs::exists(out / f));
+  CHECK(has(text, "1200 steps of the 3-D slot"));
+  // The flow has settled after the first half (slowest mode ~1 t0 at depth 6):
+  // its mean is the series solution's to within the 3-D wall slip and noise.
+  const auto at = text.find("mean velocity ");
+  REQUIRE(at != std::string::npos);
+  const double mean = std::stod(text.substr(at + 14));
+  CHECK(mean == Approx(0.1).epsilon(0.08));
+  // The config in the folder is the run's: it says box.lz.
+  std::ifstream cfg(out / "config.toml");
+  std::stringstream ss;
+  ss << cfg.rdbuf();
+  CHECK(has(ss.str(), "lz = 6"));
+  fs::remove_all(out);
 }
 
 TEST_CASE("bench srd runs the 3-D slot and prints its figures", "[cli][srd3d]") {

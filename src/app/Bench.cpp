@@ -15,10 +15,7 @@
 #include "io/ConfigValidation.h"
 #include "sim/ColloidVacf.h"
 #include "sim/Simulation.h"
-#include "solvent/Srd3d.h"
-#include "solvent/SrdTheory.h"
-#include "core/Errors.h"
-#include "core/Units.h"
+#include "sim/SlotRun.h"
 
 namespace clogsim {
 namespace {
@@ -59,26 +56,11 @@ void printBandwidthFraction(double bytesPerParticleStep, double particleStepsPer
               dram.gbPerSecond * 1e9 / bytesPerParticleStep / 1e6, cache.gbPerSecond * 1e9 / bytesPerParticleStep / 1e6);
 }
 
-/// The body force of a 3-D slot: flow.body_force as stated, or the one that
-/// gives the clean slot flow.mean_velocity with the analytic 3-D viscosity.
-double slotBodyForce(const Config& c, const Slot& slot) {
-  if (c.flow.peclet > 0.0)
-    throw ConfigError("flow.peclet needs colloids, which the 3-D slot does not have yet: drive it with "
-                      "flow.body_force or flow.mean_velocity");
-  if (c.flow.meanVelocity == 0.0) return c.flow.bodyForce;
-  if (!slot.wallsX() && !slot.wallsZ())
-    throw ConfigError("flow.mean_velocity needs walls (box.x_boundary or box.z_boundary = walls): a periodic box "
-                      "has no steady flow");
-  const SolventParams& s = c.solvent;
-  const double nu = srd_theory::kinematicViscosity3d(s.density, s.kT, s.mass, s.dt, units::degToRad(s.alphaDeg));
-  return c.flow.meanVelocity / slot.cleanMeanVelocity(1.0, nu);
-}
-
 /// bench srd on a 3-D slot (box.lz > 0): the solver of solvent/Srd3d.h.
 int benchSrd3d(const Config& config, const BenchOptions& options) {
   const Box& b = config.box;
-  const SlotBox box{b.lx, b.ly, b.lz, b.walls(), b.zBoundary == XBoundary::Walls};
-  Srd3dSolvent srd(box, config.solvent, slotBodyForce(config, Slot(box)), config.run.seed);
+  const SlotBox box = slotBoxOf(config);
+  Srd3dSolvent srd(box, config.solvent, slotBodyForce(config), config.run.seed);
   const std::size_t n = srd.particles().size();
   std::printf("%s\n", versionString().c_str());
   std::printf("bench srd (3-D slot): box %d x %d x %d, x %s, z %s, %zu particles (M = %g), alpha %g deg, thermostat "

@@ -14,16 +14,21 @@
 #include "core/Files.h"
 #include "core/SystemMemory.h"
 #include "core/Threads.h"
+#include "core/Errors.h"
 #include "io/Checkpoint.h"
+#include "io/ConfigFile.h"
 #include "io/ConfigKeys.h"
+#include "io/PvdIndex.h"
 #include "io/Restart.h"
 #include "io/RunRecord.h"
 #include "sim/MemoryEstimate.h"
 #include "sim/Simulation.h"
+#include "sim/SlotRun.h"
 #include "study/PhysicalUnits.h"
 #include "vtkio/VtkColloidWriter.h"
 #include "vtkio/VtkDepositWriter.h"
 #include "vtkio/VtkFieldWriter.h"
+#include "vtkio/VtkSlotWriter.h"
 #ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
 #include "FrameWriter.h"
 #endif
@@ -167,6 +172,50 @@ void printResult(const Simulation& sim, const RunSummary& s, const std::string& 
               vtk && colloids ? ",colloids.pvd,colloids/,deposits.pvd,deposits/" : "");
 }
 
+// A 3-D slot (box.lz > 0): its solvent run (sim/SlotRun.h) with the 3-D
+// field series; colloids, checkpoints, restart, frames and Catalyst are not
+// built for it yet, and are refused before anything is written.
+int slotRun(const RunOptions& o, std::string& dir) {
+  const Config config = checkedNewRun(o, dir);
+  if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take a 3-D slot (box.lz > 0) yet");
+  if (config.output.frameInterval > 0)
+    throw ConfigError("output.frame_interval: frames of a 3-D slot (box.lz > 0) are not built yet; set it to 0");
+  slotBodyForce(config);  // its errors before the folder is touched
+  prepareOutputDirectory(dir);
+  for (const char* old : {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits",
+                          "deposits.pvd", "units.toml", "coverage.csv", "profile.csv", "summary.txt", "timeseries.csv"})
+    fs::remove_all(fs::path(dir) / old);
+  fs::create_directories(fs::path(dir) / "fields");
+  writeFileAtomic((fs::path(dir) / "config.toml").string(), provenanceComment() + "\n" + toToml(config));
+  PvdIndex index((fs::path(dir) / "fields.pvd").string());
+  SlotFieldOutput out;
+  out.path = [&](std::uint64_t step) { return (fs::path(dir) / "fields" / PvdIndex::fileName("fields", step, "vti")).string(); };
+  out.write = [&](const SlotFields& f, std::uint64_t step, const std::string& path) {
+    writeSlotFieldFile(f, config, step, path);
+  };
+  out.listed = [&](std::uint64_t step) {
+    index.add(step, static_cast<double>(step) * config.solvent.dt, "fields/" + PvdIndex::fileName("fields", step, "vti"));
+  };
+  const ProgressMode mode = config.run.progress;
+  const bool progress = !o.quiet && (mode == ProgressMode::Always || o.progress ||
+                                     (mode == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
+  const SlotRunResult r = runSlot(config, dir, out, progress);
+  if (r.stoppedBySignal) {
+    std::fprintf(stderr, "clogsim: stopped by signal %d after %lld steps; the output so far is in %s (3-D runs have "
+                         "no checkpoints yet)\n", r.stoppedBySignal, static_cast<long long>(r.steps), dir.c_str());
+    return exit_code::signalled(r.stoppedBySignal);
+  }
+  if (!o.quiet) {
+    std::printf("%s: %lld steps of the 3-D slot in %.1f s\n", dir.c_str(), static_cast<long long>(r.steps), r.seconds);
+    std::printf("mean velocity %.5g a0/t0 (%lld rows of the second half), clean slot (series solution) %.5g "
+                "(%+.2f %%)\n", r.meanVelocity, static_cast<long long>(r.averagedRows), r.cleanMeanVelocity,
+                r.cleanMeanVelocity != 0.0 ? 100.0 * (r.meanVelocity / r.cleanMeanVelocity - 1.0) : 0.0);
+    std::printf("output: %s/{config.toml,timeseries.csv,summary.txt%s}\n", dir.c_str(),
+                config.output.vtkInterval > 0 ? ",fields.pvd,fields/" : "");
+  }
+  return exit_code::kOk;
+}
+
 class RunCommand : public Command {
  public:
   explicit RunCommand(CLI::App& app) {
@@ -192,6 +241,7 @@ class RunCommand : public Command {
   int run() override {
     if (o_.check) return checkOnly(o_);
     std::string dir = o_.output;
+    if (o_.restart.empty() && resolveConfig(o_.common).box.threeD()) return slotRun(o_, dir);
     std::unique_ptr<Simulation> sim = o_.restart.empty() ? newRun(o_, dir) : continuedRun(o_, dir);
     addOutputs(*sim, dir, o_.catalystScripts);
     const ProgressMode mode = sim->state().config.run.progress;

@@ -178,7 +178,7 @@ std::vector<Key> makeKeys() {
       choice("box.x_boundary", &C::box, &Box::xBoundary, kXBoundary,
              "walls: no-slip walls at x = 0 and x = lx; periodic: bulk box"),
       integer("box.lz", &C::box, &Box::lz, "a0", closed(0, 100000),
-              "cells through the depth (z) of the 3-D slot; 0: a 2-D run (3-D runs: clogsim bench srd only, so far)"),
+              "cells through the depth (z) of the 3-D slot; 0: a 2-D run (3-D: the solvent only, in clogsim run and bench srd)"),
       choice("box.z_boundary", &C::box, &Box::zBoundary, kXBoundary,
              "3-D only: walls: no-slip walls at z = 0 and z = lz; periodic"),
       number("solvent.density", &C::solvent, &SolventParams::density, "1/a0^2", aboveZero(1000),

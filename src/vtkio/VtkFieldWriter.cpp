@@ -11,23 +11,6 @@
 #include "core/Files.h"
 
 namespace clogsim {
-namespace {
-
-void addCellArray(vtkImageData* img, const char* name, const std::vector<const std::vector<double>*>& comps) {
-  vtkNew<vtkFloatArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(3 == comps.size() ? 3 : static_cast<int>(comps.size()));
-  const std::size_t n = comps[0]->size();
-  a->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  float* out = a->GetPointer(0);
-  const std::size_t nc = comps.size();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < nc; ++k)
-      out[i * nc + k] = comps[k] ? static_cast<float>((*comps[k])[i]) : 0.0f;
-  img->GetCellData()->AddArray(a);
-}
-
-}  // namespace
 
 VtkFieldWriter::VtkFieldWriter(const Config& config)
     : interval_(config.output.vtkInterval),
@@ -54,11 +37,11 @@ void VtkFieldWriter::writeFile(const State& s, const std::string& path) const {
   img->SetDimensions(f.nx + 1, f.ny + 1, 1);  // points: cells are nx x ny
   img->SetOrigin(0.0, 0.0, 0.0);
   img->SetSpacing(1.0, 1.0, 1.0);
-  addCellArray(img, "velocity", {&f.vx, &f.vy, nullptr});
-  addCellArray(img, "speed", {&f.speed});
-  addCellArray(img, "density", {&f.density});
-  addCellArray(img, "temperature", {&f.temperature});
-  addCellArray(img, "vorticity", {&f.vorticity});
+  vtkseries::addCellArray(img, "velocity", {&f.vx, &f.vy, nullptr});
+  vtkseries::addCellArray(img, "speed", {&f.speed});
+  vtkseries::addCellArray(img, "density", {&f.density});
+  vtkseries::addCellArray(img, "temperature", {&f.temperature});
+  vtkseries::addCellArray(img, "vorticity", {&f.vorticity});
   img->GetCellData()->SetActiveVectors("velocity");
   img->GetCellData()->SetActiveScalars("speed");
 

@@ -3,10 +3,13 @@
 #include "vtkio/VtkSeries.h"
 
 #include <unistd.h>
+#include <vtkCellData.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
@@ -32,6 +35,21 @@ void addFieldString(vtkFieldData* fd, const char* name, const std::string& value
   a->InsertNextValue(value);
   fd->AddArray(a);
 }
+
+void addCellArray(vtkImageData* img, const char* name, const std::vector<const std::vector<double>*>& comps) {
+  vtkNew<vtkFloatArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(static_cast<int>(comps.size()));
+  const std::size_t n = comps[0]->size();
+  a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  float* out = a->GetPointer(0);
+  const std::size_t nc = comps.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < nc; ++k)
+      out[i * nc + k] = comps[k] ? static_cast<float>((*comps[k])[i]) : 0.0f;
+  img->GetCellData()->AddArray(a);
+}
+
 
 void addFieldDouble(vtkFieldData* fd, const char* name, double value) {
   vtkNew<vtkDoubleArray> a;

@@ -14,12 +14,14 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/PvdIndex.h"
 #include "sim/State.h"
 
 class vtkDataObject;
 class vtkFieldData;
+class vtkImageData;
 class vtkXMLWriter;
 
 namespace clogsim {
@@ -27,6 +29,8 @@ namespace clogsim {
 namespace vtkseries {
 
 void addFieldString(vtkFieldData* fd, const char* name, const std::string& value);
+/// A float32 cell array of one or three components; a null component is written as zeros.
+void addCellArray(vtkImageData* img, const char* name, const std::vector<const std::vector<double>*>& comps);
 void addFieldDouble(vtkFieldData* fd, const char* name, double value);
 /// TimeValue, Step and PhysicalTime of `s`.
 void addTimeFieldData(vtkFieldData* fd, const State& s, double secondsPerTime);

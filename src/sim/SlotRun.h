@@ -1,0 +1,71 @@
+#pragma once
+// A run of the 3-D slot's solvent (solvent/Srd3d.h) into a run folder:
+//   config.toml       the resolved config (written by the caller: io/ is above sim/)
+//   timeseries.csv    every output.interval steps: time, mean flow velocity
+//                     along y, its clean-duct value, kinetic temperature
+//   fields.pvd        every output.vtk_interval steps (0: none) a 3-D field
+//   fields/*.vti      of Lx x Ly x Lz cells (SlotFields, written by the
+//                     output hook the caller passes, vtkio/VtkSlotWriter.h)
+//   summary.txt       the run's speed and its mean velocity against the series
+// SIGINT / SIGTERM stop it after the current step with the output so far
+// (3-D runs have no checkpoints yet). Only new runs: no restart.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/Config.h"
+#include "solvent/Srd3d.h"
+
+namespace clogsim {
+
+/// Cell averages of the slot's solvent on the fixed grid, cell index
+/// (iz * Ly + iy) * Lx + ix, over `samples` samples.
+struct SlotFields {
+  int nx = 0, ny = 0, nz = 0;
+  std::int64_t samples = 0;
+  std::vector<double> vx, vy, vz, speed, density, temperature;  ///< a0/t0, a0/t0, 1/a0^3, kT
+};
+
+/// Sums per cell, sampled every output.field_sample_interval steps.
+class SlotFieldAverager {
+ public:
+  explicit SlotFieldAverager(const SlotBox& box);
+  void sample(const Srd3dSolvent& srd);
+  SlotFields average(double mass) const;
+  void reset();
+
+ private:
+  SlotBox box_;
+  std::vector<double> n_, px_, py_, pz_, v2_;
+  std::int64_t samples_ = 0;
+};
+
+/// The slot of a 3-D config (box.lz > 0).
+SlotBox slotBoxOf(const Config& c);
+/// Its body force: flow.body_force as stated, or the one that gives the clean
+/// slot flow.mean_velocity with the analytic 3-D viscosity. Throws ConfigError
+/// for flow.peclet (it needs colloids) and a mean velocity without walls.
+double slotBodyForce(const Config& c);
+
+struct SlotRunResult {
+  std::int64_t steps = 0;
+  double seconds = 0.0;
+  /// a0/t0: the mean of the time-series rows after run.warmup (default: the
+  /// second half), and the clean slot's series solution.
+  double meanVelocity = 0.0, cleanMeanVelocity = 0.0;
+  std::int64_t averagedRows = 0;
+  int stoppedBySignal = 0;
+};
+
+/// Runs config.run.steps steps into `dir` (prepared by the caller: empty of a
+/// run). `writeFields(fields, step, time, path)` writes one field file;
+/// `fieldPath(step)` names it and `listed(step, path)` adds it to the index.
+struct SlotFieldOutput {
+  std::function<void(const SlotFields&, std::uint64_t step, const std::string& path)> write;
+  std::function<std::string(std::uint64_t step)> path;
+  std::function<void(std::uint64_t step)> listed;
+};
+SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& fields, bool progress);
+
+}  // namespace clogsim
