@@ -49,6 +49,7 @@ struct RenderCommands::Options {
   std::int64_t step = -1;
   bool all = false;
   int montageFrames = 4;
+  int sliceZ = -1;
   MicroscopeOptions microscope;
   std::string input, output;
   int width = 1280, height = 720;
@@ -161,7 +162,7 @@ int RenderCommands::renderRun(Options& o) {
   for (const SeriesEntry& e : chosen) {
     StopSignal::checkStop("reading the run's series");
     if (flow) {
-      const std::vector<double> v = readSpeedField(e.path).values;
+      const std::vector<double> v = readSpeedField(e.path, o.sliceZ).values;
       speeds.insert(speeds.end(), v.begin(), v.end());
     }
     discsOf(e);
@@ -223,7 +224,13 @@ int RenderCommands::renderRun(Options& o) {
         std::snprintf(buf, sizeof buf, "   narrowest gap %.1f a0", w->second);
         annotation += buf;
       }
-      image = flowView->render(readSpeedField(e.path), discsOf(e), annotation + "   step " + std::to_string(e.step));
+      if (info.lz > 0.0) {  // a 3-D slot: which layer this is
+        char buf[64];
+        const int layer = o.sliceZ >= 0 ? o.sliceZ : static_cast<int>(info.lz) / 2;
+        std::snprintf(buf, sizeof buf, "   slice z = %g of %g a0", layer + 0.5, info.lz);
+        annotation += buf;
+      }
+      image = flowView->render(readSpeedField(e.path, o.sliceZ), discsOf(e), annotation + "   step " + std::to_string(e.step));
     } else {
       image = microscopeView->render(info.lx, info.ly, discsOf(e), label);
     }
@@ -378,6 +385,10 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
                                 ->check(cli::nonNegative());
   o.render->add_flag("--all", o.all, "one PNG per saved step, frame_<step>.png, for clogsim movie")
       ->excludes(stepOption);
+  o.render->add_option("--slice-z", o.sliceZ,
+                       "flow view of a 3-D slot: the layer of cells (z index, 0 at the lower wall) to show "
+                       "(default: mid-depth)")
+      ->check(cli::nonNegative());
   o.render->add_option("--frames", o.montageFrames, "montage: number of times shown")
       ->check(cli::numberIn(1, 64))
       ->capture_default_str();

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/Files.h"
 #include "io/PvdIndex.h"
@@ -132,6 +133,7 @@ RunInfo readRunInfo(const std::string& runDir) {
   };
   get("box.lx", r.lx, true);
   get("box.ly", r.ly, true);
+  get("box.lz", r.lz, false);
   get("colloids.diameter", r.diameter, false);
   get("solvent.dt", r.dt, false);
   get("output.seconds_per_time", r.secondsPerTime, false);
@@ -171,7 +173,7 @@ const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t
   throw IoError(os.str());
 }
 
-FlowField readSpeedField(const std::string& path) {
+FlowField readSpeedField(const std::string& path, int sliceZ) {
   if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
   vtkNew<vtkXMLImageDataReader> reader;
   ReaderErrors errors;
@@ -184,9 +186,16 @@ FlowField readSpeedField(const std::string& path) {
   if (!speed) throw IoError("'" + path + "' has no cell array 'speed'");
   int dims[3];
   img->GetDimensions(dims);
-  const int across = dims[0] - 1, along = dims[1] - 1;
-  if (across < 1 || along < 1 || speed->GetNumberOfTuples() != static_cast<vtkIdType>(across) * along)
+  const int across = dims[0] - 1, along = dims[1] - 1, depth = std::max(1, dims[2] - 1);
+  if (across < 1 || along < 1 || speed->GetNumberOfTuples() != static_cast<vtkIdType>(across) * along * depth)
     throw IoError("'" + path + "': 'speed' does not match the image's cells");
+  // A 3-D slot: the layer of cells at sliceZ (default: the one at mid-depth).
+  if (sliceZ >= 0 && depth == 1) throw std::invalid_argument("--slice-z needs a 3-D run (its fields are 2-D)");
+  const int layer = sliceZ < 0 ? depth / 2 : sliceZ;
+  if (layer >= depth)
+    throw std::invalid_argument("--slice-z " + std::to_string(sliceZ) + " is outside the slot's depth (cell layers 0 to " +
+                                std::to_string(depth - 1) + ")");
+  const vtkIdType offset = static_cast<vtkIdType>(layer) * across * along;
   FlowField f;
   f.nx = along;
   f.ny = across;
@@ -195,7 +204,7 @@ FlowField readSpeedField(const std::string& path) {
   for (int i = 0; i < along; ++i)
     for (int j = 0; j < across; ++j)
       f.values[static_cast<std::size_t>(i) + static_cast<std::size_t>(along) * j] =
-          speed->GetComponent(static_cast<vtkIdType>(j) + static_cast<vtkIdType>(across) * i, 0);
+          speed->GetComponent(offset + static_cast<vtkIdType>(j) + static_cast<vtkIdType>(across) * i, 0);
   return f;
 }
 

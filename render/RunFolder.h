@@ -18,6 +18,7 @@ namespace clogsim::render {
 
 struct RunInfo {
   double lx = 0.0, ly = 0.0;    ///< a0
+  double lz = 0.0;              ///< a0; 0 for a 2-D run
   double diameter = 3.0;        ///< a0, colloids.diameter (a disc without a radius array)
   double dt = 0.1;              ///< t0 per collision step, solvent.dt
   double secondsPerTime = 0.0;  ///< s per t0; 0 = not calibrated
@@ -44,7 +45,10 @@ const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t
 
 /// The solvent speed of one fields_<step>.vti as a FlowField (axes swapped:
 /// the file's image x is across the channel, the view's is along).
-FlowField readSpeedField(const std::string& vtiPath);
+/// The 'speed' cells of a field file. A 3-D slot's file gives the layer of
+/// cells at z index sliceZ (-1: the layer at mid-depth); sliceZ >= 0 on a 2-D
+/// file, or outside the depth, throws std::invalid_argument.
+FlowField readSpeedField(const std::string& vtiPath, int sliceZ = -1);
 
 /// The discs of one colloids_<step>.vtu. `defaultRadius` for a file without a radius array.
 DiscSet readDiscs(const std::string& vtuPath, double defaultRadius);

@@ -219,3 +219,20 @@ TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step ar
   std::ofstream(run / "fields" / PvdIndex::fileName("fields", 0, "vti"), std::ios::trunc) << "not xml";
   fails(run.string() + " --view flow --step 0", "fields_000000000000.vti' is damaged");
 }
+
+TEST_CASE("clogsim render --view flow of a 3-D slot run: the mid-depth slice, or --slice-z", "[render][cli][srd3d]") {
+  ::unsetenv("DISPLAY");
+  const std::string dir = test::tempDir("slot-render");
+  REQUIRE(test::runClogsim("run -q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.density=10 "
+                           "--set flow.mean_velocity=0.1 --set run.steps=200 --set output.vtk_interval=100 "
+                           "--set output.field_sample_interval=10 --overwrite -o " + dir + "/run") == 0);
+  std::string out, err;
+  CHECK(test::runClogsim("render " + dir + "/run --view flow -o " + dir + "/mid.png", &out, nullptr) == 0);
+  CHECK(out.find("wrote " + dir + "/mid.png (step 200)") != std::string::npos);
+  CHECK(test::runClogsim("render " + dir + "/run --view flow --slice-z 0 -o " + dir + "/wall.png") == 0);
+  CHECK(std::filesystem::exists(dir + "/mid.png"));
+  CHECK(std::filesystem::exists(dir + "/wall.png"));
+  CHECK(test::runClogsim("render " + dir + "/run --view flow --slice-z 6 -o " + dir + "/bad.png", nullptr, &err) != 0);
+  CHECK(err.find("--slice-z 6 is outside the slot's depth (cell layers 0 to 5)") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/bad.png"));
+}

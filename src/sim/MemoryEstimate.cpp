@@ -31,6 +31,8 @@ MemoryEstimate estimateMemory(const Config& c) {
   if (c.box.threeD()) {  // Srd3d.h: six doubles, a cell index, the sort's order and scratch
     m.solvent = particles * (static_cast<double>(SolventParticles3::bytesPerParticle()) + 12.0);
     m.cells = collisionCells * static_cast<double>(Srd3dSolvent::bytesPerCell()) + fixedCells * 4.0;
+    // SlotRun.h: the averager's five sums per cell and, while a file is written, six averages.
+    if (c.output.vtkInterval > 0) m.fields = fixedCells * 11.0 * 8.0;
     return m;
   }
   m.solvent = particles * static_cast<double>(SolventParticles::bytesPerParticle() + CellList::sortBytesPerParticle());
