@@ -17,6 +17,13 @@ using namespace clogsim;
 namespace fs = std::filesystem;
 
 namespace {
+// A small 3-D slot (solvent only) with its field series.
+constexpr const char* kSlotArgs =
+    "--set box.lx=8 --set box.ly=12 --set box.lz=6 --set solvent.density=10 --set flow.mean_velocity=0.1 "
+    "--set output.interval=10 --set output.vtk_interval=50 --set output.field_sample_interval=10";
+}  // namespace
+
+namespace {
 
 // A small capillary with every output on, at intervals that do not divide the
 // restart step (sorting every 20, field files every 50 averaging samples every
@@ -33,6 +40,8 @@ void requireSameState(const CheckpointData& a, const CheckpointData& b) {
   CHECK(a.solvent.y == b.solvent.y);
   CHECK(a.solvent.vx == b.solvent.vx);
   CHECK(a.solvent.vy == b.solvent.vy);
+  CHECK(a.z == b.z);  // 3-D slot (empty in 2-D)
+  CHECK(a.vz == b.vz);
   const Colloids &ca = a.colloids, &cb = b.colloids;
   REQUIRE(ca.size() == cb.size());
   CHECK(ca.x == cb.x);
@@ -210,6 +219,34 @@ TEST_CASE("SIGTERM of a colloid run leaves a checkpoint from which it continues 
   sigtermContinuesExactly("sigterm-colloids",
                           "-q --set box.lx=20 --set box.ly=60 --set solvent.body_force=0.01 "
                           "--set colloids.count=8 --set output.vtk_interval=500 --set output.checkpoint_interval=0");
+}
+
+TEST_CASE("SIGTERM of a 3-D slot run leaves a checkpoint from which it continues exactly", "[checkpoint][srd3d]") {
+  sigtermContinuesExactly("sigterm-slot", "-q " + std::string(kSlotArgs) + " --set output.checkpoint_interval=0");
+}
+
+TEST_CASE("a 3-D slot run split at a checkpoint ends bitwise equal to a straight one", "[checkpoint][srd3d]") {
+  // 130 steps (checkpoints at 60, 120 and 130), then continued to 210 with a
+  // longer run.steps: the same particles, sums, time series, field files and summary.
+  const std::string dir = test::tempDir("restart-slot");
+  const std::string args = std::string(kSlotArgs) + " --set output.checkpoint_interval=60";
+  const fs::path straight = fs::path(dir) / "straight", split = fs::path(dir) / "split";
+  REQUIRE(test::runClogsim("run -q " + args + " --set run.steps=210 -o " + straight.string()) == 0);
+  REQUIRE(test::runClogsim("run -q " + args + " --set run.steps=130 -o " + split.string()) == 0);
+  CHECK(Checkpoint::read(Checkpoint::find(split.string())).step == 130);
+  REQUIRE(test::runClogsim("run -q --restart " + split.string() + " --set run.steps=210") == 0);
+  const CheckpointData a = Checkpoint::read(Checkpoint::find(straight.string()));
+  REQUIRE(a.z.size() == a.solvent.x.size());
+  const CheckpointData b = Checkpoint::read(Checkpoint::find(split.string()));
+  requireSameState(a, b);
+  // The field averages' partial sums: one sample (step 210) since the file of step 200.
+  REQUIRE(a.accumulators.count("slot_fields.samples") == 1);
+  CHECK(a.accumulators.at("slot_fields.samples") == std::vector<double>{1.0});
+  CHECK(a.accumulators == b.accumulators);
+  CHECK(test::dataRows(straight / "timeseries.csv") == test::dataRows(split / "timeseries.csv"));
+  const std::string s1 = test::readText(straight / "summary.txt"), s2 = test::readText(split / "summary.txt");
+  CHECK(s1.substr(s1.find("mean velocity")) == s2.substr(s2.find("mean velocity")));
+  CHECK(test::readText(straight / "fields.pvd") == test::readText(split / "fields.pvd"));
 }
 
 TEST_CASE("SIGKILL during checkpoint writes leaves the previous checkpoint loadable", "[checkpoint]") {

@@ -124,8 +124,7 @@ std::unique_ptr<Simulation> newRun(const RunOptions& o, std::string& dir) {
 }
 
 // A continuation: the checkpoint's state and config, the command line's changes.
-std::unique_ptr<Simulation> continuedRun(const RunOptions& o, std::string& dir) {
-  Restart r = openRestart(o.restart, [&](Config& c) { applyOptions(c, o.common); });
+std::unique_ptr<Simulation> continuedRun(const RunOptions& o, std::string& dir, Restart r) {
   if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(r.runDir))
     throw ConfigError("--restart continues in the run's own folder '" + r.runDir + "'; drop --output");
   dir = r.runDir;
@@ -173,21 +172,38 @@ void printResult(const Simulation& sim, const RunSummary& s, const std::string& 
 }
 
 // A 3-D slot (box.lz > 0): its solvent run (sim/SlotRun.h) with the 3-D
-// field series; colloids, checkpoints, restart, frames and Catalyst are not
-// built for it yet, and are refused before anything is written.
-int slotRun(const RunOptions& o, std::string& dir) {
-  const Config config = checkedNewRun(o, dir);
+// field series and checkpoints, new or continued; colloids, frames and
+// Catalyst are not built for it yet, and are refused before anything is written.
+int slotRun(const RunOptions& o, std::string& dir, Restart* restart) {
+  const Config config = restart ? restart->config : checkedNewRun(o, dir);
   if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take a 3-D slot (box.lz > 0) yet");
   if (config.output.frameInterval > 0)
     throw ConfigError("output.frame_interval: frames of a 3-D slot (box.lz > 0) are not built yet; set it to 0");
   slotBodyForce(config);  // its errors before the folder is touched
-  prepareOutputDirectory(dir);
-  for (const char* old : {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits",
-                          "deposits.pvd", "units.toml", "coverage.csv", "profile.csv", "summary.txt", "timeseries.csv"})
-    fs::remove_all(fs::path(dir) / old);
-  fs::create_directories(fs::path(dir) / "fields");
-  writeFileAtomic((fs::path(dir) / "config.toml").string(), provenanceComment() + "\n" + toToml(config));
   PvdIndex index((fs::path(dir) / "fields.pvd").string());
+  SlotResume resume;
+  if (restart) {
+    resume.step = restart->state.step;
+    SolventParticles& s = restart->state.solvent;
+    resume.particles.x = std::move(s.x);
+    resume.particles.y = std::move(s.y);
+    resume.particles.vx = std::move(s.vx);
+    resume.particles.vy = std::move(s.vy);
+    resume.particles.z = std::move(restart->z);
+    resume.particles.vz = std::move(restart->vz);
+    resume.accumulators = std::move(restart->accumulators);
+    index.rebuildUpTo(resume.step, config.solvent.dt, "fields", "vti");
+    tidyRunFolder(*restart);
+  } else {
+    prepareOutputDirectory(dir);
+    for (const char* old : {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits",
+                            "deposits.pvd", "units.toml", "coverage.csv", "profile.csv", "summary.txt",
+                            "timeseries.csv"})
+      fs::remove_all(fs::path(dir) / old);
+    writeFileAtomic((fs::path(dir) / "config.toml").string(), provenanceComment() + "\n" + toToml(config));
+  }
+  fs::create_directories(fs::path(dir) / "fields");
+  fs::create_directories(Checkpoint::folder(dir));
   SlotFieldOutput out;
   out.path = [&](std::uint64_t step) { return (fs::path(dir) / "fields" / PvdIndex::fileName("fields", step, "vti")).string(); };
   out.write = [&](const SlotFields& f, std::uint64_t step, const std::string& path) {
@@ -196,13 +212,19 @@ int slotRun(const RunOptions& o, std::string& dir) {
   out.listed = [&](std::uint64_t step) {
     index.add(step, static_cast<double>(step) * config.solvent.dt, "fields/" + PvdIndex::fileName("fields", step, "vti"));
   };
+  out.checkpoint = [&](const Srd3dSolvent& srd, const NamedArrays& acc) {
+    const std::string path = Checkpoint::pathFor(dir, srd.stepsDone());
+    Checkpoint::writeSlot(path, config, srd.stepsDone(), srd.particles(), acc);
+    Checkpoint::prune(dir);
+    return path;
+  };
   const ProgressMode mode = config.run.progress;
   const bool progress = !o.quiet && (mode == ProgressMode::Always || o.progress ||
                                      (mode == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
-  const SlotRunResult r = runSlot(config, dir, out, progress);
+  const SlotRunResult r = runSlot(config, dir, out, progress, restart ? &resume : nullptr);
   if (r.stoppedBySignal) {
-    std::fprintf(stderr, "clogsim: stopped by signal %d after %lld steps; the output so far is in %s (3-D runs have "
-                         "no checkpoints yet)\n", r.stoppedBySignal, static_cast<long long>(r.steps), dir.c_str());
+    std::fprintf(stderr, "clogsim: stopped by signal %d; checkpoint %s; continue with: clogsim run --restart %s\n",
+                 r.stoppedBySignal, r.lastCheckpoint.c_str(), dir.c_str());
     return exit_code::signalled(r.stoppedBySignal);
   }
   if (!o.quiet) {
@@ -210,7 +232,7 @@ int slotRun(const RunOptions& o, std::string& dir) {
     std::printf("mean velocity %.5g a0/t0 (%lld rows of the second half), clean slot (series solution) %.5g "
                 "(%+.2f %%)\n", r.meanVelocity, static_cast<long long>(r.averagedRows), r.cleanMeanVelocity,
                 r.cleanMeanVelocity != 0.0 ? 100.0 * (r.meanVelocity / r.cleanMeanVelocity - 1.0) : 0.0);
-    std::printf("output: %s/{config.toml,timeseries.csv,summary.txt%s}\n", dir.c_str(),
+    std::printf("output: %s/{config.toml,timeseries.csv,summary.txt,checkpoints/%s}\n", dir.c_str(),
                 config.output.vtkInterval > 0 ? ",fields.pvd,fields/" : "");
   }
   return exit_code::kOk;
@@ -241,8 +263,21 @@ class RunCommand : public Command {
   int run() override {
     if (o_.check) return checkOnly(o_);
     std::string dir = o_.output;
-    if (o_.restart.empty() && resolveConfig(o_.common).box.threeD()) return slotRun(o_, dir);
-    std::unique_ptr<Simulation> sim = o_.restart.empty() ? newRun(o_, dir) : continuedRun(o_, dir);
+    std::unique_ptr<Simulation> sim;
+    if (o_.restart.empty()) {
+      if (resolveConfig(o_.common).box.threeD()) return slotRun(o_, dir, nullptr);
+      sim = newRun(o_, dir);
+    } else {
+      Restart r = openRestart(o_.restart, [&](Config& c) { applyOptions(c, o_.common); });
+      if (r.config.box.threeD()) {
+        if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(r.runDir))
+          throw ConfigError("--restart continues in the run's own folder '" + r.runDir + "'; drop --output");
+        dir = r.runDir;
+        configureThreads(r.config.run.threads);
+        return slotRun(o_, dir, &r);
+      }
+      sim = continuedRun(o_, dir, std::move(r));
+    }
     addOutputs(*sim, dir, o_.catalystScripts);
     const ProgressMode mode = sim->state().config.run.progress;
     const bool progress = !o_.quiet && (mode == ProgressMode::Always || o_.progress ||

@@ -216,6 +216,11 @@ CheckpointData readContent(hid_t file, const std::string& path) {
     const std::size_t n = d.solvent.x.size();
     if (d.solvent.y.size() != n || d.solvent.vx.size() != n || d.solvent.vy.size() != n)
       fail(path, "the solvent arrays differ in length");
+    if (H5Lexists(g, "z", H5P_DEFAULT) > 0) {  // a 3-D slot
+      d.z = readArray(g, "z", path);
+      d.vz = readArray(g, "vz", path);
+      if (d.z.size() != n || d.vz.size() != n) fail(path, "the solvent arrays differ in length");
+    }
     d.solvent.cell.assign(n, 0);
   }
   d.colloids = readColloids(file, path);
@@ -240,7 +245,15 @@ constexpr char kHdf5Signature[] = "\x89HDF\r\n\x1a\n";
 // The HDF5 file, built in memory (HDF5's core driver, no backing store): the
 // library never writes to the disk, so a full disk is one failed write of
 // ours, and nothing of HDF5 is left open to fail again at exit.
-std::string hdf5Image(const State& s, const NamedArrays& accumulators, const std::string& path) {
+// The solvent arrays a checkpoint stores: x, y, vx, vy, and z, vz in 3-D.
+struct SolventArrays {
+  const std::vector<double> *x, *y, *vx, *vy;
+  const std::vector<double>* z = nullptr;
+  const std::vector<double>* vz = nullptr;
+};
+
+std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedArrays& accumulators,
+                      const std::string& path) {
   Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (!fapl.ok() || H5Pset_fapl_core(fapl, 1 << 20, /*backing_store=*/0) < 0) fail(path, "cannot set up HDF5");
   Hid file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
@@ -254,10 +267,14 @@ std::string hdf5Image(const State& s, const NamedArrays& accumulators, const std
   {
     Hid g(H5Gcreate2(file, "solvent", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (!g.ok()) fail(path, "cannot create group /solvent");
-    writeArray(g, "x", s.solvent.x, path);
-    writeArray(g, "y", s.solvent.y, path);
-    writeArray(g, "vx", s.solvent.vx, path);
-    writeArray(g, "vy", s.solvent.vy, path);
+    writeArray(g, "x", *solvent.x, path);
+    writeArray(g, "y", *solvent.y, path);
+    writeArray(g, "vx", *solvent.vx, path);
+    writeArray(g, "vy", *solvent.vy, path);
+    if (solvent.z) {
+      writeArray(g, "z", *solvent.z, path);
+      writeArray(g, "vz", *solvent.vz, path);
+    }
   }
   writeColloids(file, s.colloids, path);
   {
@@ -318,7 +335,18 @@ std::string Checkpoint::header(std::string_view hdf5Image) {
 
 void Checkpoint::write(const std::string& path, const State& s, const NamedArrays& accumulators) {
   silenceHdf5();
-  const std::string image = hdf5Image(s, accumulators, path);
+  const std::string image =
+      hdf5Image(s, {&s.solvent.x, &s.solvent.y, &s.solvent.vx, &s.solvent.vy}, accumulators, path);
+  writeFileAtomic(path, header(image) + image, /*sync=*/true);
+}
+
+void Checkpoint::writeSlot(const std::string& path, const Config& config, std::uint64_t step,
+                           const SolventParticles3& p, const NamedArrays& accumulators) {
+  silenceHdf5();
+  State s;  // the config and step; the particles are written from p without a copy
+  s.config = config;
+  s.step = step;
+  const std::string image = hdf5Image(s, {&p.x, &p.y, &p.vx, &p.vy, &p.z, &p.vz}, accumulators, path);
   writeFileAtomic(path, header(image) + image, /*sync=*/true);
 }
 

@@ -20,6 +20,7 @@
 //                     and revision), config (the resolved TOML of the run)
 //   /solvent/x, y     positions, a0 (float64, in the current sorted order)
 //   /solvent/vx, vy   velocities, a0/t0
+//   /solvent/z, vz    3-D slot only (box.lz > 0): depth and its velocity
 //   /colloids/x, y    centres, a0 (float64; empty arrays when colloids are off)
 //   /colloids/vx, vy  velocities, a0/t0
 //   /colloids/fx, fy  forces of the current positions, kT/a0
@@ -62,6 +63,7 @@
 #include "sim/Checkpointer.h"
 #include "sim/OutputHook.h"
 #include "sim/State.h"
+#include "solvent/Srd3d.h"
 
 namespace clogsim {
 
@@ -71,6 +73,7 @@ struct CheckpointData {
   std::string program;     ///< "clogsim 0.1.0, revision ..." of the writer
   std::string configToml;  ///< the resolved config of the run
   SolventParticles solvent;
+  std::vector<double> z, vz;  ///< 3-D slot only (box.lz > 0): /solvent/z, /solvent/vz; else empty
   Colloids colloids;  ///< empty when colloids are off
   NamedArrays accumulators;
   bool verified = false;  ///< its checksum was checked (false: a version-2 file, which has none)
@@ -84,6 +87,9 @@ class Checkpoint {
 
   /// Writes `path` atomically (temporary name, fsync, rename). Throws IoError.
   static void write(const std::string& path, const State& s, const NamedArrays& accumulators);
+  /// The same for a 3-D slot's solvent (no colloids): /solvent/z and vz too.
+  static void writeSlot(const std::string& path, const Config& config, std::uint64_t step,
+                        const SolventParticles3& p, const NamedArrays& accumulators);
   /// Reads and checks a checkpoint (length, checksum, layout). Throws IoError naming the file and the problem.
   static CheckpointData read(const std::string& path);
   /// The header of a checkpoint whose HDF5 part is `hdf5Image`.

@@ -78,6 +78,12 @@ Verified readVerified(const std::string& path) {
     refuse(path, std::string("its stored config is not valid: ") + e.what());
   }
   checkSolvent(v.data.solvent, v.saved, path);
+  if (v.saved.box.threeD() != !v.data.z.empty())
+    refuse(path, v.data.z.empty() ? "its config is a 3-D slot but it holds no /solvent/z"
+                                  : "it holds /solvent/z but its config is 2-D");
+  for (std::size_t i = 0; i < v.data.z.size(); ++i)
+    if (!inside(v.data.z[i], v.saved.box.lz)) refuse(path, "solvent particle " + std::to_string(i) + " lies outside the box");
+  if (!allFinite(v.data.vz)) refuse(path, "a solvent velocity is not a finite number");
   checkColloids(v.data.colloids, v.saved, v.data.step, path);
   return v;
 }
@@ -129,6 +135,8 @@ Restart openRestart(const std::string& arg, const std::function<void(Config&)>& 
   r.state.solvent = std::move(v.data.solvent);
   r.state.colloids = std::move(v.data.colloids);
   r.state.step = v.data.step;
+  r.z = std::move(v.data.z);
+  r.vz = std::move(v.data.vz);
   r.accumulators = std::move(v.data.accumulators);
   return r;
 }

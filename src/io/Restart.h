@@ -19,6 +19,7 @@ struct Restart {
   std::string runDir;      ///< the folder the run continues in
   Config config;           ///< the validated config of the continuation
   State state;             ///< the state at the checkpoint
+  std::vector<double> z, vz;  ///< 3-D slot only: the solvent's depth and its velocity
   NamedArrays accumulators;  ///< the outputs' partial sums
   std::vector<std::string> refused;  ///< newer checkpoints of the run that failed a check
 };

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <stdexcept>
 
 #include "core/CsvAppender.h"
+#include "core/CsvTable.h"
 #include "core/Errors.h"
 #include "core/Files.h"
 #include "core/StopSignal.h"
@@ -59,6 +62,29 @@ SlotFields SlotFieldAverager::average(double mass) const {
   return f;
 }
 
+void SlotFieldAverager::save(NamedArrays& out) const {
+  out["slot_fields.n"] = n_;
+  out["slot_fields.px"] = px_;
+  out["slot_fields.py"] = py_;
+  out["slot_fields.pz"] = pz_;
+  out["slot_fields.v2"] = v2_;
+  out["slot_fields.samples"] = {static_cast<double>(samples_)};
+}
+
+void SlotFieldAverager::restore(const NamedArrays& in) {
+  std::vector<double>* arrays[] = {&n_, &px_, &py_, &pz_, &v2_};
+  const char* names[] = {"slot_fields.n", "slot_fields.px", "slot_fields.py", "slot_fields.pz", "slot_fields.v2"};
+  for (int k = 0; k < 5; ++k) {
+    const auto it = in.find(names[k]);
+    if (it == in.end() || it->second.size() != n_.size())
+      throw std::runtime_error(std::string("the checkpoint's ") + names[k] + " does not fit the slot");
+    *arrays[k] = it->second;
+  }
+  const auto it = in.find("slot_fields.samples");
+  if (it == in.end() || it->second.size() != 1) throw std::runtime_error("the checkpoint has no slot_fields.samples");
+  samples_ = static_cast<std::int64_t>(it->second[0]);
+}
+
 SlotBox slotBoxOf(const Config& c) {
   return {c.box.lx, c.box.ly, c.box.lz, c.box.walls(), c.box.zBoundary == XBoundary::Walls};
 }
@@ -96,61 +122,11 @@ double kineticTemperature(const SolventParticles3& p, double mass, double uy) {
 
 }  // namespace
 
-SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& fields, bool progress) {
-  namespace fs = std::filesystem;
-  const double g = slotBodyForce(c);
-  Srd3dSolvent srd(slotBoxOf(c), c.solvent, g, c.run.seed);
-  const SolventParams& sp = c.solvent;
-  const double nu = srd_theory::kinematicViscosity3d(sp.density, sp.kT, sp.mass, sp.dt, units::degToRad(sp.alphaDeg));
-  const double clean = srd.slot().cleanMeanVelocity(g, nu);
-  CsvAppender series((fs::path(dir) / "timeseries.csv").string(),
-                     provenanceComment() +
-                         "# 3-D slot; mean_vy: mean solvent velocity along y, a0/t0; clean_mean_vy: the clean "
-                         "slot's series solution with the analytic nu; kT: kinetic temperature about the mean flow\n"
-                         "step,time,mean_vy,clean_mean_vy,kT\n");
-  SlotFieldAverager averager(srd.slot().box());
-  SlotRunResult r;
-  // The summary's mean velocity: the rows after run.warmup (default: the second half of the run).
-  const std::int64_t averageFrom = c.run.warmup > 0 ? c.run.warmup : c.run.steps / 2;
-  double rowSum = 0.0;
-  std::int64_t rows = 0;
-  Progress bar(progress, c.run.steps, "step");
-  const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t k = 1; k <= c.run.steps; ++k) {
-    srd.step();
-    const std::uint64_t step = srd.stepsDone();
-    if (c.output.vtkInterval > 0 && step % static_cast<std::uint64_t>(c.output.fieldSampleInterval) == 0)
-      averager.sample(srd);
-    if (step % static_cast<std::uint64_t>(c.output.interval) == 0 || k == c.run.steps) {
-      const double u = meanVelocityY(srd.particles());
-      if (k > averageFrom) {
-        rowSum += u;
-        ++rows;
-      }
-      char row[256];
-      std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g\n", static_cast<unsigned long long>(step),
-                    static_cast<double>(step) * sp.dt, u, clean, kineticTemperature(srd.particles(), sp.mass, u));
-      series.write(row);
-    }
-    if (c.output.vtkInterval > 0 && step % static_cast<std::uint64_t>(c.output.vtkInterval) == 0) {
-      const std::string path = fields.path(step);
-      fields.write(averager.average(sp.mass), step, path);
-      fields.listed(step);
-      averager.reset();
-    }
-    r.steps = k;
-    bar.update(k);
-    if (const int sig = StopSignal::received()) {
-      r.stoppedBySignal = sig;
-      break;
-    }
-  }
-  bar.finish();
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.cleanMeanVelocity = clean;
-  r.meanVelocity = rows > 0 ? rowSum / static_cast<double>(rows) : std::nan("");
-  r.averagedRows = rows;
-  char text[512];
+namespace {
+
+std::string summaryText(const Config& c, const Srd3dSolvent& srd, const SlotRunResult& r, std::int64_t from,
+                        double nu) {
+  char text[640];
   std::snprintf(text, sizeof text,
                 "%s\n3-D slot %d x %d x %d, %zu particles, %lld steps in %.1f s (%.1f M particle-steps/s)\n"
                 "mean velocity along y: %.6g a0/t0 (mean of %lld time-series rows after step %lld); clean slot "
@@ -158,8 +134,109 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
                 provenanceComment().c_str(), c.box.lx, c.box.ly, c.box.lz, srd.particles().size(),
                 static_cast<long long>(r.steps), r.seconds,
                 static_cast<double>(r.steps) * static_cast<double>(srd.particles().size()) / r.seconds / 1e6,
-                r.meanVelocity, static_cast<long long>(rows), static_cast<long long>(averageFrom), nu, clean);
-  writeFileAtomic((fs::path(dir) / "summary.txt").string(), text);
+                r.meanVelocity, static_cast<long long>(r.averagedRows), static_cast<long long>(from), nu,
+                r.cleanMeanVelocity);
+  return text;
+}
+
+// The time series: new, or continued with its rows up to the saved step.
+std::unique_ptr<CsvAppender> openSeries(const std::string& path, const SlotResume* resume) {
+  if (resume) {
+    const std::uint64_t saved = resume->step;
+    return std::make_unique<CsvAppender>(path, [saved](std::uint64_t step) { return step <= saved; });
+  }
+  return std::make_unique<CsvAppender>(
+      path, provenanceComment() +
+                "# 3-D slot; mean_vy: mean solvent velocity along y, a0/t0; clean_mean_vy: the clean slot's series "
+                "solution with the analytic nu; kT: kinetic temperature about the mean flow\n"
+                "step,time,mean_vy,clean_mean_vy,kT\n");
+}
+
+// The mean of mean_vy over the rows after step `from`, read back from the
+// time series itself, so that a continued run (whose run.steps may have
+// grown) averages the same rows as a straight one.
+double meanAfter(const std::string& path, std::uint64_t from, std::int64_t& rows) {
+  const CsvTable table = CsvTable::read(path);
+  const std::vector<double>& steps = table.column("step");
+  const std::vector<double>& means = table.column("mean_vy");
+  double sum = 0.0;
+  rows = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (steps[i] > static_cast<double>(from)) {
+      sum += means[i];
+      ++rows;
+    }
+  return rows > 0 ? sum / static_cast<double>(rows) : std::nan("");
+}
+
+}  // namespace
+
+SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& out, bool progress,
+                      const SlotResume* resume) {
+  namespace fs = std::filesystem;
+  const double g = slotBodyForce(c);
+  Srd3dSolvent srd(slotBoxOf(c), c.solvent, g, c.run.seed);
+  const SolventParams& sp = c.solvent;
+  const double nu = srd_theory::kinematicViscosity3d(sp.density, sp.kT, sp.mass, sp.dt, units::degToRad(sp.alphaDeg));
+  SlotRunResult r;
+  r.cleanMeanVelocity = srd.slot().cleanMeanVelocity(g, nu);
+  SlotFieldAverager averager(srd.slot().box());
+  // The summary's mean velocity: the rows after run.warmup (default: the second half of the run).
+  const auto averageFrom = static_cast<std::uint64_t>(c.run.warmup > 0 ? c.run.warmup : c.run.steps / 2);
+  const std::string seriesPath = (fs::path(dir) / "timeseries.csv").string();
+  if (resume) {
+    srd.restore(resume->particles, resume->step);
+    try {
+      averager.restore(resume->accumulators);
+    } catch (const std::runtime_error& e) {
+      throw IoError(std::string("restart: ") + e.what());
+    }
+  }
+  std::unique_ptr<CsvAppender> series = openSeries(seriesPath, resume);
+  auto checkpoint = [&] {
+    NamedArrays acc;
+    averager.save(acc);
+    r.lastCheckpoint = out.checkpoint(srd, acc);
+  };
+  const auto total = static_cast<std::uint64_t>(c.run.steps);
+  const std::uint64_t first = srd.stepsDone();
+  Progress bar(progress, c.run.steps - static_cast<std::int64_t>(first), "step");
+  const auto t0 = std::chrono::steady_clock::now();
+  while (srd.stepsDone() < total) {
+    srd.step();
+    const std::uint64_t step = srd.stepsDone();
+    if (c.output.vtkInterval > 0 && step % static_cast<std::uint64_t>(c.output.fieldSampleInterval) == 0)
+      averager.sample(srd);
+    if (step % static_cast<std::uint64_t>(c.output.interval) == 0 || step == total) {
+      const double u = meanVelocityY(srd.particles());
+      char row[256];
+      std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g\n", static_cast<unsigned long long>(step),
+                    static_cast<double>(step) * sp.dt, u, r.cleanMeanVelocity,
+                    kineticTemperature(srd.particles(), sp.mass, u));
+      series->write(row);
+    }
+    if (c.output.vtkInterval > 0 && step % static_cast<std::uint64_t>(c.output.vtkInterval) == 0) {
+      out.write(averager.average(sp.mass), step, out.path(step));
+      out.listed(step);
+      averager.reset();
+    }
+    r.steps = static_cast<std::int64_t>(step - first);
+    bar.update(r.steps);
+    if (const int sig = StopSignal::received()) {
+      r.stoppedBySignal = sig;
+      break;
+    }
+    if (c.output.checkpointInterval > 0 && step % static_cast<std::uint64_t>(c.output.checkpointInterval) == 0 &&
+        step != total)
+      checkpoint();
+  }
+  bar.finish();
+  checkpoint();  // at the end, or where a signal stopped the run
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  series.reset();  // closed before it is read back
+  r.meanVelocity = meanAfter(seriesPath, averageFrom, r.averagedRows);
+  writeFileAtomic((fs::path(dir) / "summary.txt").string(),
+                  summaryText(c, srd, r, static_cast<std::int64_t>(averageFrom), nu));
   return r;
 }
 

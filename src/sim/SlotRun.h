@@ -7,14 +7,18 @@
 //   fields/*.vti      of Lx x Ly x Lz cells (SlotFields, written by the
 //                     output hook the caller passes, vtkio/VtkSlotWriter.h)
 //   summary.txt       the run's speed and its mean velocity against the series
-// SIGINT / SIGTERM stop it after the current step with the output so far
-// (3-D runs have no checkpoints yet). Only new runs: no restart.
+//   checkpoints/      every output.checkpoint_interval steps, at the end and on
+//                     SIGINT / SIGTERM (written by the caller's callback:
+//                     io/Checkpoint.h): the particles, the step and the
+//                     partial sums, so that a restart ends bitwise equal to a
+//                     straight run.
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "sim/Config.h"
+#include "sim/OutputHook.h"
 #include "solvent/Srd3d.h"
 
 namespace clogsim {
@@ -34,6 +38,9 @@ class SlotFieldAverager {
   void sample(const Srd3dSolvent& srd);
   SlotFields average(double mass) const;
   void reset();
+  /// Partial sums for a checkpoint; restore() throws std::runtime_error if they do not fit.
+  void save(NamedArrays& out) const;
+  void restore(const NamedArrays& in);
 
  private:
   SlotBox box_;
@@ -56,6 +63,14 @@ struct SlotRunResult {
   double meanVelocity = 0.0, cleanMeanVelocity = 0.0;
   std::int64_t averagedRows = 0;
   int stoppedBySignal = 0;
+  std::string lastCheckpoint;
+};
+
+/// A continuation: the saved particles, their step and the partial sums.
+struct SlotResume {
+  SolventParticles3 particles;
+  std::uint64_t step = 0;
+  NamedArrays accumulators;
 };
 
 /// Runs config.run.steps steps into `dir` (prepared by the caller: empty of a
@@ -65,7 +80,12 @@ struct SlotFieldOutput {
   std::function<void(const SlotFields&, std::uint64_t step, const std::string& path)> write;
   std::function<std::string(std::uint64_t step)> path;
   std::function<void(std::uint64_t step)> listed;
+  /// Writes a checkpoint of the solver and the partial sums; returns its path.
+  std::function<std::string(const Srd3dSolvent&, const NamedArrays&)> checkpoint;
 };
-SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& fields, bool progress);
+/// `resume` null: a new run; else its continuation (the time series keeps its
+/// rows up to the saved step).
+SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& out, bool progress,
+                      const SlotResume* resume = nullptr);
 
 }  // namespace clogsim

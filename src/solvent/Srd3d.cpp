@@ -71,6 +71,15 @@ Srd3dSolvent::Srd3dSolvent(const SlotBox& box, const SolventParams& params, doub
   rot_.resize(slot_.cellCount());
 }
 
+void Srd3dSolvent::restore(SolventParticles3 p, std::uint64_t step) {
+  if (p.size() != p_.size())
+    throw ConfigError("the saved slot holds " + std::to_string(p.size()) + " particles, its config " +
+                      std::to_string(p_.size()));
+  p.cell.assign(p.size(), 0);  // scratch, rebuilt by the next step
+  p_ = std::move(p);
+  step_ = step;
+}
+
 GridShift3 Srd3dSolvent::gridShift(std::uint64_t step) const {
   if (!params_.gridShift) return {};
   Rng rng(seed_, RngStream::GridShift, step, 0);

@@ -64,6 +64,10 @@ class Srd3dSolvent {
   /// force along +y, a0/t0^2. Throws ConfigError for an impossible box.
   Srd3dSolvent(const SlotBox& box, const SolventParams& params, double g, std::uint64_t seed);
 
+  /// Continues from a saved state: `p` (positions and velocities, in their
+  /// saved order) after `step` steps. Throws ConfigError if the count differs.
+  void restore(SolventParticles3 p, std::uint64_t step);
+
   /// Advances by one collision interval.
   void step() { advance(1); }
   /// Advances by `steps` collision intervals.
