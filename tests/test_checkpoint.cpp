@@ -11,6 +11,7 @@
 
 #include "TestSupport.h"
 #include "io/Checkpoint.h"
+#include "io/StateDigest.h"
 #include "core/Files.h"
 
 using namespace clogsim;
@@ -243,6 +244,11 @@ TEST_CASE("a 3-D slot run split at a checkpoint ends bitwise equal to a straight
   REQUIRE(a.accumulators.count("slot_fields.samples") == 1);
   CHECK(a.accumulators.at("slot_fields.samples") == std::vector<double>{1.0});
   CHECK(a.accumulators == b.accumulators);
+  // clogsim inspect's digest covers the depth: equal here, different once z moves.
+  CHECK(stateDigest(a.step, a.solvent, a.colloids, &a.z, &a.vz) == stateDigest(b.step, b.solvent, b.colloids, &b.z, &b.vz));
+  std::vector<double> moved = a.z;
+  moved[7] = std::nextafter(moved[7], 0.0);
+  CHECK(stateDigest(a.step, a.solvent, a.colloids, &moved, &a.vz) != stateDigest(a.step, a.solvent, a.colloids, &a.z, &a.vz));
   CHECK(test::dataRows(straight / "timeseries.csv") == test::dataRows(split / "timeseries.csv"));
   const std::string s1 = test::readText(straight / "summary.txt"), s2 = test::readText(split / "summary.txt");
   CHECK(s1.substr(s1.find("mean velocity")) == s2.substr(s2.find("mean velocity")));

@@ -23,7 +23,7 @@ class InspectCommand : public Command {
     std::printf("checkpoint: %s\nwritten by: %s\nstep: %llu\nsolvent particles: %zu\ncolloids: %zu\n"
                 "state digest: %s\n",
                 path.c_str(), d.program.c_str(), static_cast<unsigned long long>(d.step), d.solvent.size(),
-                d.colloids.size(), digestHex(stateDigest(d.step, d.solvent, d.colloids)).c_str());
+                d.colloids.size(), digestHex(stateDigest(d.step, d.solvent, d.colloids, &d.z, &d.vz)).c_str());
     return 0;
   }
 

@@ -26,10 +26,15 @@ void mixArray(std::uint64_t& h, const std::vector<T>& a) {
 
 }  // namespace
 
-std::uint64_t stateDigest(std::uint64_t step, const SolventParticles& s, const Colloids& c) {
+std::uint64_t stateDigest(std::uint64_t step, const SolventParticles& s, const Colloids& c,
+                          const std::vector<double>* z, const std::vector<double>* vz) {
   std::uint64_t h = kOffset;
   mix(h, &step, sizeof step);
   for (const auto* a : {&s.x, &s.y, &s.vx, &s.vy}) mixArray(h, *a);
+  if (z && !z->empty()) {  // a 3-D slot; 2-D digests are unchanged
+    mixArray(h, *z);
+    mixArray(h, *vz);
+  }
   for (const auto* a : {&c.x, &c.y, &c.vx, &c.vy, &c.mass, &c.radius}) mixArray(h, *a);
   mixArray(h, c.state);
   mixArray(h, c.id);
