@@ -56,6 +56,17 @@ void printBandwidthFraction(double bytesPerParticleStep, double particleStepsPer
               dram.gbPerSecond * 1e9 / bytesPerParticleStep / 1e6, cache.gbPerSecond * 1e9 / bytesPerParticleStep / 1e6);
 }
 
+/// The speed lines of bench srd, 2-D or 3-D; returns the SRD steps per second.
+double printSrdSpeed(std::int64_t steps, double seconds, std::size_t particles, double bytesPerParticle) {
+  const double stepsPerSecond = static_cast<double>(steps) / seconds;
+  std::printf("steps: %lld in %.3f s\n", static_cast<long long>(steps), seconds);
+  std::printf("SRD steps/s: %.1f\n", stepsPerSecond);
+  std::printf("particle-steps/s: %.1f M\n", stepsPerSecond * static_cast<double>(particles) / 1e6);
+  std::printf("bytes per particle: %.1f\n", bytesPerParticle);
+  std::printf("threads: %d\n", omp_get_max_threads());
+  return stepsPerSecond;
+}
+
 /// bench srd on a 3-D slot (box.lz > 0): the solver of solvent/Srd3d.h.
 int benchSrd3d(const Config& config, const BenchOptions& options) {
   const Box& b = config.box;
@@ -73,12 +84,7 @@ int benchSrd3d(const Config& config, const BenchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   srd.advance(options.steps);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double stepsPerSecond = static_cast<double>(options.steps) / s;
-  std::printf("steps: %lld in %.3f s\n", static_cast<long long>(options.steps), s);
-  std::printf("SRD steps/s: %.1f\n", stepsPerSecond);
-  std::printf("particle-steps/s: %.1f M\n", stepsPerSecond * static_cast<double>(n) / 1e6);
-  std::printf("bytes per particle: %.1f\n", srd.bytesPerParticle());
-  std::printf("threads: %d\n", omp_get_max_threads());
+  printSrdSpeed(options.steps, s, n, srd.bytesPerParticle());
   printPhases(before, srd.phaseSeconds(), options.steps, s);
   return 0;
 }
@@ -99,12 +105,7 @@ int benchSrd(const Config& config, const BenchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   sim.advance(options.steps);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double stepsPerSecond = static_cast<double>(options.steps) / s;
-  std::printf("steps: %lld in %.3f s\n", static_cast<long long>(options.steps), s);
-  std::printf("SRD steps/s: %.1f\n", stepsPerSecond);
-  std::printf("particle-steps/s: %.1f M\n", stepsPerSecond * static_cast<double>(n) / 1e6);
-  std::printf("bytes per particle: %.1f\n", sim.integrator().bytesPerParticle(n));
-  std::printf("threads: %d\n", omp_get_max_threads());
+  const double stepsPerSecond = printSrdSpeed(options.steps, s, n, sim.integrator().bytesPerParticle(n));
   printPhases(before, sim.integrator().phaseSeconds(), options.steps, s);
   printBandwidthFraction(sim.integrator().bytesMovedPerParticleStep(n), stepsPerSecond * static_cast<double>(n));
   return 0;

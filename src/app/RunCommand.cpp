@@ -109,25 +109,41 @@ int checkOnly(const RunOptions& o) {
   return exit_code::kOk;
 }
 
-// A new run: the config of the command line, a fresh folder.
-std::unique_ptr<Simulation> newRun(const RunOptions& o, std::string& dir) {
-  const Config config = checkedNewRun(o, dir);
-  auto sim = std::make_unique<Simulation>(config);  // colloid insertion can still fail: before anything is written
+// Prepares the folder of a new run. A replaced run must not leave
+// checkpoints or VTK files that a later --restart or ParaView would pick up.
+void prepareNewRunFolder(const std::string& dir) {
   prepareOutputDirectory(dir);
-  // A replaced run must not leave checkpoints or VTK files that a later --restart or ParaView would pick up.
   for (const char* old : {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits",
                           "deposits.pvd", "units.toml", "frames_flow", "frames_microscope", "coverage.csv",
                           "profile.csv", "summary.txt", "catalyst", "catalyst.log"})
     fs::remove_all(fs::path(dir) / old);
+}
+
+// A new run of a checked config (checkedNewRun): a fresh folder.
+std::unique_ptr<Simulation> newRun(const Config& config, const std::string& dir) {
+  auto sim = std::make_unique<Simulation>(config);  // colloid insertion can still fail: before anything is written
+  prepareNewRunFolder(dir);
   writeRunUnits(config, dir);
   return sim;
 }
 
+// The folder a restart continues in: the run's own; --output may only name it.
+std::string restartFolder(const std::string& output, const Restart& r) {
+  if (!output.empty() && fs::weakly_canonical(output) != fs::weakly_canonical(r.runDir))
+    throw ConfigError("--restart continues in the run's own folder '" + r.runDir + "'; drop --output");
+  return r.runDir;
+}
+
+// Progress on stderr: as run.progress says, or forced by --progress, never with --quiet.
+bool showProgress(const RunOptions& o, const Config& config) {
+  const ProgressMode mode = config.run.progress;
+  return !o.quiet && (mode == ProgressMode::Always || o.progress ||
+                      (mode == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
+}
+
 // A continuation: the checkpoint's state and config, the command line's changes.
 std::unique_ptr<Simulation> continuedRun(const RunOptions& o, std::string& dir, Restart r) {
-  if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(r.runDir))
-    throw ConfigError("--restart continues in the run's own folder '" + r.runDir + "'; drop --output");
-  dir = r.runDir;
+  dir = restartFolder(dir, r);
   requireFrameRendering(r.config);
   catalyst::checkScripts(o.catalystScripts);
   configureThreads(r.config.run.threads);
@@ -174,8 +190,8 @@ void printResult(const Simulation& sim, const RunSummary& s, const std::string& 
 // A 3-D slot (box.lz > 0): its solvent run (sim/SlotRun.h) with the 3-D
 // field series and checkpoints, new or continued; colloids, frames and
 // Catalyst are not built for it yet, and are refused before anything is written.
-int slotRun(const RunOptions& o, std::string& dir, Restart* restart) {
-  const Config config = restart ? restart->config : checkedNewRun(o, dir);
+// `config`: checked by checkedNewRun, or the restart's.
+int slotRun(const RunOptions& o, const std::string& dir, const Config& config, Restart* restart) {
   if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take a 3-D slot (box.lz > 0) yet");
   if (config.output.frameInterval > 0)
     throw ConfigError("output.frame_interval: frames of a 3-D slot (box.lz > 0) are not built yet; set it to 0");
@@ -195,22 +211,19 @@ int slotRun(const RunOptions& o, std::string& dir, Restart* restart) {
     index.rebuildUpTo(resume.step, config.solvent.dt, "fields", "vti");
     tidyRunFolder(*restart);
   } else {
-    prepareOutputDirectory(dir);
-    for (const char* old : {"checkpoints", "fields", "fields.pvd", "colloids", "colloids.pvd", "deposits",
-                            "deposits.pvd", "units.toml", "coverage.csv", "profile.csv", "summary.txt",
-                            "timeseries.csv"})
-      fs::remove_all(fs::path(dir) / old);
+    prepareNewRunFolder(dir);
     writeFileAtomic((fs::path(dir) / "config.toml").string(), provenanceComment() + "\n" + toToml(config));
   }
   fs::create_directories(fs::path(dir) / "fields");
   fs::create_directories(Checkpoint::folder(dir));
+  auto relative = [](std::uint64_t step) { return "fields/" + PvdIndex::fileName("fields", step, "vti"); };
   SlotFieldOutput out;
-  out.path = [&](std::uint64_t step) { return (fs::path(dir) / "fields" / PvdIndex::fileName("fields", step, "vti")).string(); };
+  out.path = [&](std::uint64_t step) { return (fs::path(dir) / relative(step)).string(); };
   out.write = [&](const SlotFields& f, std::uint64_t step, const std::string& path) {
     writeSlotFieldFile(f, config, step, path);
   };
   out.listed = [&](std::uint64_t step) {
-    index.add(step, static_cast<double>(step) * config.solvent.dt, "fields/" + PvdIndex::fileName("fields", step, "vti"));
+    index.add(step, static_cast<double>(step) * config.solvent.dt, relative(step));
   };
   out.checkpoint = [&](const Srd3dSolvent& srd, const NamedArrays& acc) {
     const std::string path = Checkpoint::pathFor(dir, srd.stepsDone());
@@ -218,10 +231,7 @@ int slotRun(const RunOptions& o, std::string& dir, Restart* restart) {
     Checkpoint::prune(dir);
     return path;
   };
-  const ProgressMode mode = config.run.progress;
-  const bool progress = !o.quiet && (mode == ProgressMode::Always || o.progress ||
-                                     (mode == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
-  const SlotRunResult r = runSlot(config, dir, out, progress, restart ? &resume : nullptr);
+  const SlotRunResult r = runSlot(config, dir, out, showProgress(o, config), restart ? &resume : nullptr);
   if (r.stoppedBySignal) {
     std::fprintf(stderr, "clogsim: stopped by signal %d; checkpoint %s; continue with: clogsim run --restart %s\n",
                  r.stoppedBySignal, r.lastCheckpoint.c_str(), dir.c_str());
@@ -265,24 +275,20 @@ class RunCommand : public Command {
     std::string dir = o_.output;
     std::unique_ptr<Simulation> sim;
     if (o_.restart.empty()) {
-      if (resolveConfig(o_.common).box.threeD()) return slotRun(o_, dir, nullptr);
-      sim = newRun(o_, dir);
+      const Config config = checkedNewRun(o_, dir);
+      if (config.box.threeD()) return slotRun(o_, dir, config, nullptr);
+      sim = newRun(config, dir);
     } else {
       Restart r = openRestart(o_.restart, [&](Config& c) { applyOptions(c, o_.common); });
       if (r.config.box.threeD()) {
-        if (!dir.empty() && fs::weakly_canonical(dir) != fs::weakly_canonical(r.runDir))
-          throw ConfigError("--restart continues in the run's own folder '" + r.runDir + "'; drop --output");
-        dir = r.runDir;
+        dir = restartFolder(dir, r);
         configureThreads(r.config.run.threads);
-        return slotRun(o_, dir, &r);
+        return slotRun(o_, dir, r.config, &r);
       }
       sim = continuedRun(o_, dir, std::move(r));
     }
     addOutputs(*sim, dir, o_.catalystScripts);
-    const ProgressMode mode = sim->state().config.run.progress;
-    const bool progress = !o_.quiet && (mode == ProgressMode::Always || o_.progress ||
-                                        (mode == ProgressMode::Auto && ::isatty(STDERR_FILENO)));
-    const RunSummary s = sim->run(dir, progress);
+    const RunSummary s = sim->run(dir, showProgress(o_, sim->state().config));
     if (s.stoppedBySignal) {
       std::fprintf(stderr,
                    "clogsim: stopped by signal %d at step %llu; checkpoint %s; continue with: clogsim run --restart "

@@ -29,14 +29,20 @@ bool allFinite(const std::vector<double>& v) {
   return true;
 }
 
-void checkSolvent(const SolventParticles& s, const Config& c, const std::string& path) {
+// z, vz: a 3-D slot's depth and its velocity (empty in 2-D).
+void checkSolvent(const SolventParticles& s, const std::vector<double>& z, const std::vector<double>& vz,
+                  const Config& c, const std::string& path) {
   if (s.size() != solventParticleCount(c))
     refuse(path, "holds " + std::to_string(s.size()) + " solvent particles, its config " +
                      std::to_string(solventParticleCount(c)));
+  if (c.box.threeD() != !z.empty())
+    refuse(path, z.empty() ? "its config is a 3-D slot but it holds no /solvent/z"
+                           : "it holds /solvent/z but its config is 2-D");
   for (std::size_t i = 0; i < s.size(); ++i)
-    if (!inside(s.x[i], c.box.lx) || !inside(s.y[i], c.box.ly))
+    if (!inside(s.x[i], c.box.lx) || !inside(s.y[i], c.box.ly) || (!z.empty() && !inside(z[i], c.box.lz)))
       refuse(path, "solvent particle " + std::to_string(i) + " lies outside the box");
-  if (!allFinite(s.vx) || !allFinite(s.vy)) refuse(path, "a solvent velocity is not a finite number");
+  if (!allFinite(s.vx) || !allFinite(s.vy) || !allFinite(vz))
+    refuse(path, "a solvent velocity is not a finite number");
 }
 
 void checkColloids(const Colloids& col, const Config& c, std::uint64_t step, const std::string& path) {
@@ -77,13 +83,7 @@ Verified readVerified(const std::string& path) {
   } catch (const ConfigError& e) {
     refuse(path, std::string("its stored config is not valid: ") + e.what());
   }
-  checkSolvent(v.data.solvent, v.saved, path);
-  if (v.saved.box.threeD() != !v.data.z.empty())
-    refuse(path, v.data.z.empty() ? "its config is a 3-D slot but it holds no /solvent/z"
-                                  : "it holds /solvent/z but its config is 2-D");
-  for (std::size_t i = 0; i < v.data.z.size(); ++i)
-    if (!inside(v.data.z[i], v.saved.box.lz)) refuse(path, "solvent particle " + std::to_string(i) + " lies outside the box");
-  if (!allFinite(v.data.vz)) refuse(path, "a solvent velocity is not a finite number");
+  checkSolvent(v.data.solvent, v.data.z, v.data.vz, v.saved, path);
   checkColloids(v.data.colloids, v.saved, v.data.step, path);
   return v;
 }
