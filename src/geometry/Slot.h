@@ -151,6 +151,26 @@ class Slot {
     return (static_cast<std::size_t>(iz) * box_.ly + iy) * box_.lx + ix;
   }
 
+  // ---- distances (for the colloids) ------------------------------------------------
+
+  /// Separation (dx, dy, dz) = point 1 - point 2, the nearest image along every periodic axis.
+  void separation(double x1, double y1, double z1, double x2, double y2, double z2, double& dx, double& dy,
+                  double& dz) const {
+    dx = x1 - x2;
+    dy = Box::minimumImage(y1 - y2, ly_);
+    dz = z1 - z2;
+    if (!box_.wallsX) dx = Box::minimumImage(dx, lx_);
+    if (!box_.wallsZ) dz = Box::minimumImage(dz, lz_);
+  }
+  double distance2(double x1, double y1, double z1, double x2, double y2, double z2) const {
+    double dx, dy, dz;
+    separation(x1, y1, z1, x2, y2, z2, dx, dy, dz);
+    return dx * dx + dy * dy + dz * dz;
+  }
+  /// Wrapped onto the periodic axes, and kept a hair inside a walled one.
+  double keepInsideX(double x) const { return keepInside(x, lx_, box_.wallsX); }
+  double keepInsideZ(double z) const { return keepInside(z, lz_, box_.wallsZ); }
+
   // ---- the analytic clean flow ---------------------------------------------------
 
   /// Velocity along y at (x, z) of the clean slot under g, a0/t0.
@@ -183,6 +203,10 @@ class Slot {
   static double edgeFraction(int i, int L, bool walls, double s) {
     if (!walls) return 1.0;
     return i == 0 ? 1.0 - s : (i == L ? s : 1.0);
+  }
+  static double keepInside(double u, double L, bool walls) {
+    if (!walls) return Box::wrap(u, L);
+    return u < 1e-9 ? 1e-9 : (u > L - 1e-9 ? L - 1e-9 : u);
   }
   static int clampTo(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
 

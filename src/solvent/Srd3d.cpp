@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/Errors.h"
 #include "core/Random.h"
@@ -88,26 +89,35 @@ GridShift3 Srd3dSolvent::gridShift(std::uint64_t step) const {
 }
 
 void Srd3dSolvent::advance(std::int64_t steps) {
-  for (std::int64_t k = 0; k < steps; ++k) {
-    const GridShift3 s = gridShift(step_);
-    clock_.start();
-    streamAndBin(s);
-    clock_.lap(kStreamBin);
-    computeRotations();
-    clock_.lap(kCells);
-    rotateAndZero();
-    clock_.lap(kRotate);
-    ++step_;
-    if (params_.sortInterval > 0 && step_ % static_cast<std::uint64_t>(params_.sortInterval) == 0) {
-      sortByCell();
-      clock_.lap(kSort);
-    }
+  for (std::int64_t k = 0; k < steps; ++k) oneStep(nullptr);
+}
+
+void Srd3dSolvent::stepHolding(const std::vector<std::uint8_t>& held) {
+  if (held.size() != p_.size())
+    throw std::logic_error("Srd3dSolvent::stepHolding: one flag per particle expected");
+  oneStep(held.data());
+}
+
+void Srd3dSolvent::oneStep(const std::uint8_t* held) {
+  const GridShift3 s = gridShift(step_);
+  clock_.start();
+  streamAndBin(s, held);
+  clock_.lap(kStreamBin);
+  computeRotations();
+  clock_.lap(kCells);
+  rotateAndZero();
+  clock_.lap(kRotate);
+  ++step_;
+  if (params_.sortInterval > 0 && step_ % static_cast<std::uint64_t>(params_.sortInterval) == 0) {
+    sortByCell();
+    clock_.lap(kSort);
   }
 }
 
-void Srd3dSolvent::streamAndBin(const GridShift3& s) {
+void Srd3dSolvent::streamAndBin(const GridShift3& s, const std::uint8_t* held) {
   // Blocks of kBlock particles: stream (Slot::streamBlock), then the cells (a
-  // loop the compiler vectorises), then the sums in particle order.
+  // loop the compiler vectorises), then the sums in particle order. A held
+  // particle of the block is put back where it was before the stream.
   constexpr std::size_t kBlock = 256;
   const std::size_t n = p_.size();
   const double dt = params_.dt, g = g_;
@@ -122,7 +132,22 @@ void Srd3dSolvent::streamAndBin(const GridShift3& s) {
     std::uint32_t* cell = p_.cell.data();
     for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
       const std::size_t len = std::min(kBlock, e - b0);
+      std::size_t kept = 0;
+      std::uint32_t keptAt[kBlock];
+      double keptState[kBlock][6];
+      if (held)
+        for (std::size_t i = b0; i < b0 + len; ++i)
+          if (held[i]) {
+            keptAt[kept] = static_cast<std::uint32_t>(i);
+            const double v[6] = {x[i], y[i], z[i], vx[i], vy[i], vz[i]};
+            std::copy(v, v + 6, keptState[kept++]);
+          }
       slot_.streamBlock(x + b0, y + b0, z + b0, vx + b0, vy + b0, vz + b0, len, dt, g, flags);
+      for (std::size_t q = 0; q < kept; ++q) {
+        const std::uint32_t i = keptAt[q];
+        const double* v = keptState[q];
+        x[i] = v[0], y[i] = v[1], z[i] = v[2], vx[i] = v[3], vy[i] = v[4], vz[i] = v[5];
+      }
       for (std::size_t i = b0; i < b0 + len; ++i) cell[i] = slot_.cellOf(x[i], y[i], z[i], s);
       for (std::size_t i = b0; i < b0 + len; ++i) {
         Sums& a = sums[cell[i]];

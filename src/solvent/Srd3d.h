@@ -72,6 +72,11 @@ class Srd3dSolvent {
   void step() { advance(1); }
   /// Advances by `steps` collision intervals.
   void advance(std::int64_t steps);
+  /// One collision interval in which the particles marked in `held` (one
+  /// flag per particle) do not stream: the caller has already moved them over
+  /// the interval (the solvent near colloids, colloids/SphereDynamics.h);
+  /// they are binned and collide where they are.
+  void stepHolding(const std::vector<std::uint8_t>& held);
 
   const Slot& slot() const { return slot_; }
   const SolventParams& params() const { return params_; }
@@ -106,7 +111,8 @@ class Srd3dSolvent {
     vy = r.uy + r.a * wy + r.b * cy + r.qy * qw;
     vz = r.uz + r.a * wz + r.b * cz + r.qz * qw;
   }
-  void streamAndBin(const GridShift3& s);
+  void streamAndBin(const GridShift3& s, const std::uint8_t* held);
+  void oneStep(const std::uint8_t* held);
   void computeRotations();
   void rotateAndZero();
   Rotation cellRotation(int ix, int iy, int iz, bool thermostat, double cosA, double sinA) const;
