@@ -56,6 +56,9 @@ void requireSameState(const CheckpointData& a, const CheckpointData& b) {
   CHECK(ca.state == cb.state);
   CHECK(ca.id == cb.id);
   CHECK(ca.attachStep == cb.attachStep);
+  CHECK(a.colloidZ == b.colloidZ);  // 3-D slot's spheres (empty otherwise)
+  CHECK(a.colloidVz == b.colloidVz);
+  CHECK(a.colloidFz == b.colloidFz);
   // The partial field averages too. (The profile's error blocks are sized from
   // run.steps, which a restart may raise, so those are not compared.)
   for (const auto& [name, v] : a.accumulators)
@@ -253,6 +256,23 @@ TEST_CASE("a 3-D slot run split at a checkpoint ends bitwise equal to a straight
   const std::string s1 = test::readText(straight / "summary.txt"), s2 = test::readText(split / "summary.txt");
   CHECK(s1.substr(s1.find("mean velocity")) == s2.substr(s2.find("mean velocity")));
   CHECK(test::readText(straight / "fields.pvd") == test::readText(split / "fields.pvd"));
+}
+
+TEST_CASE("a 3-D slot run with spheres split at a checkpoint ends bitwise equal to a straight one",
+          "[checkpoint][spheres3d]") {
+  const std::string dir = test::tempDir("restart-spheres");
+  const std::string args = std::string(kSlotArgs) + " --set colloids.count=3 --set output.checkpoint_interval=60";
+  const fs::path straight = fs::path(dir) / "straight", split = fs::path(dir) / "split";
+  REQUIRE(test::runClogsim("run -q " + args + " --set run.steps=150 -o " + straight.string()) == 0);
+  REQUIRE(test::runClogsim("run -q " + args + " --set run.steps=90 -o " + split.string()) == 0);
+  REQUIRE(test::runClogsim("run -q --restart " + split.string() + " --set run.steps=150") == 0);
+  const CheckpointData a = Checkpoint::read(Checkpoint::find(straight.string()));
+  REQUIRE(a.colloids.size() == 3);
+  REQUIRE(a.colloidZ.size() == 3);
+  requireSameState(a, Checkpoint::read(Checkpoint::find(split.string())));
+  CHECK(test::dataRows(straight / "timeseries.csv") == test::dataRows(split / "timeseries.csv"));
+  CHECK(test::readText(straight / "spheres.pvd") == test::readText(split / "spheres.pvd"));
+  CHECK(test::readText(straight / "timeseries.csv").find("spheres_on_wall") != std::string::npos);
 }
 
 TEST_CASE("SIGKILL during checkpoint writes leaves the previous checkpoint loadable", "[checkpoint]") {

@@ -266,7 +266,13 @@ TEST_CASE("the 3-D slot's bad input: one line, exit 2, nothing written", "[confi
   CHECK(has(refusal({"box.z_boundary=\"periodic\""}), "box.z_boundary is a 3-D key and this is a 2-D run"));
   CHECK(has(refusal({"box.lz=4", "colloids.count=2", "colloids.diameter=5"}),
             "colloids.diameter = 5 is larger than the depth box.lz = 4"));
-  CHECK(has(refusal({"box.lz=12", "colloids.count=2"}), "colloids in the 3-D slot (box.lz = 12) are not built yet"));
+  CHECK(refusal({"box.lz=12", "colloids.count=2"}).empty());
+  CHECK(has(refusal({"box.lz=12", "colloids.area_fraction=0.1"}), "colloids.area_fraction is a 2-D key"));
+  CHECK(has(refusal({"box.lz=12", "colloids.count=2", "colloids.wall=\"sticky_sliding\""}),
+            "colloids.wall = sticky_sliding is not built for the 3-D slot yet"));
+  CHECK(has(refusal({"box.lz=6", "box.lx=8", "box.ly=12", "colloids.count=40"}),
+            "colloids.count = 40 is too high to insert at random"));
+  CHECK(has(refusal({"box.lz=6", "box.lx=4", "colloids.count=2"}), "does not fit in the slot's cross-section"));
   // Memory and particle count follow the volume, not the area.
   Config c;
   applySetting(c, "box.lz=10");
@@ -278,11 +284,11 @@ TEST_CASE("the 3-D slot's bad input: one line, exit 2, nothing written", "[confi
   std::string err;
   CHECK(test::runClogsim("measure k0 --set box.lz=8 --set box.lx=10 --set box.ly=12 --set flow.mean_velocity=0.1",
                          nullptr, &err) == 2);
-  CHECK(has(err, "of the 3-D slot only its solvent runs so far"));
+  CHECK(has(err, "the 3-D slot runs in clogsim run and clogsim bench srd only so far"));
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
   for (const char* bad : {" --set flow.peclet=5 --set flow.colloid_diffusion=0.05",
                           " --set box.x_boundary=\"periodic\" --set box.z_boundary=\"periodic\" --set flow.mean_velocity=0.1",
-                          " --set output.frame_interval=100", " --set colloids.count=2"}) {
+                          " --set output.frame_interval=100", " --set colloids.count=2 --set colloids.diameter=9"}) {
     CHECK(test::runClogsim("run -q --set box.lz=8 --set box.lx=10 --set box.ly=12 -o " + out.string() + bad, nullptr,
                            &err) == 2);
     CHECK(std::count(err.begin(), err.end(), '\n') == 1);

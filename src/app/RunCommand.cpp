@@ -29,6 +29,7 @@
 #include "vtkio/VtkDepositWriter.h"
 #include "vtkio/VtkFieldWriter.h"
 #include "vtkio/VtkSlotWriter.h"
+#include "vtkio/VtkSphereWriter.h"
 #ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone
 #include "FrameWriter.h"
 #endif
@@ -187,9 +188,10 @@ void printResult(const Simulation& sim, const RunSummary& s, const std::string& 
               vtk && colloids ? ",colloids.pvd,colloids/,deposits.pvd,deposits/" : "");
 }
 
-// A 3-D slot (box.lz > 0): its solvent run (sim/SlotRun.h) with the 3-D
-// field series and checkpoints, new or continued; colloids, frames and
-// Catalyst are not built for it yet, and are refused before anything is written.
+// A 3-D slot (box.lz > 0): its run (sim/SlotRun.h) with the 3-D field
+// series, the spheres' series when colloids are on, and checkpoints, new or
+// continued; frames and Catalyst are not built for it yet, and are refused
+// before anything is written.
 // `config`: checked by checkedNewRun, or the restart's.
 int slotRun(const RunOptions& o, const std::string& dir, const Config& config, Restart* restart) {
   if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take a 3-D slot (box.lz > 0) yet");
@@ -197,6 +199,8 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
     throw ConfigError("output.frame_interval: frames of a 3-D slot (box.lz > 0) are not built yet; set it to 0");
   slotBodyForce(config);  // its errors before the folder is touched
   PvdIndex index((fs::path(dir) / "fields.pvd").string());
+  const bool spheres = config.colloids.enabled();
+  PvdIndex sphereIndex((fs::path(dir) / "spheres.pvd").string());
   SlotResume resume;
   if (restart) {
     resume.step = restart->state.step;
@@ -207,14 +211,18 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
     resume.particles.vy = std::move(s.vy);
     resume.particles.z = std::move(restart->z);
     resume.particles.vz = std::move(restart->vz);
+    if (restart->state.colloids.size() > 0)
+      resume.spheres = spheresOf(restart->state.colloids, restart->colloidZ, restart->colloidVz, restart->colloidFz);
     resume.accumulators = std::move(restart->accumulators);
     index.rebuildUpTo(resume.step, config.solvent.dt, "fields", "vti");
+    if (spheres) sphereIndex.rebuildUpTo(resume.step, config.solvent.dt, "spheres", "vtu");
     tidyRunFolder(*restart);
   } else {
     prepareNewRunFolder(dir);
     writeFileAtomic((fs::path(dir) / "config.toml").string(), provenanceComment() + "\n" + toToml(config));
   }
   fs::create_directories(fs::path(dir) / "fields");
+  if (spheres) fs::create_directories(fs::path(dir) / "spheres");
   fs::create_directories(Checkpoint::folder(dir));
   auto relative = [](std::uint64_t step) { return "fields/" + PvdIndex::fileName("fields", step, "vti"); };
   SlotFieldOutput out;
@@ -225,9 +233,14 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
   out.listed = [&](std::uint64_t step) {
     index.add(step, static_cast<double>(step) * config.solvent.dt, relative(step));
   };
-  out.checkpoint = [&](const Srd3dSolvent& srd, const NamedArrays& acc) {
-    const std::string path = Checkpoint::pathFor(dir, srd.stepsDone());
-    Checkpoint::writeSlot(path, config, srd.stepsDone(), srd.particles(), acc);
+  out.spheres = [&](const Spheres& s, std::uint64_t step) {
+    const std::string name = "spheres/" + PvdIndex::fileName("spheres", step, "vtu");
+    writeSphereFile(s, config, step, (fs::path(dir) / name).string());
+    sphereIndex.add(step, static_cast<double>(step) * config.solvent.dt, name);
+  };
+  out.checkpoint = [&](const SlotSystem& sys, const NamedArrays& acc) {
+    const std::string path = Checkpoint::pathFor(dir, sys.stepsDone());
+    Checkpoint::writeSlot(path, config, sys.stepsDone(), sys.solvent().particles(), sys.spheres(), acc);
     Checkpoint::prune(dir);
     return path;
   };
@@ -242,8 +255,11 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
     std::printf("mean velocity %.5g a0/t0 (%lld rows of the second half), clean slot (series solution) %.5g "
                 "(%+.2f %%)\n", r.meanVelocity, static_cast<long long>(r.averagedRows), r.cleanMeanVelocity,
                 r.cleanMeanVelocity != 0.0 ? 100.0 * (r.meanVelocity / r.cleanMeanVelocity - 1.0) : 0.0);
-    std::printf("output: %s/{config.toml,timeseries.csv,summary.txt,checkpoints/%s}\n", dir.c_str(),
-                config.output.vtkInterval > 0 ? ",fields.pvd,fields/" : "");
+    const bool vtk = config.output.vtkInterval > 0;
+    if (spheres)
+      std::printf("spheres: %zu, %zu of them on a wall at the end\n", r.spheres, r.spheresOnWall);
+    std::printf("output: %s/{config.toml,timeseries.csv,summary.txt,checkpoints/%s%s}\n", dir.c_str(),
+                vtk ? ",fields.pvd,fields/" : "", vtk && spheres ? ",spheres.pvd,spheres/" : "");
   }
   return exit_code::kOk;
 }

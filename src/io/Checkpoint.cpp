@@ -193,6 +193,18 @@ Colloids readColloids(hid_t file, const std::string& path) {
 namespace {
 
 // Everything of a checkpoint but its header, from the open HDF5 file.
+// The spheres' z, vz and fz (3-D slot), when the checkpoint has them.
+void readSphereDepth(hid_t file, CheckpointData& d, const std::string& path) {
+  Hid g(H5Gopen2(file, "colloids", H5P_DEFAULT), H5Gclose);
+  if (H5Lexists(g, "z", H5P_DEFAULT) <= 0) return;
+  d.colloidZ = readArray(g, "z", path);
+  d.colloidVz = readArray(g, "vz", path);
+  d.colloidFz = readArray(g, "fz", path);
+  const std::size_t n = d.colloids.size();
+  if (d.colloidZ.size() != n || d.colloidVz.size() != n || d.colloidFz.size() != n)
+    fail(path, "the colloid arrays differ in length");
+}
+
 CheckpointData readContent(hid_t file, const std::string& path) {
   if (!hasAttr(file, "format") || readStringAttr(file, "format", path) != kFormatName)
     fail(path, "an HDF5 file, but not a clogsim checkpoint");
@@ -224,6 +236,7 @@ CheckpointData readContent(hid_t file, const std::string& path) {
     d.solvent.cell.assign(n, 0);
   }
   d.colloids = readColloids(file, path);
+  readSphereDepth(file, d, path);
   if (H5Lexists(file, "accumulators", H5P_DEFAULT) > 0) {
     Hid g(H5Gopen2(file, "accumulators", H5P_DEFAULT), H5Gclose);
     H5G_info_t info{};
@@ -250,6 +263,7 @@ struct SolventArrays {
   const std::vector<double> *x, *y, *vx, *vy;
   const std::vector<double>* z = nullptr;
   const std::vector<double>* vz = nullptr;
+  const Spheres* spheres = nullptr;  ///< 3-D slot: the spheres' z, vz, fz go to /colloids too
 };
 
 std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedArrays& accumulators,
@@ -277,6 +291,12 @@ std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedA
     }
   }
   writeColloids(file, s.colloids, path);
+  if (solvent.spheres) {
+    Hid g(H5Gopen2(file, "colloids", H5P_DEFAULT), H5Gclose);
+    writeArray(g, "z", solvent.spheres->z, path);
+    writeArray(g, "vz", solvent.spheres->vz, path);
+    writeArray(g, "fz", solvent.spheres->fz, path);
+  }
   {
     Hid g(H5Gcreate2(file, "accumulators", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (!g.ok()) fail(path, "cannot create group /accumulators");
@@ -340,13 +360,31 @@ void Checkpoint::write(const std::string& path, const State& s, const NamedArray
   writeFileAtomic(path, header(image) + image, /*sync=*/true);
 }
 
+Colloids planeColloids(const Spheres& s) {
+  Colloids c;
+  c.x = s.x, c.y = s.y, c.vx = s.vx, c.vy = s.vy, c.fx = s.fx, c.fy = s.fy;
+  c.mass = s.mass, c.radius = s.radius, c.state = s.state, c.id = s.id, c.attachStep = s.attachStep;
+  return c;
+}
+
+Spheres spheresOf(const Colloids& c, const std::vector<double>& z, const std::vector<double>& vz,
+                  const std::vector<double>& fz) {
+  Spheres s;
+  s.x = c.x, s.y = c.y, s.vx = c.vx, s.vy = c.vy, s.fx = c.fx, s.fy = c.fy;
+  s.mass = c.mass, s.radius = c.radius, s.state = c.state, s.id = c.id, s.attachStep = c.attachStep;
+  s.z = z, s.vz = vz, s.fz = fz;
+  return s;
+}
+
 void Checkpoint::writeSlot(const std::string& path, const Config& config, std::uint64_t step,
-                           const SolventParticles3& p, const NamedArrays& accumulators) {
+                           const SolventParticles3& p, const Spheres& spheres, const NamedArrays& accumulators) {
   silenceHdf5();
-  State s;  // the config and step; the particles are written from p without a copy
+  State s;  // the config, the step and the spheres' 2-D part; the particles are written from p without a copy
   s.config = config;
   s.step = step;
-  const std::string image = hdf5Image(s, {&p.x, &p.y, &p.vx, &p.vy, &p.z, &p.vz}, accumulators, path);
+  s.colloids = planeColloids(spheres);
+  const std::string image =
+      hdf5Image(s, {&p.x, &p.y, &p.vx, &p.vy, &p.z, &p.vz, spheres.size() ? &spheres : nullptr}, accumulators, path);
   writeFileAtomic(path, header(image) + image, /*sync=*/true);
 }
 

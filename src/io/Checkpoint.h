@@ -28,6 +28,8 @@
 //   /colloids/state   uint8: 0 free, 1 immobilised by a sticky wall
 //   /colloids/id      uint32: stable identity (insertion order)
 //   /colloids/attach_step  int64: MD step at which it stuck; -1 = never
+//   /colloids/z, vz, fz    3-D slot only (box.lz > 0): the spheres' depth, its
+//                     velocity and force (the other sphere arrays as above)
 //   /accumulators/*   partial sums of the output averages (float64 arrays)
 // Version 2 (the same HDF5 layout without our header, so without a checksum)
 // is still read, and said to be unverified; version 1 (solvent only) is
@@ -63,6 +65,7 @@
 #include "sim/Checkpointer.h"
 #include "sim/OutputHook.h"
 #include "sim/State.h"
+#include "colloids/Spheres.h"
 #include "solvent/Srd3d.h"
 
 namespace clogsim {
@@ -75,9 +78,16 @@ struct CheckpointData {
   SolventParticles solvent;
   std::vector<double> z, vz;  ///< 3-D slot only (box.lz > 0): /solvent/z, /solvent/vz; else empty
   Colloids colloids;  ///< empty when colloids are off
+  std::vector<double> colloidZ, colloidVz, colloidFz;  ///< 3-D slot only: /colloids/z, vz, fz; else empty
   NamedArrays accumulators;
   bool verified = false;  ///< its checksum was checked (false: a version-2 file, which has none)
 };
+
+/// The spheres' x, y parts (and mass, radius, state, id, attach step) as
+/// colloids, as /colloids stores them; and the spheres back from those and z, vz, fz.
+Colloids planeColloids(const Spheres& s);
+Spheres spheresOf(const Colloids& c, const std::vector<double>& z, const std::vector<double>& vz,
+                  const std::vector<double>& fz);
 
 class Checkpoint {
  public:
@@ -87,9 +97,10 @@ class Checkpoint {
 
   /// Writes `path` atomically (temporary name, fsync, rename). Throws IoError.
   static void write(const std::string& path, const State& s, const NamedArrays& accumulators);
-  /// The same for a 3-D slot's solvent (no colloids): /solvent/z and vz too.
+  /// The same for a 3-D slot: /solvent/z and vz, and the spheres (empty
+  /// when colloids are off) with /colloids/z, vz and fz.
   static void writeSlot(const std::string& path, const Config& config, std::uint64_t step,
-                        const SolventParticles3& p, const NamedArrays& accumulators);
+                        const SolventParticles3& p, const Spheres& spheres, const NamedArrays& accumulators);
   /// Reads and checks a checkpoint (length, checksum, layout). Throws IoError naming the file and the problem.
   static CheckpointData read(const std::string& path);
   /// The header of a checkpoint whose HDF5 part is `hdf5Image`.

@@ -178,7 +178,7 @@ std::vector<Key> makeKeys() {
       choice("box.x_boundary", &C::box, &Box::xBoundary, kXBoundary,
              "walls: no-slip walls at x = 0 and x = lx; periodic: bulk box"),
       integer("box.lz", &C::box, &Box::lz, "a0", closed(0, 100000),
-              "cells through the depth (z) of the 3-D slot; 0: a 2-D run (3-D: the solvent only, in clogsim run and bench srd)"),
+              "cells through the depth (z) of the 3-D slot; 0: a 2-D run (3-D: clogsim run, with spheres by colloids.count, and bench srd)"),
       choice("box.z_boundary", &C::box, &Box::zBoundary, kXBoundary,
              "3-D only: walls: no-slip walls at z = 0 and z = lz; periodic"),
       number("solvent.density", &C::solvent, &SolventParams::density, "1/a0^2", aboveZero(1000),
@@ -253,7 +253,7 @@ std::vector<Key> makeKeys() {
              "disc area / box area (0 and count = 0: no colloids; the study uses 0.04)"),
       integer("colloids.count", &C::colloids, &ColloidParams::count, "", closed(0, 1e7),
               "exact number of discs (> 0 overrides area_fraction; with the insertion gap they may cover at most "
-              "45 % of the box)"),
+              "45 % of the box); in a 3-D slot the number of spheres (at most 30 % of the volume)"),
       number("colloids.diameter", &C::colloids, &ColloidParams::diameter, "a0", closed(0.5, 1000),
              "sigma_cc, disc diameter (at least half a cell: smaller discs are not resolved by the solvent)"),
       number("colloids.mass", &C::colloids, &ColloidParams::mass, "m", closed(0, 1e9),

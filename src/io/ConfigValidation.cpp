@@ -37,12 +37,39 @@ void validateDepth(const Config& c) {
   if (!b.threeD()) return;
   require(b.cells() <= 4.0e8, "box.lx * box.ly * box.lz is too large (at most 4e8 cells)");
   const ColloidParams& p = c.colloids;
-  if (p.enabled()) {
+  if (p.enabled())
     require(p.diameter < b.lz, "colloids.diameter = " + num(p.diameter) + " is larger than the depth box.lz = " +
                                    std::to_string(b.lz) + " of the slot");
-    throw ConfigError("colloids in the 3-D slot (box.lz = " + std::to_string(b.lz) +
-                      ") are not built yet: drop colloids.* or set box.lz = 0");
-  }
+  require(!c.run.stopWhenSettled, "run.stop_when_settled is not built for the 3-D slot yet: drop it");
+}
+
+// The spheres of a 3-D slot: counted, fitting, and leaving the solvent room.
+void validateSpheres(const Config& c) {
+  const ColloidParams& p = c.colloids;
+  const Box& b = c.box;
+  require(p.count > 0, "colloids.area_fraction is a 2-D key: give the number of spheres of the 3-D slot with "
+                       "colloids.count");
+  require(p.wall != WallMode::StickySliding,
+          "colloids.wall = sticky_sliding is not built for the 3-D slot yet: use sticky, coated or repulsive");
+  const double gap = 2.0 * p.insertGap;
+  require(p.diameter + (b.walls() ? gap : 0.0) < b.lx && p.diameter + (b.zBoundary == XBoundary::Walls ? gap : 0.0) < b.lz,
+          "colloids.diameter = " + num(p.diameter) + " with colloids.insert_gap to each wall does not fit in the "
+          "slot's cross-section (box.lx = " + std::to_string(b.lx) + ", box.lz = " + std::to_string(b.lz) + ")");
+  require(p.cutoff < 0.5 * b.ly, "colloids.cutoff = " + num(p.cutoff) + " must be below half the periodic length "
+                                 "box.ly / 2 = " + num(0.5 * b.ly) + ": a sphere would feel its own periodic image");
+  // Random sequential insertion of spheres jams near 0.38; with the gap, refuse early what cannot work.
+  const double n = static_cast<double>(p.count), volume = b.cells();
+  const double reff = 0.5 * p.diameter + 0.5 * p.insertGap;
+  const double fill = n * 4.0 / 3.0 * std::numbers::pi * reff * reff * reff / volume;
+  require(fill <= 0.3, "colloids.count = " + std::to_string(p.count) + " is too high to insert at random without "
+                       "overlap: spheres with the insertion gap would fill " + num(std::round(fill * 1000) / 10) +
+                       " % of the slot (at most 30 %)");
+  const double reach = SolventRepulsion(p.epsCS, p.sigmaCS).reach();
+  const double excluded = n * 4.0 / 3.0 * std::numbers::pi * reach * reach * reach / volume;
+  require(excluded <= kMaxSolventExclusion,
+          "colloids.count = " + std::to_string(p.count) + ": the spheres would keep the solvent out of " +
+              num(std::round(excluded * 1000) / 10) + " % of the slot (at most " + num(100 * kMaxSolventExclusion) +
+              " %); lower colloids.count or colloids.sigma_cs");
 }
 
 void validateBoxAndSolvent(const Config& c) {
@@ -134,6 +161,11 @@ void validateColloids(const Config& c) {
   const Box& box = c.box;
   if (!p.enabled()) {
     validatePairShape(p);
+    return;
+  }
+  if (box.threeD()) {
+    validatePairShape(p);
+    validateSpheres(c);
     return;
   }
   const double span = box.walls() ? p.diameter + 2.0 * p.insertGap : p.diameter;

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "colloids/ColloidInsertion.h"
+#include "colloids/SphereInsertion.h"
 #include "core/Errors.h"
 #include "core/Files.h"
 #include "io/Checkpoint.h"
@@ -45,12 +46,21 @@ void checkSolvent(const SolventParticles& s, const std::vector<double>& z, const
     refuse(path, "a solvent velocity is not a finite number");
 }
 
-void checkColloids(const Colloids& col, const Config& c, std::uint64_t step, const std::string& path) {
+// z, vz, fz: the spheres' depth, its velocity and force (3-D slot; else empty).
+void checkColloids(const Colloids& col, const std::vector<double>& z, const std::vector<double>& vz,
+                   const std::vector<double>& fz, const Config& c, std::uint64_t step, const std::string& path) {
   const std::size_t n = col.size();
   if (n != colloidCount(c))
     refuse(path, "holds " + std::to_string(n) + " colloids, its config " + std::to_string(colloidCount(c)));
   if (n == 0) return;
-  const double radius = 0.5 * c.colloids.diameter, mass = discMass(c.colloids, c.solvent);
+  if (c.box.threeD() != !z.empty())
+    refuse(path, z.empty() ? "its config is a 3-D slot but it holds no /colloids/z"
+                           : "it holds /colloids/z but its config is 2-D");
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (!inside(z[i], c.box.lz)) refuse(path, "sphere " + std::to_string(i) + " lies outside the slot");
+  if (!allFinite(vz) || !allFinite(fz)) refuse(path, "a sphere velocity or force is not a finite number");
+  const double radius = 0.5 * c.colloids.diameter;
+  const double mass = c.box.threeD() ? sphereMass(c.colloids, c.solvent) : discMass(c.colloids, c.solvent);
   std::vector<bool> seen(n, false);
   const auto mdSteps = static_cast<std::int64_t>(step) * c.colloids.mdSteps;
   for (std::size_t i = 0; i < n; ++i) {
@@ -84,7 +94,7 @@ Verified readVerified(const std::string& path) {
     refuse(path, std::string("its stored config is not valid: ") + e.what());
   }
   checkSolvent(v.data.solvent, v.data.z, v.data.vz, v.saved, path);
-  checkColloids(v.data.colloids, v.saved, v.data.step, path);
+  checkColloids(v.data.colloids, v.data.colloidZ, v.data.colloidVz, v.data.colloidFz, v.saved, v.data.step, path);
   return v;
 }
 
@@ -137,6 +147,9 @@ Restart openRestart(const std::string& arg, const std::function<void(Config&)>& 
   r.state.step = v.data.step;
   r.z = std::move(v.data.z);
   r.vz = std::move(v.data.vz);
+  r.colloidZ = std::move(v.data.colloidZ);
+  r.colloidVz = std::move(v.data.colloidVz);
+  r.colloidFz = std::move(v.data.colloidFz);
   r.accumulators = std::move(v.data.accumulators);
   return r;
 }

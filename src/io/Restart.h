@@ -20,6 +20,7 @@ struct Restart {
   Config config;           ///< the validated config of the continuation
   State state;             ///< the state at the checkpoint
   std::vector<double> z, vz;  ///< 3-D slot only: the solvent's depth and its velocity
+  std::vector<double> colloidZ, colloidVz, colloidFz;  ///< 3-D slot only: the spheres' depth, velocity and force
   NamedArrays accumulators;  ///< the outputs' partial sums
   std::vector<std::string> refused;  ///< newer checkpoints of the run that failed a check
 };

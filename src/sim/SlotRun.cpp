@@ -1,5 +1,6 @@
 #include "sim/SlotRun.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -91,8 +92,8 @@ SlotBox slotBoxOf(const Config& c) {
 
 double slotBodyForce(const Config& c) {
   if (c.flow.peclet > 0.0)
-    throw ConfigError("flow.peclet needs colloids, which the 3-D slot does not have yet: drive it with "
-                      "flow.body_force or flow.mean_velocity");
+    throw ConfigError("flow.peclet is not built for the 3-D slot yet (it needs the spheres' diffusion "
+                      "coefficient): drive it with flow.body_force or flow.mean_velocity");
   if (c.flow.meanVelocity == 0.0) return c.flow.bodyForce;
   const Slot slot(slotBoxOf(c));
   if (!slot.wallsX() && !slot.wallsZ())
@@ -124,9 +125,13 @@ double kineticTemperature(const SolventParticles3& p, double mass, double uy) {
 
 namespace {
 
+std::size_t onWall(const Spheres& s) {
+  return static_cast<std::size_t>(std::count(s.state.begin(), s.state.end(), ColloidState::Wall));
+}
+
 std::string summaryText(const Config& c, const Srd3dSolvent& srd, const SlotRunResult& r, std::int64_t from,
                         double nu) {
-  char text[640];
+  char text[800];
   std::snprintf(text, sizeof text,
                 "%s\n3-D slot %d x %d x %d, %zu particles, %lld steps in %.1f s (%.1f M particle-steps/s)\n"
                 "mean velocity along y: %.6g a0/t0 (mean of %lld time-series rows after step %lld); clean slot "
@@ -136,11 +141,16 @@ std::string summaryText(const Config& c, const Srd3dSolvent& srd, const SlotRunR
                 static_cast<double>(r.steps) * static_cast<double>(srd.particles().size()) / r.seconds / 1e6,
                 r.meanVelocity, static_cast<long long>(r.averagedRows), static_cast<long long>(from), nu,
                 r.cleanMeanVelocity);
-  return text;
+  std::string out = text;
+  if (r.spheres > 0) {
+    std::snprintf(text, sizeof text, "spheres: %zu, %zu of them on a wall at the end\n", r.spheres, r.spheresOnWall);
+    out += text;
+  }
+  return out;
 }
 
 // The time series: new, or continued with its rows up to the saved step.
-std::unique_ptr<CsvAppender> openSeries(const std::string& path, const SlotResume* resume) {
+std::unique_ptr<CsvAppender> openSeries(const std::string& path, const SlotResume* resume, bool spheres) {
   if (resume) {
     const std::uint64_t saved = resume->step;
     return std::make_unique<CsvAppender>(path, [saved](std::uint64_t step) { return step <= saved; });
@@ -148,8 +158,11 @@ std::unique_ptr<CsvAppender> openSeries(const std::string& path, const SlotResum
   return std::make_unique<CsvAppender>(
       path, provenanceComment() +
                 "# 3-D slot; mean_vy: mean solvent velocity along y, a0/t0; clean_mean_vy: the clean slot's series "
-                "solution with the analytic nu; kT: kinetic temperature about the mean flow\n"
-                "step,time,mean_vy,clean_mean_vy,kT\n");
+                "solution with the analytic nu; kT: kinetic temperature about the mean flow" +
+                std::string(spheres ? "; spheres_free, spheres_on_wall: how many spheres move freely and how many "
+                                      "a sticky wall holds\nstep,time,mean_vy,clean_mean_vy,kT,spheres_free,"
+                                      "spheres_on_wall\n"
+                                    : "\nstep,time,mean_vy,clean_mean_vy,kT\n"));
 }
 
 // The mean of mean_vy over the rows after step `from`, read back from the
@@ -171,54 +184,70 @@ double meanAfter(const std::string& path, std::uint64_t from, std::int64_t& rows
 
 }  // namespace
 
+namespace {
+
+// One row of the time series at `step`.
+void writeRow(CsvAppender& series, const SlotSystem& sys, std::uint64_t step, double dt, double mass, double clean) {
+  const SolventParticles3& p = sys.solvent().particles();
+  const double u = meanVelocityY(p);
+  char row[320];
+  int len = std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g", static_cast<unsigned long long>(step),
+                          static_cast<double>(step) * dt, u, clean, kineticTemperature(p, mass, u));
+  if (sys.hasSpheres()) {
+    const std::size_t wall = onWall(sys.spheres());
+    len += std::snprintf(row + len, sizeof row - static_cast<std::size_t>(len), ",%zu,%zu",
+                         sys.spheres().size() - wall, wall);
+  }
+  std::snprintf(row + len, sizeof row - static_cast<std::size_t>(len), "\n");
+  series.write(row);
+}
+
+}  // namespace
+
 SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& out, bool progress,
                       const SlotResume* resume) {
   namespace fs = std::filesystem;
   const double g = slotBodyForce(c);
-  Srd3dSolvent srd(slotBoxOf(c), c.solvent, g, c.run.seed);
+  SlotSystem sys(slotBoxOf(c), c.solvent, c.colloids, g, c.run.seed);
   const SolventParams& sp = c.solvent;
   const double nu = srd_theory::kinematicViscosity3d(sp.density, sp.kT, sp.mass, sp.dt, units::degToRad(sp.alphaDeg));
   SlotRunResult r;
-  r.cleanMeanVelocity = srd.slot().cleanMeanVelocity(g, nu);
-  SlotFieldAverager averager(srd.slot().box());
+  r.cleanMeanVelocity = sys.solvent().slot().cleanMeanVelocity(g, nu);
+  SlotFieldAverager averager(sys.solvent().slot().box());
   // The summary's mean velocity: the rows after run.warmup (default: the second half of the run).
   const auto averageFrom = static_cast<std::uint64_t>(c.run.warmup > 0 ? c.run.warmup : c.run.steps / 2);
   const std::string seriesPath = (fs::path(dir) / "timeseries.csv").string();
   if (resume) {
-    srd.restore(resume->particles, resume->step);
+    sys.restore(resume->particles, resume->spheres, resume->step);
     try {
       averager.restore(resume->accumulators);
     } catch (const std::runtime_error& e) {
       throw IoError(std::string("restart: ") + e.what());
     }
   }
-  std::unique_ptr<CsvAppender> series = openSeries(seriesPath, resume);
+  std::unique_ptr<CsvAppender> series = openSeries(seriesPath, resume, sys.hasSpheres());
   auto checkpoint = [&] {
     NamedArrays acc;
     averager.save(acc);
-    r.lastCheckpoint = out.checkpoint(srd, acc);
+    r.lastCheckpoint = out.checkpoint(sys, acc);
   };
   const auto total = static_cast<std::uint64_t>(c.run.steps);
-  const std::uint64_t first = srd.stepsDone();
+  const std::uint64_t first = sys.stepsDone();
   Progress bar(progress, c.run.steps - static_cast<std::int64_t>(first), "step");
   const auto t0 = std::chrono::steady_clock::now();
-  while (srd.stepsDone() < total) {
-    srd.step();
-    const std::uint64_t step = srd.stepsDone();
-    if (c.output.vtkInterval > 0 && step % static_cast<std::uint64_t>(c.output.fieldSampleInterval) == 0)
-      averager.sample(srd);
-    if (step % static_cast<std::uint64_t>(c.output.interval) == 0 || step == total) {
-      const double u = meanVelocityY(srd.particles());
-      char row[256];
-      std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g\n", static_cast<unsigned long long>(step),
-                    static_cast<double>(step) * sp.dt, u, r.cleanMeanVelocity,
-                    kineticTemperature(srd.particles(), sp.mass, u));
-      series->write(row);
-    }
-    if (c.output.vtkInterval > 0 && step % static_cast<std::uint64_t>(c.output.vtkInterval) == 0) {
+  const auto every = [](std::uint64_t step, std::int64_t interval) {
+    return interval > 0 && step % static_cast<std::uint64_t>(interval) == 0;
+  };
+  while (sys.stepsDone() < total) {
+    sys.step();
+    const std::uint64_t step = sys.stepsDone();
+    if (c.output.vtkInterval > 0 && every(step, c.output.fieldSampleInterval)) averager.sample(sys.solvent());
+    if (every(step, c.output.interval) || step == total) writeRow(*series, sys, step, sp.dt, sp.mass, r.cleanMeanVelocity);
+    if (every(step, c.output.vtkInterval)) {
       out.write(averager.average(sp.mass), step, out.path(step));
       out.listed(step);
       averager.reset();
+      if (sys.hasSpheres()) out.spheres(sys.spheres(), step);
     }
     r.steps = static_cast<std::int64_t>(step - first);
     bar.update(r.steps);
@@ -226,17 +255,17 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
       r.stoppedBySignal = sig;
       break;
     }
-    if (c.output.checkpointInterval > 0 && step % static_cast<std::uint64_t>(c.output.checkpointInterval) == 0 &&
-        step != total)
-      checkpoint();
+    if (every(step, c.output.checkpointInterval) && step != total) checkpoint();
   }
   bar.finish();
   checkpoint();  // at the end, or where a signal stopped the run
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   series.reset();  // closed before it is read back
   r.meanVelocity = meanAfter(seriesPath, averageFrom, r.averagedRows);
+  r.spheres = sys.spheres().size();
+  r.spheresOnWall = onWall(sys.spheres());
   writeFileAtomic((fs::path(dir) / "summary.txt").string(),
-                  summaryText(c, srd, r, static_cast<std::int64_t>(averageFrom), nu));
+                  summaryText(c, sys.solvent(), r, static_cast<std::int64_t>(averageFrom), nu));
   return r;
 }
 

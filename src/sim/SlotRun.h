@@ -1,8 +1,12 @@
 #pragma once
-// A run of the 3-D slot's solvent (solvent/Srd3d.h) into a run folder:
+// A run of the 3-D slot (its solvent, solvent/Srd3d.h, and its spheres when
+// colloids are on, sim/SlotSystem.h) into a run folder:
 //   config.toml       the resolved config (written by the caller: io/ is above sim/)
 //   timeseries.csv    every output.interval steps: time, mean flow velocity
-//                     along y, its clean-duct value, kinetic temperature
+//                     along y, its clean-duct value, kinetic temperature; with
+//                     spheres, how many are free and how many on a wall
+//   spheres.pvd       with spheres, every output.vtk_interval steps their
+//   spheres/*.vtu     positions and states (vtkio/VtkSphereWriter.h)
 //   fields.pvd        every output.vtk_interval steps (0: none) a 3-D field
 //   fields/*.vti      of Lx x Ly x Lz cells (SlotFields, written by the
 //                     output hook the caller passes, vtkio/VtkSlotWriter.h)
@@ -19,6 +23,7 @@
 
 #include "sim/Config.h"
 #include "sim/OutputHook.h"
+#include "sim/SlotSystem.h"
 #include "solvent/Srd3d.h"
 
 namespace clogsim {
@@ -62,13 +67,15 @@ struct SlotRunResult {
   /// second half), and the clean slot's series solution.
   double meanVelocity = 0.0, cleanMeanVelocity = 0.0;
   std::int64_t averagedRows = 0;
+  std::size_t spheres = 0, spheresOnWall = 0;  ///< at the end
   int stoppedBySignal = 0;
   std::string lastCheckpoint;
 };
 
-/// A continuation: the saved particles, their step and the partial sums.
+/// A continuation: the saved particles and spheres, their step and the partial sums.
 struct SlotResume {
   SolventParticles3 particles;
+  Spheres spheres;
   std::uint64_t step = 0;
   NamedArrays accumulators;
 };
@@ -80,8 +87,10 @@ struct SlotFieldOutput {
   std::function<void(const SlotFields&, std::uint64_t step, const std::string& path)> write;
   std::function<std::string(std::uint64_t step)> path;
   std::function<void(std::uint64_t step)> listed;
-  /// Writes a checkpoint of the solver and the partial sums; returns its path.
-  std::function<std::string(const Srd3dSolvent&, const NamedArrays&)> checkpoint;
+  /// Writes the spheres' file of `step` and lists it (with colloids on).
+  std::function<void(const Spheres&, std::uint64_t step)> spheres;
+  /// Writes a checkpoint of the solvent, the spheres and the partial sums; returns its path.
+  std::function<std::string(const SlotSystem&, const NamedArrays&)> checkpoint;
 };
 /// `resume` null: a new run; else its continuation (the time series keeps its
 /// rows up to the saved step).

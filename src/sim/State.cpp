@@ -14,7 +14,7 @@ namespace clogsim {
 State makeInitialState(const Config& config) {
   if (config.box.threeD())
     throw ConfigError("box.lz = " + std::to_string(config.box.lz) +
-                      ": of the 3-D slot only its solvent runs so far (clogsim run, clogsim bench srd); set box.lz = 0 for "
+                      ": the 3-D slot runs in clogsim run and clogsim bench srd only so far; set box.lz = 0 for "
                       "a 2-D run");
   State s;
   s.config = config;

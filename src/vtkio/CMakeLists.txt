@@ -10,7 +10,7 @@ set(CLOGSIM_VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML
              PATHS ${CLOGSIM_VTK_DIR} NO_DEFAULT_PATH)
 add_library(clogsim_vtkio STATIC VtkColloidWriter.cpp VtkDepositWriter.cpp VtkFieldWriter.cpp VtkMessages.cpp
-                              VtkSeries.cpp VtkSlotWriter.cpp)
+                              VtkSeries.cpp VtkSlotWriter.cpp VtkSphereWriter.cpp)
 clogsim_layer(clogsim_vtkio vtkio)
 # Public: the tests read the written files back with VTK's XML readers.
 target_link_libraries(clogsim_vtkio PUBLIC clogsim_io VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
