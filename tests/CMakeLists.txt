@@ -37,14 +37,15 @@ add_test(NAME paraview_check_run
 set_tests_properties(paraview_run_first_half PROPERTIES FIXTURES_SETUP "paraview_run;paraview_run_half")
 set_tests_properties(paraview_run_restart PROPERTIES FIXTURES_SETUP paraview_run FIXTURES_REQUIRED paraview_run_half)
 set_tests_properties(paraview_check_run PROPERTIES FIXTURES_REQUIRED paraview_run)
-# A 3-D slot (solvent only): its 3-D field series opens in ParaView with the documented arrays.
+# A 3-D slot with two spheres: its 3-D field series and its sphere series open in
+# ParaView with the documented arrays.
 set(CLOGSIM_PV_SLOT_RUN ${CMAKE_CURRENT_BINARY_DIR}/paraview-slot-run)
 add_test(NAME paraview_slot_run
          COMMAND clogsim run -q --set box.lx=10 --set box.ly=16 --set box.lz=6 --set solvent.density=10
-                 --set flow.mean_velocity=0.1 --set run.steps=400 --set output.vtk_interval=200 --overwrite
-                 -o ${CLOGSIM_PV_SLOT_RUN})
+                 --set flow.mean_velocity=0.1 --set colloids.count=2 --set run.steps=400
+                 --set output.vtk_interval=200 --overwrite -o ${CLOGSIM_PV_SLOT_RUN})
 add_test(NAME paraview_check_slot_run
-         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY CLOGSIM_DENSITY=10 ${CLOGSIM_PVPYTHON}
+         COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY CLOGSIM_DENSITY=10 CLOGSIM_SPHERES=2 ${CLOGSIM_PVPYTHON}
                  ${CMAKE_SOURCE_DIR}/pipelines/paraview/check_slot_run.py ${CLOGSIM_PV_SLOT_RUN} 10 16 6)
 set_tests_properties(paraview_slot_run PROPERTIES FIXTURES_SETUP paraview_slot_run)
 set_tests_properties(paraview_check_slot_run PROPERTIES FIXTURES_REQUIRED paraview_slot_run)
