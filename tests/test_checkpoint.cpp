@@ -272,7 +272,8 @@ TEST_CASE("a 3-D slot run with spheres split at a checkpoint ends bitwise equal 
   requireSameState(a, Checkpoint::read(Checkpoint::find(split.string())));
   CHECK(test::dataRows(straight / "timeseries.csv") == test::dataRows(split / "timeseries.csv"));
   CHECK(test::readText(straight / "spheres.pvd") == test::readText(split / "spheres.pvd"));
-  CHECK(test::readText(straight / "timeseries.csv").find("spheres_on_wall") != std::string::npos);
+  CHECK(test::readText(straight / "timeseries.csv").find("open_fraction") != std::string::npos);
+  CHECK(test::readText(straight / "coverage.csv") == test::readText(split / "coverage.csv"));
 }
 
 TEST_CASE("SIGKILL during checkpoint writes leaves the previous checkpoint loadable", "[checkpoint]") {

@@ -9,7 +9,7 @@ the density averages to the config's solvent.density within 2 % and the
 temperature to kT within 3 %, and that the flow goes along +y.
 With CLOGSIM_SPHERES=N, spheres.pvd must load at the same times with N
 points inside the slot, each with radius, velocity (3 components), force,
-state (0 or 1) and id; the density is then averaged over the cells farther
+state (0, 1 or 2), cluster_id and id; the density is then averaged over the cells farther
 than 3 a0 from every sphere and compared with solvent.density V / (V - N v),
 v the volume of a shell of the repulsion's reach 2^(1/24) sigma_cs (the
 default 1.3 a0): the solvent kept out of the shells is found elsewhere.
@@ -54,7 +54,7 @@ def check_spheres(run, times, count, box):
         if data.GetNumberOfPoints() != count:
             fail("time %g: %d spheres, expected %d" % (t, data.GetNumberOfPoints(), count))
         pd = data.GetPointData()
-        for name, comps in (("radius", 1), ("velocity", 3), ("force", 3), ("state", 1), ("id", 1)):
+        for name, comps in (("radius", 1), ("velocity", 3), ("force", 3), ("state", 1), ("cluster_id", 1), ("id", 1)):
             a = pd.GetArray(name)
             if a is None or a.GetNumberOfComponents() != comps:
                 fail("time %g: no point array %s with %d components" % (t, name, comps))
@@ -62,8 +62,8 @@ def check_spheres(run, times, count, box):
         for p in pts:
             if not all(0.0 <= p[k] <= box[k] for k in range(3)):
                 fail("time %g: sphere at %s lies outside the slot %s" % (t, p, box))
-        if any(pd.GetArray("state").GetValue(i) not in (0, 1) for i in range(count)):
-            fail("time %g: a sphere state is neither 0 nor 1" % t)
+        if any(pd.GetArray("state").GetValue(i) not in (0, 1, 2) for i in range(count)):
+            fail("time %g: a sphere state is not 0, 1 or 2" % t)
         centres[t] = pts
     print("check_slot_run: spheres.pvd: %d times, %d spheres each" % (len(times), count))
     return centres

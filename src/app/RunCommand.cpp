@@ -233,9 +233,9 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
   out.listed = [&](std::uint64_t step) {
     index.add(step, static_cast<double>(step) * config.solvent.dt, relative(step));
   };
-  out.spheres = [&](const Spheres& s, std::uint64_t step) {
+  out.spheres = [&](const Spheres& s, const SphereDepositSummary& d, std::uint64_t step) {
     const std::string name = "spheres/" + PvdIndex::fileName("spheres", step, "vtu");
-    writeSphereFile(s, config, step, (fs::path(dir) / name).string());
+    writeSphereFile(s, d, config, step, (fs::path(dir) / name).string());
     sphereIndex.add(step, static_cast<double>(step) * config.solvent.dt, name);
   };
   out.checkpoint = [&](const SlotSystem& sys, const NamedArrays& acc) {
@@ -257,7 +257,8 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
                 r.cleanMeanVelocity != 0.0 ? 100.0 * (r.meanVelocity / r.cleanMeanVelocity - 1.0) : 0.0);
     const bool vtk = config.output.vtkInterval > 0;
     if (spheres)
-      std::printf("spheres: %zu, %zu of them on a wall at the end\n", r.spheres, r.spheresOnWall);
+      std::printf("spheres: %zu, %d on a wall and %d deposited at the end, %s\n", r.spheres, r.deposits.onWall,
+                  r.deposits.deposited, r.deposits.blocked ? "blocked" : "not blocked");
     std::printf("output: %s/{config.toml,timeseries.csv,summary.txt,checkpoints/%s%s}\n", dir.c_str(),
                 vtk ? ",fields.pvd,fields/" : "", vtk && spheres ? ",spheres.pvd,spheres/" : "");
   }

@@ -1,3 +1,3 @@
-add_library(clogsim_deposits STATIC DepositAnalysis.cpp DepositMap.cpp)
+add_library(clogsim_deposits STATIC DepositAnalysis.cpp DepositMap.cpp SphereDeposits.cpp)
 clogsim_layer(clogsim_deposits deposits)
 target_link_libraries(clogsim_deposits PUBLIC clogsim_colloids)

@@ -14,6 +14,7 @@
 #include "core/Files.h"
 #include "core/StopSignal.h"
 #include "core/Units.h"
+#include "deposits/SphereDeposits.h"
 #include "sim/Progress.h"
 #include "solvent/SrdTheory.h"
 
@@ -125,10 +126,6 @@ double kineticTemperature(const SolventParticles3& p, double mass, double uy) {
 
 namespace {
 
-std::size_t onWall(const Spheres& s) {
-  return static_cast<std::size_t>(std::count(s.state.begin(), s.state.end(), ColloidState::Wall));
-}
-
 std::string summaryText(const Config& c, const Srd3dSolvent& srd, const SlotRunResult& r, std::int64_t from,
                         double nu) {
   char text[800];
@@ -143,26 +140,15 @@ std::string summaryText(const Config& c, const Srd3dSolvent& srd, const SlotRunR
                 r.cleanMeanVelocity);
   std::string out = text;
   if (r.spheres > 0) {
-    std::snprintf(text, sizeof text, "spheres: %zu, %zu of them on a wall at the end\n", r.spheres, r.spheresOnWall);
+    const SphereDepositSummary& d = r.deposits;
+    std::snprintf(text, sizeof text,
+                  "spheres: %zu; at the end %d on a wall (x = 0: %d, x = Lx: %d, z = 0: %d, z = Lz: %d), %d deposited, "
+                  "largest cluster %d, %s, narrowest cross-section %.3g open at y = %.4g a0\n",
+                  r.spheres, d.onWall, d.perWall[0], d.perWall[1], d.perWall[2], d.perWall[3], d.deposited,
+                  d.largestCluster, d.blocked ? "blocked" : "not blocked", d.openFraction, d.narrowestY);
     out += text;
   }
   return out;
-}
-
-// The time series: new, or continued with its rows up to the saved step.
-std::unique_ptr<CsvAppender> openSeries(const std::string& path, const SlotResume* resume, bool spheres) {
-  if (resume) {
-    const std::uint64_t saved = resume->step;
-    return std::make_unique<CsvAppender>(path, [saved](std::uint64_t step) { return step <= saved; });
-  }
-  return std::make_unique<CsvAppender>(
-      path, provenanceComment() +
-                "# 3-D slot; mean_vy: mean solvent velocity along y, a0/t0; clean_mean_vy: the clean slot's series "
-                "solution with the analytic nu; kT: kinetic temperature about the mean flow" +
-                std::string(spheres ? "; spheres_free, spheres_on_wall: how many spheres move freely and how many "
-                                      "a sticky wall holds\nstep,time,mean_vy,clean_mean_vy,kT,spheres_free,"
-                                      "spheres_on_wall\n"
-                                    : "\nstep,time,mean_vy,clean_mean_vy,kT\n"));
 }
 
 // The mean of mean_vy over the rows after step `from`, read back from the
@@ -186,21 +172,85 @@ double meanAfter(const std::string& path, std::uint64_t from, std::int64_t& rows
 
 namespace {
 
-// One row of the time series at `step`.
-void writeRow(CsvAppender& series, const SlotSystem& sys, std::uint64_t step, double dt, double mass, double clean) {
-  const SolventParticles3& p = sys.solvent().particles();
-  const double u = meanVelocityY(p);
-  char row[320];
-  int len = std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g", static_cast<unsigned long long>(step),
-                          static_cast<double>(step) * dt, u, clean, kineticTemperature(p, mass, u));
-  if (sys.hasSpheres()) {
-    const std::size_t wall = onWall(sys.spheres());
-    len += std::snprintf(row + len, sizeof row - static_cast<std::size_t>(len), ",%zu,%zu",
-                         sys.spheres().size() - wall, wall);
+// The time series (and with spheres the wall coverage), new or continued
+// with their rows up to the saved step.
+class SlotSeries {
+ public:
+  SlotSeries(const Config& c, const std::string& dir, const SlotResume* resume, const SlotSystem& sys)
+      : dt_(c.solvent.dt), mass_(c.solvent.mass) {
+    namespace fs = std::filesystem;
+    const std::string path = (fs::path(dir) / "timeseries.csv").string();
+    const std::string coveragePath = (fs::path(dir) / "coverage.csv").string();
+    const bool walls = sys.solvent().slot().wallsX() || sys.solvent().slot().wallsZ();
+    if (sys.hasSpheres()) deposits_ = std::make_unique<SphereDeposits>(sys.solvent().slot(), c.colloids);
+    if (resume) {
+      const std::uint64_t saved = resume->step;
+      auto keep = [saved](std::uint64_t step) { return step <= saved; };
+      series_ = std::make_unique<CsvAppender>(path, keep);
+      if (deposits_ && walls) coverage_ = std::make_unique<CsvAppender>(coveragePath, keep);
+      return;
+    }
+    series_ = std::make_unique<CsvAppender>(path, header(deposits_ != nullptr));
+    if (deposits_ && walls)
+      coverage_ = std::make_unique<CsvAppender>(
+          coveragePath, provenanceComment() + "# fraction of each of " + std::to_string(c.colloids.coverageSegments) +
+                            " segments along y of a wall's area shadowed by the spheres on it (wall 0: x = 0, 1: "
+                            "x = Lx, 2: z = 0, 3: z = Lz; walled sides only)\nstep,wall,coverage...\n");
   }
-  std::snprintf(row + len, sizeof row - static_cast<std::size_t>(len), "\n");
-  series.write(row);
-}
+  /// One row at `step`.
+  void write(const SlotSystem& sys, std::uint64_t step, double clean) {
+    const SolventParticles3& p = sys.solvent().particles();
+    const double u = meanVelocityY(p);
+    char row[400];
+    int len = std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g", static_cast<unsigned long long>(step),
+                            static_cast<double>(step) * dt_, u, clean, kineticTemperature(p, mass_, u));
+    if (deposits_) {
+      last_ = deposits_->analyse(sys.spheres());
+      const SphereDepositSummary& d = last_;
+      len += std::snprintf(row + len, sizeof row - static_cast<std::size_t>(len), ",%d,%d,%d,%d,%d,%.6g", d.free,
+                           d.onWall, d.deposited, d.largestCluster, d.blocked ? 1 : 0, d.openFraction);
+      if (coverage_) writeCoverage(step);
+    }
+    std::snprintf(row + len, sizeof row - static_cast<std::size_t>(len), "\n");
+    series_->write(row);
+  }
+  /// The deposit analysis of the spheres now (spheres only).
+  SphereDepositSummary analyse(const SlotSystem& sys) const { return deposits_->analyse(sys.spheres()); }
+  void close() {
+    series_.reset();
+    coverage_.reset();
+  }
+
+ private:
+  static std::string header(bool spheres) {
+    return provenanceComment() +
+           "# 3-D slot; mean_vy: mean solvent velocity along y, a0/t0; clean_mean_vy: the clean slot's series "
+           "solution with the analytic nu; kT: kinetic temperature about the mean flow" +
+           std::string(spheres ? "; spheres: free, on_wall (touching or bound to a wall), deposited (on a wall or "
+                                 "bonded to one), largest_cluster, blocked (1: a cluster touches every walled side), "
+                                 "open_fraction (the narrowest cross-section's area not covered by deposits)\n"
+                                 "step,time,mean_vy,clean_mean_vy,kT,free,on_wall,deposited,largest_cluster,blocked,"
+                                 "open_fraction\n"
+                               : "\nstep,time,mean_vy,clean_mean_vy,kT\n");
+  }
+  void writeCoverage(std::uint64_t step) {
+    for (int k = 0; k < 4; ++k) {
+      const std::vector<double>& c = last_.coverage[k];
+      if (c.empty()) continue;
+      std::string line = std::to_string(step) + "," + std::to_string(k);
+      char v[32];
+      for (const double x : c) {
+        std::snprintf(v, sizeof v, ",%.4g", x);
+        line += v;
+      }
+      coverage_->write(line + "\n");
+    }
+  }
+  double dt_, mass_;
+  std::unique_ptr<SphereDeposits> deposits_;
+  std::unique_ptr<CsvAppender> series_, coverage_;
+  SphereDepositSummary last_;
+};
 
 }  // namespace
 
@@ -225,7 +275,7 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
       throw IoError(std::string("restart: ") + e.what());
     }
   }
-  std::unique_ptr<CsvAppender> series = openSeries(seriesPath, resume, sys.hasSpheres());
+  SlotSeries series(c, dir, resume, sys);
   auto checkpoint = [&] {
     NamedArrays acc;
     averager.save(acc);
@@ -242,12 +292,12 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
     sys.step();
     const std::uint64_t step = sys.stepsDone();
     if (c.output.vtkInterval > 0 && every(step, c.output.fieldSampleInterval)) averager.sample(sys.solvent());
-    if (every(step, c.output.interval) || step == total) writeRow(*series, sys, step, sp.dt, sp.mass, r.cleanMeanVelocity);
+    if (every(step, c.output.interval) || step == total) series.write(sys, step, r.cleanMeanVelocity);
     if (every(step, c.output.vtkInterval)) {
       out.write(averager.average(sp.mass), step, out.path(step));
       out.listed(step);
       averager.reset();
-      if (sys.hasSpheres()) out.spheres(sys.spheres(), step);
+      if (sys.hasSpheres()) out.spheres(sys.spheres(), series.analyse(sys), step);
     }
     r.steps = static_cast<std::int64_t>(step - first);
     bar.update(r.steps);
@@ -260,10 +310,10 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
   bar.finish();
   checkpoint();  // at the end, or where a signal stopped the run
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  series.reset();  // closed before it is read back
+  series.close();  // closed before it is read back
   r.meanVelocity = meanAfter(seriesPath, averageFrom, r.averagedRows);
   r.spheres = sys.spheres().size();
-  r.spheresOnWall = onWall(sys.spheres());
+  if (sys.hasSpheres()) r.deposits = series.analyse(sys);
   writeFileAtomic((fs::path(dir) / "summary.txt").string(),
                   summaryText(c, sys.solvent(), r, static_cast<std::int64_t>(averageFrom), nu));
   return r;

@@ -4,7 +4,9 @@
 //   config.toml       the resolved config (written by the caller: io/ is above sim/)
 //   timeseries.csv    every output.interval steps: time, mean flow velocity
 //                     along y, its clean-duct value, kinetic temperature; with
-//                     spheres, how many are free and how many on a wall
+//                     spheres, their deposits (deposits/SphereDeposits.h)
+//   coverage.csv      with spheres, every output.interval steps the fraction
+//                     of each walled side shadowed by spheres, per segment
 //   spheres.pvd       with spheres, every output.vtk_interval steps their
 //   spheres/*.vtu     positions and states (vtkio/VtkSphereWriter.h)
 //   fields.pvd        every output.vtk_interval steps (0: none) a 3-D field
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "deposits/SphereDeposits.h"
 #include "sim/Config.h"
 #include "sim/OutputHook.h"
 #include "sim/SlotSystem.h"
@@ -67,7 +70,8 @@ struct SlotRunResult {
   /// second half), and the clean slot's series solution.
   double meanVelocity = 0.0, cleanMeanVelocity = 0.0;
   std::int64_t averagedRows = 0;
-  std::size_t spheres = 0, spheresOnWall = 0;  ///< at the end
+  std::size_t spheres = 0;
+  SphereDepositSummary deposits;  ///< of the spheres at the last time-series row
   int stoppedBySignal = 0;
   std::string lastCheckpoint;
 };
@@ -88,7 +92,7 @@ struct SlotFieldOutput {
   std::function<std::string(std::uint64_t step)> path;
   std::function<void(std::uint64_t step)> listed;
   /// Writes the spheres' file of `step` and lists it (with colloids on).
-  std::function<void(const Spheres&, std::uint64_t step)> spheres;
+  std::function<void(const Spheres&, const SphereDepositSummary&, std::uint64_t step)> spheres;
   /// Writes a checkpoint of the solvent, the spheres and the partial sums; returns its path.
   std::function<std::string(const SlotSystem&, const NamedArrays&)> checkpoint;
 };

@@ -7,7 +7,9 @@
 //   radius       sigma/2, a0 (float32; Glyph with "Scale by" radius)
 //   velocity     (V_x, V_y, V_z), a0/t0 (float32)
 //   force        (F_x, F_y, F_z), kT/a0 (float32)
-//   state        int: 0 free, 1 immobilised on a wall
+//   state        int: 0 free, 1 on a wall, 2 in a deposit connected to a wall
+//                (deposits/SphereDeposits.h)
+//   cluster_id   int: id of the cluster's first sphere (bond graph)
 //   attach_time  t0 at which it stuck to a sticky wall; -1 never (float64)
 //   id           int: stable identity (insertion order)
 // Field data: TimeValue (t0), Step, Program, Config, Units; binary appended,
@@ -16,10 +18,12 @@
 #include <string>
 
 #include "colloids/Spheres.h"
+#include "deposits/SphereDeposits.h"
 #include "sim/Config.h"
 
 namespace clogsim {
 
-void writeSphereFile(const Spheres& s, const Config& config, std::uint64_t step, const std::string& path);
+void writeSphereFile(const Spheres& s, const SphereDepositSummary& d, const Config& config, std::uint64_t step,
+                     const std::string& path);
 
 }  // namespace clogsim
