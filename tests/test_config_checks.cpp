@@ -286,7 +286,7 @@ TEST_CASE("the 3-D slot's bad input: one line, exit 2, nothing written", "[confi
                          nullptr, &err) == 2);
   CHECK(has(err, "the 3-D slot runs in clogsim run and clogsim bench srd only so far"));
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
-  for (const char* bad : {" --set flow.peclet=5 --set flow.colloid_diffusion=0.05",
+  for (const char* bad : {" --set flow.peclet=5",
                           " --set box.x_boundary=\"periodic\" --set box.z_boundary=\"periodic\" --set flow.mean_velocity=0.1",
                           " --set output.frame_interval=100", " --set colloids.count=2 --set colloids.diameter=9"}) {
     CHECK(test::runClogsim("run -q --set box.lz=8 --set box.lx=10 --set box.ly=12 -o " + out.string() + bad, nullptr,

@@ -7,6 +7,11 @@
 #include <catch2/catch.hpp>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "TestSupport.h"
 
 #include "colloids/SphereInsertion.h"
 #include "sim/SlotSystem.h"
@@ -156,4 +161,28 @@ TEST_CASE("3-D spheres: the same run on 1 and 2 threads, bit for bit", "[spheres
   }
   omp_set_num_threads(2);
   CHECK(out[0] == out[1]);
+}
+
+TEST_CASE("3-D calibrate and flow.peclet: the spheres' D from their VACF drives a Peclet run", "[cli][spheres3d]") {
+  const std::string dir = test::tempDir("calibrate-3d");
+  const std::string box = "--set box.lx=12 --set box.ly=12 --set box.lz=12 ";
+  std::string out;
+  REQUIRE(test::runClogsim("calibrate " + box + "--colloids 2 --warmup 100 --steps 1500 --lags 100 -o " + dir +
+                               "/cal.toml",
+                           &out) == 0);
+  INFO(out);
+  CHECK(out.find("from 2 spheres") != std::string::npos);
+  const std::string fragment = test::readText(std::filesystem::path(dir) / "cal.toml");
+  const double D = std::stod(fragment.substr(fragment.find("colloid_diffusion = ") + 20));
+  // Stokes-Einstein with the analytic eta = rho nu (M = 5, alpha 90: nu = 0.499) and R = 1.5 gives 0.028;
+  // SRD adds an Enskog part and the short run its noise: a broad window, but a wrong d or D would leave it.
+  CHECK(D > 0.015);
+  CHECK(D < 0.06);
+  // Pe = v R / D: a run at Pe = 2 is driven to the mean velocity 2 D / R.
+  REQUIRE(test::runClogsim("run -q " + box + "--set colloids.count=2 --set flow.peclet=2 --set run.steps=20 -c " +
+                               dir + "/cal.toml -o " + dir + "/run") == 0);
+  const std::string summary = test::readText(std::filesystem::path(dir) / "run" / "summary.txt");
+  char want[64];
+  std::snprintf(want, sizeof want, "%.6g a0/t0", 2.0 * std::stod(fragment.substr(fragment.find("colloid_diffusion = ") + 20)) / 1.5);
+  CHECK(summary.find(want) != std::string::npos);
 }

@@ -163,7 +163,7 @@ int measureVacf(Config config, std::int64_t warmup, std::int64_t steps, std::int
   std::printf("time,vacf,D_running\n");
   for (std::size_t lag = 0; lag < r.vacf.size(); ++lag)
     std::printf("%g,%.6g,%.6g\n", static_cast<double>(lag) * dt, r.vacf[lag], r.runningD[lag]);
-  std::printf("# kinetic temperature <M V^2>/2: %.4f kT (equipartition: kT)\n", r.kineticTemperature);
+  std::printf("# kinetic temperature <M V^2>/d: %.4f kT (equipartition: kT)\n", r.kineticTemperature);
   std::printf("# D = %.6g +- %.2g a0^2/t0 (integral of the VACF up to %g t0); tau_D = R^2/D = %.4g t0\n", r.D,
               r.error, static_cast<double>(lags) * dt, r.tauD());
   return 0;

@@ -3,6 +3,7 @@
 // as a config fragment that later runs load with a second --config.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
@@ -31,6 +32,16 @@ constexpr double kCrowdedFraction = 0.02, kDiluteFraction = 0.01;
 // crowded for that; say so before the long measurement, with a count that
 // covers kDiluteFraction of the box.
 void warnIfCrowded(const Config& c) {
+  if (c.box.threeD()) {
+    const double sphere = std::numbers::pi * std::pow(c.colloids.diameter, 3) / 6.0;
+    const double fraction = static_cast<double>(colloidCount(c)) * sphere / c.box.cells();
+    if (fraction > kCrowdedFraction)
+      std::fprintf(stderr, "clogsim calibrate: warning: the spheres fill %.2g %% of the slot: in the pair well they "
+                           "meet and stick, and the D measured is a cluster's; measure a few far apart, e.g. --set "
+                           "colloids.count=%d\n", 100.0 * fraction,
+                   std::max(1, static_cast<int>(kDiluteFraction * c.box.cells() / sphere)));
+    return;
+  }
   const double discArea = std::numbers::pi * c.colloids.diameter * c.colloids.diameter / 4.0;
   const double n = static_cast<double>(colloidCount(c)), fraction = n * discArea / c.box.area();
   if (fraction <= kCrowdedFraction) return;
@@ -60,10 +71,11 @@ int calibrate(const CommonOptions& opts, const std::string& output, int colloids
     throw ConfigError("the measured D is " + significant(r.D) + ": the VACF integral did not come out positive; "
                       "measure longer (--steps) or with more discs (--colloids)");
   const double sPerTime = tauDSeconds / r.tauD();
+  const char* noun = c.box.threeD() ? "spheres" : "discs";
   const double mdDt = c.solvent.dt / c.colloids.mdSteps;
   std::ostringstream os;
   os << provenanceComment() << "# clogsim calibrate: the colloid VACF in the capillary (" << r.colloids
-     << " discs, repulsive walls, no flow), " << steps << " collision steps after " << warmup << " warm-up,\n"
+     << " " << noun << ", repulsive walls, no flow), " << steps << " collision steps after " << warmup << " warm-up,\n"
      << "# integrated to " << static_cast<double>(lags) * c.solvent.dt << " t0.\n"
      << "# D = " << significant(r.D, 6) << " +- " << significant(r.error, 2) << " a0^2/t0, R = " << r.radius
      << " a0, tau_D = R^2/D = " << significant(r.tauD(), 5) << " t0, matched to " << tauDSeconds << " s;\n"
@@ -72,7 +84,7 @@ int calibrate(const CommonOptions& opts, const std::string& output, int colloids
      << "[flow]\ncolloid_diffusion = " << significant(r.D, 8) << "  # a0^2/t0\n\n"
      << "[output]\nseconds_per_time = " << significant(sPerTime, 8) << "  # s/t0\n";
   writeFileAtomic(output, os.str());
-  std::printf("D = %.5g +- %.2g a0^2/t0 from %zu discs; tau_D = %.4g t0\n", r.D, r.error, r.colloids, r.tauD());
+  std::printf("D = %.5g +- %.2g a0^2/t0 from %zu %s; tau_D = %.4g t0\n", r.D, r.error, r.colloids, noun, r.tauD());
   std::printf("seconds per t0: %.4g s; per MD step (dt_MD = %g t0): %.4g s\n", sPerTime, mdDt, sPerTime * mdDt);
   std::printf("a run of 1e7 MD steps covers %.3g h; 10 h of experiment take %.3g MD steps\n",
               1e7 * mdDt * sPerTime / 3600.0, 36000.0 / (sPerTime * mdDt));

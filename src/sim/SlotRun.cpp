@@ -92,17 +92,21 @@ SlotBox slotBoxOf(const Config& c) {
 }
 
 double slotBodyForce(const Config& c) {
-  if (c.flow.peclet > 0.0)
-    throw ConfigError("flow.peclet is not built for the 3-D slot yet (it needs the spheres' diffusion "
-                      "coefficient): drive it with flow.body_force or flow.mean_velocity");
-  if (c.flow.meanVelocity == 0.0) return c.flow.bodyForce;
+  double mean = c.flow.meanVelocity;
+  if (c.flow.peclet > 0.0) {  // Pe = v R / D: the mean velocity it asks for
+    if (!(c.flow.colloidDiffusion > 0.0))
+      throw ConfigError("flow.peclet needs the spheres' diffusion coefficient flow.colloid_diffusion (measure it "
+                        "with clogsim calibrate on the 3-D config)");
+    mean = c.flow.peclet * c.flow.colloidDiffusion / (0.5 * c.colloids.diameter);
+  }
+  if (mean == 0.0) return c.flow.bodyForce;
   const Slot slot(slotBoxOf(c));
   if (!slot.wallsX() && !slot.wallsZ())
-    throw ConfigError("flow.mean_velocity needs walls (box.x_boundary or box.z_boundary = walls): a periodic box "
-                      "has no steady flow");
+    throw ConfigError(std::string(c.flow.peclet > 0.0 ? "flow.peclet" : "flow.mean_velocity") +
+                      " needs walls (box.x_boundary or box.z_boundary = walls): a periodic box has no steady flow");
   const SolventParams& s = c.solvent;
   const double nu = srd_theory::kinematicViscosity3d(s.density, s.kT, s.mass, s.dt, units::degToRad(s.alphaDeg));
-  return c.flow.meanVelocity / slot.cleanMeanVelocity(1.0, nu);
+  return mean / slot.cleanMeanVelocity(1.0, nu);
 }
 
 namespace {

@@ -59,8 +59,9 @@ class SlotFieldAverager {
 /// The slot of a 3-D config (box.lz > 0).
 SlotBox slotBoxOf(const Config& c);
 /// Its body force: flow.body_force as stated, or the one that gives the clean
-/// slot flow.mean_velocity with the analytic 3-D viscosity. Throws ConfigError
-/// for flow.peclet (it needs colloids) and a mean velocity without walls.
+/// slot flow.mean_velocity (or the mean velocity v = Pe D / R of flow.peclet
+/// with flow.colloid_diffusion) with the analytic 3-D viscosity. Throws
+/// ConfigError for a mean velocity without walls.
 double slotBodyForce(const Config& c);
 
 struct SlotRunResult {
