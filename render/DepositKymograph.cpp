@@ -58,7 +58,7 @@ void CoverageHistory::check() const {
   if (!(length > 0.0)) throw std::invalid_argument("coverage history: capillary length must be > 0");
   if (times.empty()) throw std::invalid_argument("coverage history: no rows");
   const int m = segments();
-  for (int w = 0; w < 2; ++w) {
+  for (int w = 0; w < walls(); ++w) {
     if (wall[w].size() != times.size())
       throw std::invalid_argument("coverage history: wall " + std::to_string(w) + " has " +
                                   std::to_string(wall[w].size()) + " rows for " +
@@ -76,7 +76,8 @@ vtkSmartPointer<vtkImageData> renderDepositKymograph(OffscreenContext& context, 
   const int nt = static_cast<int>(h.times.size());
   const double dt = nt > 1 ? (h.times.back() - h.times.front()) / (nt - 1) : 1.0;
   double top = 0.0;
-  for (int w = 0; w < 2; ++w)
+  const int walls = h.walls();
+  for (int w = 0; w < walls; ++w)
     for (const auto& row : h.wall[w])
       for (double v : row)
         if (std::isfinite(v)) top = std::max(top, v);
@@ -91,7 +92,7 @@ vtkSmartPointer<vtkImageData> renderDepositKymograph(OffscreenContext& context, 
 
   const float W = static_cast<float>(context.width()), H = static_cast<float>(context.height());
   std::vector<vtkSmartPointer<vtkImageData>> images;
-  for (int w = 0; w < 2; ++w) {
+  for (int w = 0; w < walls; ++w) {
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->SetDimensions(m, nt, 1);
     image->SetOrigin(0.0, h.times.front() - 0.5 * dt, 0.0);
@@ -110,10 +111,17 @@ vtkSmartPointer<vtkImageData> renderDepositKymograph(OffscreenContext& context, 
     chart->SetInputData(image);
     chart->SetTransferFunction(colours);
     chart->SetAutoSize(false);
-    // Two panels side by side under a common title; the right one carries the legend.
-    const float left = w == 0 ? 0.0f : 0.44f * W;
-    chart->SetSize(vtkRectf(left, 0.0f, (w == 0 ? 0.44f : 0.56f) * W, 0.93f * H));
-    chart->SetTitle(w == 0 ? "wall at x = 0" : "wall at x = Lx");
+    // Two panels side by side under a common title (four in a 2 x 2 grid for
+    // a 3-D slot, the z walls below); the right ones carry the legend.
+    const bool right = w % 2 == 1;
+    const float left = right ? 0.44f * W : 0.0f, width = (right ? 0.56f : 0.44f) * W;
+    if (walls == 2) {
+      chart->SetSize(vtkRectf(left, 0.0f, width, 0.93f * H));
+    } else {
+      chart->SetSize(vtkRectf(left, w < 2 ? 0.465f * H : 0.0f, width, 0.465f * H));
+    }
+    static const char* const names[4] = {"wall at x = 0", "wall at x = Lx", "wall at z = 0", "wall at z = Lz"};
+    chart->SetTitle(names[w]);
     styleChartText(chart->GetTitleProperties(), static_cast<int>(20 * scale), true);
     styleAxis(chart->GetAxis(vtkAxis::BOTTOM), "y along the capillary (a0), flow -->", scale);
     styleAxis(chart->GetAxis(vtkAxis::LEFT), "time (" + h.timeUnit + ")", scale);
@@ -122,11 +130,11 @@ vtkSmartPointer<vtkImageData> renderDepositKymograph(OffscreenContext& context, 
     chart->GetAxis(vtkAxis::BOTTOM)->SetRange(0.0, h.length);
     chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
     chart->GetAxis(vtkAxis::LEFT)->SetRange(h.times.front() - 0.5 * dt, h.times.back() + 0.5 * dt);
-    chart->SetShowLegend(w == 1);
+    chart->SetShowLegend(right);
     if (auto* legend = vtkColorLegend::SafeDownCast(chart->GetLegend())) {
       legend->SetTitle("coverage");
       styleChartText(legend->GetLabelProperties(), static_cast<int>(16 * scale));
-      legend->SetVisible(w == 1);
+      legend->SetVisible(right);
     }
   }
   // The common title: a text actor in the view's renderer, above both panels.

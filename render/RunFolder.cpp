@@ -245,7 +245,7 @@ CoverageHistory readCoverage(const std::string& runDir, const RunInfo& info) {
   h.length = info.ly;
   const bool hours = info.secondsPerTime > 0.0;
   h.timeUnit = hours ? "h" : "t0";
-  std::map<std::uint64_t, std::vector<double>> rows[2];
+  std::map<std::uint64_t, std::vector<double>> rows[4];  // walls 0, 1 (x); 2, 3 (z, a 3-D slot)
   std::string line;
   int lineNo = 0;
   bool header = false;
@@ -265,22 +265,32 @@ CoverageHistory readCoverage(const std::string& runDir, const RunInfo& info) {
     if (cells.size() < 3) throw IoError("'" + path + "' " + where + ": expected step,wall,coverage...");
     const auto step = static_cast<std::uint64_t>(number(cells[0], where + " step", path));
     const int wall = static_cast<int>(number(cells[1], where + " wall", path));
-    if (wall != 0 && wall != 1) throw IoError("'" + path + "' " + where + ": wall must be 0 or 1");
+    if (wall < 0 || wall > 3) throw IoError("'" + path + "' " + where + ": wall must be 0 to 3");
     std::vector<double> v;
     for (std::size_t k = 2; k < cells.size(); ++k) v.push_back(number(cells[k], where + " coverage", path));
     rows[wall][step] = v;
   }
-  if (rows[0].empty() && rows[1].empty()) throw IoError("'" + path + "' has no coverage rows yet");
-  for (const auto& [step, v0] : rows[0]) {
-    const auto it = rows[1].find(step);
-    if (it == rows[1].end()) continue;  // a half-written last pair
-    if (it->second.size() != v0.size() || (!h.wall[0].empty() && v0.size() != h.wall[0].front().size()))
-      throw IoError("'" + path + "': rows of step " + std::to_string(step) +
-                    " have a different segment count");
+  std::vector<int> walls;  // the walls that have rows
+  for (int w = 0; w < 4; ++w)
+    if (!rows[w].empty()) walls.push_back(w);
+  if (walls.empty()) throw IoError("'" + path + "' has no coverage rows yet");
+  if (rows[0].empty() || rows[1].empty())
+    throw IoError("'" + path + "' has no rows for both walls in x (the deposit map needs box.x_boundary = walls)");
+  for (const auto& [step, v0] : rows[walls.front()]) {
+    bool complete = true;  // a half-written last group of rows is left out
+    for (const int w : walls) {
+      const auto it = rows[w].find(step);
+      if (it == rows[w].end()) {
+        complete = false;
+        break;
+      }
+      if (it->second.size() != v0.size() || (h.times.size() > 0 && v0.size() != h.wall[walls.front()].front().size()))
+        throw IoError("'" + path + "': rows of step " + std::to_string(step) + " have a different segment count");
+    }
+    if (!complete) continue;
     const double t = static_cast<double>(step) * info.dt;
     h.times.push_back(hours ? t * info.secondsPerTime / 3600.0 : t);
-    h.wall[0].push_back(v0);
-    h.wall[1].push_back(it->second);
+    for (const int w : walls) h.wall[w].push_back(rows[w].at(step));
   }
   if (h.times.empty()) throw IoError("'" + path + "' has no step with rows for both walls");
   return h;
