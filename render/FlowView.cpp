@@ -1,13 +1,9 @@
 #include "FlowView.h"
 
 #include <vtkActor.h>
-#include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
-#include <vtkCoordinate.h>
 #include <vtkCellData.h>
-#include <vtkColorTransferFunction.h>
-#include <vtkDataSetMapper.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
@@ -17,9 +13,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
-#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
@@ -32,84 +26,9 @@
 
 #include "HeadlessGL.h"
 #include "ImageIO.h"
+#include "ViewParts.h"
 
 namespace clogsim::render {
-namespace {
-
-struct ControlPoint {
-  double at, r, g, b;
-};
-
-// Colour maps as control points, interpolated by vtkColorTransferFunction.
-// viridis: perceptually uniform and readable in grey print (matplotlib's, sampled every 0.1);
-// coolwarm: Moreland's diverging map, for signed fields.
-const std::vector<ControlPoint>& controlPoints(const std::string& name) {
-  static const std::vector<ControlPoint> viridis{
-      {0.0, 0.267, 0.005, 0.329}, {0.1, 0.283, 0.141, 0.458}, {0.2, 0.254, 0.265, 0.530},
-      {0.3, 0.207, 0.372, 0.553}, {0.4, 0.164, 0.471, 0.558}, {0.5, 0.128, 0.567, 0.551},
-      {0.6, 0.135, 0.659, 0.518}, {0.7, 0.208, 0.719, 0.473}, {0.8, 0.478, 0.821, 0.318},
-      {0.9, 0.741, 0.873, 0.150}, {1.0, 0.993, 0.906, 0.144}};
-  static const std::vector<ControlPoint> coolwarm{
-      {0.0, 0.230, 0.299, 0.754}, {0.5, 0.865, 0.865, 0.865}, {1.0, 0.706, 0.016, 0.150}};
-  static const std::vector<ControlPoint> grey{{0.0, 0.0, 0.0, 0.0}, {1.0, 1.0, 1.0, 1.0}};
-  static const std::vector<ControlPoint> blueRed{
-      {0.0, 0.15, 0.15, 1.0}, {0.25, 0.15, 0.85, 1.0}, {0.5, 0.15, 1.0, 0.15}, {0.75, 1.0, 0.85, 0.15},
-      {1.0, 1.0, 0.15, 0.15}};
-  if (name == "viridis") return viridis;
-  if (name == "coolwarm") return coolwarm;
-  if (name == "grey") return grey;
-  if (name == "rainbow") return blueRed;
-  std::string list;
-  for (const std::string& n : colourMapNames()) list += (list.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown colour map '" + name + "' (choose one of " + list + ")");
-}
-
-vtkSmartPointer<vtkLookupTable> makeTable(const std::string& name) {
-  vtkNew<vtkColorTransferFunction> ctf;
-  if (name == "coolwarm") ctf->SetColorSpaceToDiverging();
-  for (const ControlPoint& p : controlPoints(name)) ctf->AddRGBPoint(p.at, p.r, p.g, p.b);
-  auto table = vtkSmartPointer<vtkLookupTable>::New();
-  constexpr int kColours = 256;
-  table->SetNumberOfTableValues(kColours);
-  for (int i = 0; i < kColours; ++i) {
-    double rgb[3];
-    ctf->GetColor(i / double(kColours - 1), rgb);
-    table->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
-  }
-  return table;
-}
-
-void makeFlat(vtkActor* actor) {
-  actor->GetProperty()->LightingOff();
-  actor->GetProperty()->SetAmbient(0.0);
-  actor->GetProperty()->SetDiffuse(1.0);
-}
-
-// A quad in normalized viewport coordinates, for the legend's colour swatches.
-vtkSmartPointer<vtkActor2D> swatch(double x0, double y0, double w, double h, const std::array<double, 3>& rgb) {
-  vtkNew<vtkPoints> pts;
-  pts->InsertNextPoint(x0, y0, 0.0);
-  pts->InsertNextPoint(x0 + w, y0, 0.0);
-  pts->InsertNextPoint(x0 + w, y0 + h, 0.0);
-  pts->InsertNextPoint(x0, y0 + h, 0.0);
-  vtkNew<vtkCellArray> quad;
-  const vtkIdType ids[4] = {0, 1, 2, 3};
-  quad->InsertNextCell(4, ids);
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(pts);
-  poly->SetPolys(quad);
-  vtkNew<vtkCoordinate> normalized;
-  normalized->SetCoordinateSystemToNormalizedViewport();
-  vtkNew<vtkPolyDataMapper2D> mapper;
-  mapper->SetInputData(poly);
-  mapper->SetTransformCoordinate(normalized);
-  auto actor = vtkSmartPointer<vtkActor2D>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-  return actor;
-}
-
-}  // namespace
 
 std::array<double, 3> discColour(DiscState state) {
   switch (state) {
@@ -123,74 +42,29 @@ std::vector<std::string> colourMapNames() { return {"viridis", "coolwarm", "grey
 
 FlowView::FlowView(OffscreenContext& context, const FlowViewOptions& options)
     : context_(context), options_(options) {
-  table_ = makeTable(options.colourMap);  // first: an unknown name fails before any GL work
+  table_ = makeColourTable(options.colourMap);  // first: an unknown name fails before any GL work
   window_ = makeRenderWindow(context);
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   renderer_->SetBackground(0.08, 0.09, 0.12);
   window_->AddRenderer(renderer_);
 
   grid_ = vtkSmartPointer<vtkImageData>::New();
-  vtkNew<vtkDataSetMapper> fieldMapper;
-  fieldMapper->SetInputData(grid_);
-  fieldMapper->SetLookupTable(table_);
-  fieldMapper->SetScalarModeToUseCellData();
-  fieldMapper->UseLookupTableScalarRangeOn();
-  fieldMapper->ScalarVisibilityOn();
-  vtkNew<vtkActor> fieldActor;
-  fieldActor->SetMapper(fieldMapper);
-  makeFlat(fieldActor);
-  renderer_->AddActor(fieldActor);
+  addCellMap(renderer_, grid_, table_);
 
   for (int k = 0; k < 2; ++k) {
     walls_.push_back(vtkSmartPointer<vtkPlaneSource>::New());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(walls_.back()->GetOutputPort());
-    vtkNew<vtkActor> wall;
-    wall->SetMapper(mapper);
+    vtkActor* wall = addSourceActor(renderer_, walls_.back());
     wall->GetProperty()->SetColor(0.55, 0.55, 0.58);
     makeFlat(wall);
-    renderer_->AddActor(wall);
   }
 
-  const double scale = std::max(0.6, context.height() / 720.0);
-  bar_ = vtkSmartPointer<vtkScalarBarActor>::New();
-  bar_->SetLookupTable(table_);
-  bar_->SetNumberOfLabels(5);
-  bar_->SetLabelFormat("%.3g");
-  bar_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar_->GetPositionCoordinate()->SetValue(0.88, 0.10);
-  bar_->SetWidth(0.11);
-  bar_->SetHeight(0.78);
-  bar_->UnconstrainedFontSizeOn();
-  // Keeps the title clear of the top label, which VTK centres on the bar's end.
-  bar_->SetVerticalTitleSeparation(static_cast<int>(12 * scale));
-  for (vtkTextProperty* p : {bar_->GetTitleTextProperty(), bar_->GetLabelTextProperty()}) {
-    p->SetColor(0.95, 0.95, 0.95);
-    p->SetFontFamilyToArial();
-    p->SetFontSize(static_cast<int>(20 * scale));
-    p->BoldOff();
-    p->ItalicOff();
-    p->ShadowOff();
-  }
-  renderer_->AddViewProp(bar_);
-
-  text_ = vtkSmartPointer<vtkTextActor>::New();
-  text_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  text_->GetPositionCoordinate()->SetValue(0.02, 0.91);
-  text_->GetTextProperty()->SetFontFamilyToArial();
-  text_->GetTextProperty()->SetFontSize(static_cast<int>(28 * scale));
-  text_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
-  renderer_->AddViewProp(text_);
+  const double scale = frameScale(context);
+  bar_ = addScalarBar(renderer_, table_, scale);
+  text_ = addAnnotation(renderer_, scale);
 
   // Which way the fluid goes is not visible in a speed map; say it.
-  flowLabel_ = vtkSmartPointer<vtkTextActor>::New();
-  flowLabel_->SetInput("flow  -->");
-  flowLabel_->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-  flowLabel_->GetTextProperty()->SetFontFamilyToArial();
-  flowLabel_->GetTextProperty()->SetFontSize(static_cast<int>(22 * scale));
-  flowLabel_->GetTextProperty()->SetColor(0.8, 0.8, 0.8);
+  flowLabel_ = addSceneLabel(renderer_, "flow  -->", scale);
   flowLabel_->GetTextProperty()->SetVerticalJustificationToTop();
-  renderer_->AddViewProp(flowLabel_);
 
   // Discs: filled polygons coloured per cell (direct RGB), with a dark outline
   // so touching discs stay apart; slightly in front of the field.
@@ -218,26 +92,7 @@ FlowView::FlowView(OffscreenContext& context, const FlowViewOptions& options)
   renderer_->AddActor(discOutline_);
 
   // The legend of the disc colours: a row of swatches under the capillary.
-  const double box = 16.0 * scale;  // pixels
-  const double w = box / context.width(), h = box / context.height();
-  const char* names[3] = {"free", "on the wall", "in a deposit"};
-  const DiscState states[3] = {DiscState::Free, DiscState::OnWall, DiscState::Deposit};
-  double x = 0.30;
-  for (int k = 0; k < 3; ++k) {
-    legendSwatches_.push_back(swatch(x, 0.035, w, h, discColour(states[k])));
-    renderer_->AddViewProp(legendSwatches_.back());
-    auto label = vtkSmartPointer<vtkTextActor>::New();
-    label->SetInput(names[k]);
-    label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    label->GetPositionCoordinate()->SetValue(x + w + 6.0 / context.width(), 0.035 + 0.5 * h);
-    label->GetTextProperty()->SetFontFamilyToArial();
-    label->GetTextProperty()->SetFontSize(static_cast<int>(20 * scale));
-    label->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
-    label->GetTextProperty()->SetVerticalJustificationToCentered();
-    renderer_->AddViewProp(label);
-    legendLabels_.push_back(label);
-    x += w + (static_cast<double>(std::string(names[k]).size()) * 10.5 * scale + 30.0 * scale) / context.width();
-  }
+  legend_ = std::make_unique<StateLegend>(renderer_, context, scale);
 }
 
 FlowView::~FlowView() = default;
@@ -251,7 +106,7 @@ void FlowView::setDiscs(const DiscSet& discs, double length) {
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   colours->SetName("state colour");
-  auto addDisc = [&](double cx, double cy, double r, const std::array<double, 3>& rgb) {
+  auto addDisc = [&](double cx, double cy, double r, const std::array<unsigned char, 3>& rgb) {
     std::vector<vtkIdType> ids(kSides);
     for (int k = 0; k < kSides; ++k) {
       // Clamping x to the capillary clips a disc (convex) at its ends exactly.
@@ -260,14 +115,10 @@ void FlowView::setDiscs(const DiscSet& discs, double length) {
       ids[k] = pts->InsertNextPoint(x, cy + r * std::sin(a), 0.0);
     }
     polys->InsertNextCell(kSides, ids.data());
-    const unsigned char c[3] = {static_cast<unsigned char>(std::lround(255 * rgb[0])),
-                                static_cast<unsigned char>(std::lround(255 * rgb[1])),
-                                static_cast<unsigned char>(std::lround(255 * rgb[2]))};
-    colours->InsertNextTypedTuple(c);
+    colours->InsertNextTypedTuple(rgb.data());
   };
   for (std::size_t i = 0; i < discs.size(); ++i) {
-    const int s = discs.state[i];
-    const auto rgb = discColour(s == 1 ? DiscState::OnWall : s == 2 ? DiscState::Deposit : DiscState::Free);
+    const auto rgb = stateColour(discs.state[i]);
     const double r = discs.radius[i];
     addDisc(discs.y[i], discs.x[i], r, rgb);
     if (discs.y[i] - r < 0.0) addDisc(discs.y[i] + length, discs.x[i], r, rgb);
@@ -281,8 +132,7 @@ void FlowView::setDiscs(const DiscSet& discs, double length) {
   const bool any = discs.size() > 0;
   discActor_->SetVisibility(any);
   discOutline_->SetVisibility(any);
-  for (auto& a : legendSwatches_) a->SetVisibility(any);
-  for (auto& a : legendLabels_) a->SetVisibility(any);
+  legend_->setVisible(any);
 }
 
 void FlowView::frameCamera(const FlowField& field) {
@@ -338,20 +188,12 @@ vtkSmartPointer<vtkImageData> FlowView::render(const FlowField& field, const Dis
   vtkNew<vtkDoubleArray> values;
   values->SetName(field.quantity.c_str());
   values->SetNumberOfValues(static_cast<vtkIdType>(field.values.size()));
-  double lo = field.values[0], hi = field.values[0];
-  for (std::size_t i = 0; i < field.values.size(); ++i) {
+  for (std::size_t i = 0; i < field.values.size(); ++i)
     values->SetValue(static_cast<vtkIdType>(i), field.values[i]);
-    lo = std::min(lo, field.values[i]);
-    hi = std::max(hi, field.values[i]);
-  }
   grid_->GetCellData()->SetScalars(values);
-  if (!std::isnan(options_.valueMin)) lo = options_.valueMin;
-  if (!std::isnan(options_.valueMax)) hi = options_.valueMax;
-  if (!(hi > lo)) hi = lo + 1.0;  // a uniform field still needs a range
-  table_->SetTableRange(lo, hi);
+  setTableRange(table_, field.values, options_.valueMin, options_.valueMax);
 
-  const std::string title = field.unit.empty() ? field.quantity : field.quantity + "\n(" + field.unit + ")";
-  bar_->SetTitle(title.c_str());
+  bar_->SetTitle(barTitle(field.quantity, field.unit).c_str());
   text_->SetInput(annotation.c_str());
   setDiscs(discs, field.nx * field.cellSize);
   window_->Render();

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,13 +32,13 @@ class vtkTextActor;
 class vtkPlaneSource;
 class vtkPolyData;
 class vtkActor;
-class vtkActor2D;
 
 #include "DiscSet.h"
 
 namespace clogsim::render {
 
 class OffscreenContext;
+class StateLegend;
 
 struct FlowField {
   int nx = 0;               ///< cells along the capillary (screen x)
@@ -96,8 +97,7 @@ class FlowView {
   std::vector<vtkSmartPointer<vtkPlaneSource>> walls_;
   vtkSmartPointer<vtkPolyData> discs_;         ///< one polygon per disc, coloured by state
   vtkSmartPointer<vtkActor> discActor_, discOutline_;
-  std::vector<vtkSmartPointer<vtkActor2D>> legendSwatches_;
-  std::vector<vtkSmartPointer<vtkTextActor>> legendLabels_;
+  std::unique_ptr<StateLegend> legend_;  ///< the disc colours, under the capillary
   int shownNx_ = -1, shownNy_ = -1;
   double shownCell_ = -1.0;
 };
