@@ -17,4 +17,11 @@ void DiscSet::check() const {
                                   std::to_string(radius[i]));
 }
 
+void SphereSet::check() const {
+  discs.check();
+  if (z.size() != discs.size())
+    throw std::invalid_argument("sphere set: " + std::to_string(discs.size()) + " spheres and " +
+                                std::to_string(z.size()) + " depths");
+}
+
 }  // namespace clogsim::render

@@ -137,6 +137,12 @@ RunInfo readRunInfo(const std::string& runDir) {
   get("colloids.diameter", r.diameter, false);
   get("solvent.dt", r.dt, false);
   get("output.seconds_per_time", r.secondsPerTime, false);
+  auto walls = [&](const char* key) {  // "walls" (the default) or "periodic"
+    const auto it = keys.find(key);
+    return it == keys.end() || it->second.find("periodic") == std::string::npos;
+  };
+  r.wallsX = walls("box.x_boundary");
+  r.wallsZ = walls("box.z_boundary");
   if (!(r.lx > 0.0) || !(r.ly > 0.0)) throw IoError("'" + path + "': box.lx and box.ly must be > 0");
   return r;
 }
@@ -173,7 +179,14 @@ const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t
   throw IoError(os.str());
 }
 
-FlowField readSpeedField(const std::string& path, int sliceZ) {
+const SeriesEntry* entryAtOrBefore(const std::vector<SeriesEntry>& series, std::uint64_t step) {
+  const SeriesEntry* found = nullptr;
+  for (const SeriesEntry& e : series)
+    if (e.step <= step) found = &e;
+  return found;
+}
+
+SpeedVolume readSpeedVolume(const std::string& path) {
   if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
   vtkNew<vtkXMLImageDataReader> reader;
   ReaderErrors errors;
@@ -186,29 +199,20 @@ FlowField readSpeedField(const std::string& path, int sliceZ) {
   if (!speed) throw IoError("'" + path + "' has no cell array 'speed'");
   int dims[3];
   img->GetDimensions(dims);
-  const int across = dims[0] - 1, along = dims[1] - 1, depth = std::max(1, dims[2] - 1);
-  if (across < 1 || along < 1 || speed->GetNumberOfTuples() != static_cast<vtkIdType>(across) * along * depth)
+  SpeedVolume v;
+  v.nx = dims[0] - 1, v.ny = dims[1] - 1, v.nz = std::max(1, dims[2] - 1);
+  if (v.nx < 1 || v.ny < 1 || speed->GetNumberOfTuples() != static_cast<vtkIdType>(v.nx) * v.ny * v.nz)
     throw IoError("'" + path + "': 'speed' does not match the image's cells");
-  // A 3-D slot: the layer of cells at sliceZ (default: the one at mid-depth).
-  if (sliceZ >= 0 && depth == 1) throw std::invalid_argument("--slice-z needs a 3-D run (its fields are 2-D)");
-  const int layer = sliceZ < 0 ? depth / 2 : sliceZ;
-  if (layer >= depth)
-    throw std::invalid_argument("--slice-z " + std::to_string(sliceZ) + " is outside the slot's depth (cell layers 0 to " +
-                                std::to_string(depth - 1) + ")");
-  const vtkIdType offset = static_cast<vtkIdType>(layer) * across * along;
-  FlowField f;
-  f.nx = along;
-  f.ny = across;
-  f.cellSize = img->GetSpacing()[0];
-  f.values.resize(static_cast<std::size_t>(along) * across);
-  for (int i = 0; i < along; ++i)
-    for (int j = 0; j < across; ++j)
-      f.values[static_cast<std::size_t>(i) + static_cast<std::size_t>(along) * j] =
-          speed->GetComponent(offset + static_cast<vtkIdType>(j) + static_cast<vtkIdType>(across) * i, 0);
-  return f;
+  v.cellSize = img->GetSpacing()[0];
+  v.values.resize(static_cast<std::size_t>(speed->GetNumberOfTuples()));
+  for (vtkIdType c = 0; c < speed->GetNumberOfTuples(); ++c)
+    v.values[static_cast<std::size_t>(c)] = speed->GetComponent(c, 0);
+  return v;
 }
 
-DiscSet readDiscs(const std::string& path, double defaultRadius) {
+FlowField readSpeedField(const std::string& path, int sliceZ) { return readSpeedVolume(path).layer(sliceZ); }
+
+SphereSet readSpheres(const std::string& path, double defaultRadius) {
   if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   ReaderErrors errors;
@@ -220,19 +224,20 @@ DiscSet readDiscs(const std::string& path, double defaultRadius) {
     throw IoError("'" + path + "': not a readable VTK unstructured grid");
   vtkDataArray* radius = grid->GetPointData()->GetArray("radius");
   vtkDataArray* state = grid->GetPointData()->GetArray("state");
-  DiscSet d;
+  SphereSet d;
   const vtkIdType n = grid->GetNumberOfPoints();
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     grid->GetPoint(i, p);
     const double r = radius ? radius->GetComponent(i, 0) : defaultRadius;
     const int s = state ? static_cast<int>(std::lround(state->GetComponent(i, 0))) : 0;
-    d.x.push_back(p[0]);
-    d.y.push_back(p[1]);
-    d.radius.push_back(r > 0.0 ? r : defaultRadius);
-    d.state.push_back(s);
+    d.add(p[0], p[1], p[2], r > 0.0 ? r : defaultRadius, static_cast<DiscState>(s));
   }
   return d;
+}
+
+DiscSet readDiscs(const std::string& path, double defaultRadius) {
+  return readSpheres(path, defaultRadius).discs;
 }
 
 CoverageHistory readCoverage(const std::string& runDir, const RunInfo& info) {

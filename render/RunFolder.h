@@ -1,8 +1,9 @@
 #pragma once
 // Reading a run folder's saved output for the views, after the fact:
 //   config.toml                 -> RunInfo (box, disc diameter, dt, s per t0)
-//   fields.pvd, fields/*.vti    -> FlowField of the solvent speed
+//   fields.pvd, fields/*.vti    -> SpeedVolume / FlowField of the solvent speed
 //   colloids.pvd, colloids/*.vtu -> DiscSet
+//   spheres.pvd, spheres/*.vtu   -> SphereSet (a 3-D slot's colloids)
 //   coverage.csv                -> CoverageHistory
 // Everything that is missing or malformed is an IoError naming the file and
 // what the view needed, in one line.
@@ -13,6 +14,7 @@
 #include "DepositKymograph.h"
 #include "DiscSet.h"
 #include "FlowView.h"
+#include "SpeedVolume.h"
 
 namespace clogsim::render {
 
@@ -22,6 +24,7 @@ struct RunInfo {
   double diameter = 3.0;        ///< a0, colloids.diameter (a disc without a radius array)
   double dt = 0.1;              ///< t0 per collision step, solvent.dt
   double secondsPerTime = 0.0;  ///< s per t0; 0 = not calibrated
+  bool wallsX = true, wallsZ = true;  ///< box.x_boundary, box.z_boundary are "walls"
 };
 
 /// Reads the few keys the views need from RUN_DIR/config.toml (a plain
@@ -43,14 +46,24 @@ std::vector<SeriesEntry> readSeries(const std::string& runDir, const std::string
 const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t step,
                            const std::string& name);
 
+/// The latest entry of `series` (sorted by step) at or before `step`; null if none is.
+const SeriesEntry* entryAtOrBefore(const std::vector<SeriesEntry>& series, std::uint64_t step);
+
+/// The 'speed' cells of one fields_<step>.vti (2-D: one layer, nz = 1).
+SpeedVolume readSpeedVolume(const std::string& vtiPath);
+
 /// The solvent speed of one fields_<step>.vti as a FlowField (axes swapped:
-/// the file's image x is across the channel, the view's is along).
-/// The 'speed' cells of a field file. A 3-D slot's file gives the layer of
-/// cells at z index sliceZ (-1: the layer at mid-depth); sliceZ >= 0 on a 2-D
-/// file, or outside the depth, throws std::invalid_argument.
+/// the file's image x is across the channel, the view's is along). A 3-D
+/// slot's file gives the layer of cells at z index sliceZ (-1: the layer at
+/// mid-depth); sliceZ >= 0 on a 2-D file, or outside the depth, throws
+/// std::invalid_argument.
 FlowField readSpeedField(const std::string& vtiPath, int sliceZ = -1);
 
-/// The discs of one colloids_<step>.vtu. `defaultRadius` for a file without a radius array.
+/// The spheres of one .vtu of colloid centres (point arrays radius, state;
+/// `defaultRadius` for a file without radii).
+SphereSet readSpheres(const std::string& vtuPath, double defaultRadius);
+
+/// The discs of one colloids_<step>.vtu (readSpheres without the depth).
 DiscSet readDiscs(const std::string& vtuPath, double defaultRadius);
 
 /// RUN_DIR/coverage.csv as a history, times in h when calibrated else t0.
