@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -24,6 +24,7 @@
 #include "MicroscopeView.h"
 #include "Montage.h"
 #include "MovieEncoder.h"
+#include "PerspectiveView.h"
 #include "RenderBench.h"
 #include "RunFolder.h"
 #include "RunPlots.h"
@@ -62,6 +63,16 @@ struct RenderCommands::Options {
 
 namespace {
 
+const char* const kRenderHelp =
+    "views of a run's saved series as PNG: flow, microscope, deposits, montage, perspective";
+const char* const kViewHelp =
+    "flow: speed map with the discs; microscope: brightfield micrograph; deposits: wall coverage kymograph; "
+    "montage: micrographs of a window at regular times; perspective: a 3-D slot in perspective, translucent "
+    "walls, the speed of a z layer and of the inlet's cross-section, the spheres";
+const char* const kSliceHelp =
+    "flow and perspective views of a 3-D slot: the layer of cells (z index, 0 at the lower wall) to show "
+    "(default: mid-depth)";
+
 void addSizeOptions(CLI::App* cmd, int& width, int& height) {
   cmd->add_option("--width", width, "image width in pixels")->check(cli::numberIn(64, 8192));
   cmd->add_option("--height", height, "image height in pixels")->check(cli::numberIn(64, 8192));
@@ -83,25 +94,139 @@ void writePlot(const PlotSpec& spec, const std::string& output, int width, int h
   std::printf("wrote %s\n", output.c_str());
 }
 
+// The PNG a view writes: `output`, or RUN_DIR/`fallback` if none was given; its folder made.
+std::string preparedOutput(const std::string& run, const std::string& output, const std::string& fallback) {
+  const std::string out = output.empty() ? (fs::path(run) / fallback).string() : output;
+  if (fs::path(out).has_parent_path()) prepareOutputDirectory(fs::path(out).parent_path().string());
+  return out;
+}
+
+// k/k0 and the open width of the narrowest cross-section for the flow
+// view's annotation, from timeseries.csv when it has them.
+struct FrameNotes {
+  std::map<std::uint64_t, double> kOverK0, openWidth;
+};
+
+FrameNotes readFrameNotes(const std::string& run) {
+  FrameNotes notes;
+  if (!fs::exists(fs::path(run) / "timeseries.csv")) return notes;
+  try {
+    const CsvTable ts = CsvTable::read((fs::path(run) / "timeseries.csv").string());
+    if (ts.has("step") && ts.has("k_over_k0"))
+      for (std::size_t i = 0; i < ts.rows(); ++i)
+        notes.kOverK0[static_cast<std::uint64_t>(ts.column("step")[i])] = ts.column("k_over_k0")[i];
+    if (ts.has("step") && ts.has("open_width") && fs::exists(fs::path(run) / "colloids.pvd"))
+      for (std::size_t i = 0; i < ts.rows(); ++i)
+        notes.openWidth[static_cast<std::uint64_t>(ts.column("step")[i])] = ts.column("open_width")[i];
+  } catch (const IoError&) {
+    // a time series being written or damaged: the frames go without k/k0
+  }
+  return notes;
+}
+
+// "t = ...   k/k0 = ...   narrowest gap ...   slice z = ... of ... a0   step N", each part when known.
+std::string frameAnnotation(const std::string& label, const FrameNotes& notes, std::uint64_t step,
+                            const RunInfo& info, int sliceZ) {
+  std::string annotation = label;
+  char buf[64];
+  const auto k = notes.kOverK0.find(step);
+  if (k != notes.kOverK0.end() && std::isfinite(k->second)) {
+    std::snprintf(buf, sizeof buf, "   k/k0 = %.3f", k->second);
+    annotation += buf;
+  }
+  const auto w = notes.openWidth.find(step);
+  if (w != notes.openWidth.end() && std::isfinite(w->second)) {
+    std::snprintf(buf, sizeof buf, "   narrowest gap %.1f a0", w->second);
+    annotation += buf;
+  }
+  if (info.lz > 0.0) {  // a 3-D slot: which layer this is
+    const int layer = sliceZ >= 0 ? sliceZ : static_cast<int>(info.lz) / 2;
+    std::snprintf(buf, sizeof buf, "   slice z = %g of %g a0", layer + 0.5, info.lz);
+    annotation += buf;
+  }
+  return annotation + "   step " + std::to_string(step);
+}
+
+// The view of each frame of `view` (flow, perspective or microscope), made
+// once for all of them; the field views colour 0 .. topSpeed.
+struct FrameViews {
+  std::unique_ptr<FlowView> flow;
+  std::unique_ptr<PerspectiveView> perspective;
+  std::unique_ptr<MicroscopeView> microscope;
+};
+
+FrameViews makeViews(OffscreenContext& context, const std::string& view, const RunInfo& info, int sliceZ,
+                     double topSpeed, const MicroscopeOptions& microscope) {
+  FrameViews v;
+  if (view == "flow") {
+    FlowViewOptions fo;
+    fo.wallThickness = std::max(1.5, 0.04 * info.lx);
+    fo.valueMin = 0.0;
+    fo.valueMax = topSpeed;
+    v.flow = std::make_unique<FlowView>(context, fo);
+  } else if (view == "perspective") {
+    PerspectiveOptions po;
+    po.valueMin = 0.0;
+    po.valueMax = topSpeed;
+    po.sliceZ = sliceZ;
+    po.wallsX = info.wallsX;
+    po.wallsZ = info.wallsZ;
+    v.perspective = std::make_unique<PerspectiveView>(context, po);
+  } else {
+    v.microscope = std::make_unique<MicroscopeView>(context, microscope);
+  }
+  return v;
+}
+
+// The 99th percentile of `speeds` (0 for none).
+double topOf(std::vector<double>& speeds) {
+  if (speeds.empty()) return 0.0;
+  auto q = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(speeds.size() - 1));
+  std::nth_element(speeds.begin(), q, speeds.end());
+  return *q;
+}
+
+// The top of the field views' colour range (from 0), one for all frames so
+// that a movie's colours mean the same throughout: the 99th percentile of
+// the speeds of the cells shown (the few near-empty cells at the walls are
+// noisy and would flatten the map), of the layer of every frame together
+// (flow), or the largest of each frame's whole field (perspective: its
+// planes cut the whole field, and a frame of a large slot is millions of
+// cells). 1 for a field at rest. Reads and checks every field file.
+double colourTop(const std::vector<SeriesEntry>& chosen, bool perspective, int sliceZ) {
+  std::vector<double> layers;
+  double top = 0.0;
+  for (const SeriesEntry& e : chosen) {
+    StopSignal::checkStop("reading the run's series");
+    SpeedVolume v = readSpeedVolume(e.path);
+    const std::vector<double> layer = v.layer(sliceZ).values;  // checks sliceZ too
+    if (perspective)
+      top = std::max(top, topOf(v.values));
+    else
+      layers.insert(layers.end(), layer.begin(), layer.end());
+  }
+  if (!perspective) top = topOf(layers);
+  return top > 0.0 ? top : 1.0;
+}
+
 }  // namespace
 
 // clogsim render: every input is read and checked before the first PNG is written.
 int RenderCommands::renderRun(Options& o) {
   const std::string& run = o.input;
-  const std::vector<std::string> views{"flow", "microscope", "deposits", "montage"};
+  const std::vector<std::string> views{"flow", "microscope", "deposits", "montage", "perspective"};
   if (std::find(views.begin(), views.end(), o.view) == views.end())
-    throw std::invalid_argument("unknown view '" + o.view + "' (choose flow, microscope, deposits or montage)");
+    throw std::invalid_argument("unknown view '" + o.view +
+                                "' (choose flow, microscope, deposits, montage or perspective)");
   if (!fs::is_directory(run)) throw IoError("run folder '" + run + "' does not exist");
   const bool single = o.view == "deposits" || o.view == "montage";
   if (single && (o.all || o.step >= 0))
     throw std::invalid_argument("the " + o.view + " view covers the whole run: drop --step and --all");
   const RunInfo info = readRunInfo(run);
+  if (o.view == "perspective" && !(info.lz > 0.0))
+    throw std::invalid_argument("--view perspective needs a 3-D run (box.lz > 0; this run is 2-D)");
 
-  auto outputFile = [&](const std::string& fallback) {
-    const std::string out = o.output.empty() ? (fs::path(run) / fallback).string() : o.output;
-    if (fs::path(out).has_parent_path()) prepareOutputDirectory(fs::path(out).parent_path().string());
-    return out;
-  };
+  auto outputFile = [&](const std::string& fallback) { return preparedOutput(run, o.output, fallback); };
   if (o.view == "deposits") {
     const CoverageHistory history = readCoverage(run, info);
     const std::string out = outputFile("deposits.png");
@@ -134,106 +259,72 @@ int RenderCommands::renderRun(Options& o) {
     return 0;
   }
 
-  // flow and microscope: one step, or every saved step.
-  const bool flow = o.view == "flow";
+  return renderFrames(o, info);
+}
+
+// flow, perspective and microscope: one step, or every saved step.
+int RenderCommands::renderFrames(Options& o, const RunInfo& info) {
+  const std::string& run = o.input;
+  const bool flow = o.view == "flow", perspective = o.view == "perspective", fields = flow || perspective;
+  const double radius = 0.5 * info.diameter;
+  const std::string colloidNeed = "the " + o.view + " view needs the colloid series of a run with colloids";
   const std::vector<SeriesEntry> series =
-      flow ? readSeries(run, "fields", "the flow view needs the solvent field series (output.vtk_interval > 0)")
-           : readSeries(run, "colloids", colloidNeed);
-  // The flow view draws the colloids of the same step when the run saved them.
-  std::vector<SeriesEntry> colloids;
+      fields ? readSeries(run, "fields",
+                          "the " + o.view + " view needs the solvent field series (output.vtk_interval > 0)")
+             : readSeries(run, "colloids", colloidNeed);
+  // The flow view draws the colloids of the same step when the run saved
+  // them, the perspective view the spheres of that step or the last before it.
+  std::vector<SeriesEntry> colloids, spheres;
   if (flow && fs::exists(fs::path(run) / "colloids.pvd")) colloids = readSeries(run, "colloids", colloidNeed);
+  if (perspective && fs::exists(fs::path(run) / "spheres.pvd"))
+    spheres = readSeries(run, "spheres", "the perspective view draws the spheres it lists");
   std::vector<SeriesEntry> chosen;
   if (o.all) chosen = series;
-  else chosen.push_back(o.step >= 0 ? entryAt(series, static_cast<std::uint64_t>(o.step), flow ? "fields" : "colloids")
-                                    : series.back());
+  else
+    chosen.push_back(o.step >= 0
+                         ? entryAt(series, static_cast<std::uint64_t>(o.step), fields ? "fields" : "colloids")
+                         : series.back());
   auto discsOf = [&](const SeriesEntry& e) {
     if (!flow) return readDiscs(e.path, radius);
     for (const SeriesEntry& c : colloids)
       if (c.step == e.step) return readDiscs(c.path, radius);
     return DiscSet{};
   };
+  auto spheresOf = [&](const SeriesEntry& e) {
+    const SeriesEntry* s = entryAtOrBefore(spheres, e.step);
+    return s ? readSpheres(s->path, radius) : SphereSet{};
+  };
   // Every file is read once before the first PNG is written (a damaged one
-  // stops the command with nothing half done); the flow view's colour range
-  // is 0 to the largest speed of all frames, so a movie's colours mean the same throughout.
-  // One colour range for every frame: up to the 99th percentile of the cell speeds of all of
-  // them (the few near-empty cells at the walls are noisy and would flatten the map).
-  double topSpeed = 0.0;
-  std::vector<double> speeds;
+  // stops the command with nothing half done).
+  const double topSpeed = fields ? colourTop(chosen, perspective, o.sliceZ) : 1.0;
   for (const SeriesEntry& e : chosen) {
     StopSignal::checkStop("reading the run's series");
-    if (flow) {
-      const std::vector<double> v = readSpeedField(e.path, o.sliceZ).values;
-      speeds.insert(speeds.end(), v.begin(), v.end());
-    }
-    discsOf(e);
+    if (perspective)
+      spheresOf(e);
+    else
+      discsOf(e);
   }
-  if (!speeds.empty()) {
-    auto q = speeds.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(speeds.size() - 1));
-    std::nth_element(speeds.begin(), q, speeds.end());
-    topSpeed = *q;
-  }
-  // k/k0 and the open width of the narrowest cross-section for the flow
-  // view's annotation, from timeseries.csv when it has them.
-  std::map<std::uint64_t, double> kOverK0, openWidth;
-  if (flow && fs::exists(fs::path(run) / "timeseries.csv")) {
-    try {
-      const CsvTable ts = CsvTable::read((fs::path(run) / "timeseries.csv").string());
-      if (ts.has("step") && ts.has("k_over_k0"))
-        for (std::size_t i = 0; i < ts.rows(); ++i)
-          kOverK0[static_cast<std::uint64_t>(ts.column("step")[i])] = ts.column("k_over_k0")[i];
-      if (ts.has("step") && ts.has("open_width") && fs::exists(fs::path(run) / "colloids.pvd"))
-        for (std::size_t i = 0; i < ts.rows(); ++i)
-          openWidth[static_cast<std::uint64_t>(ts.column("step")[i])] = ts.column("open_width")[i];
-    } catch (const IoError&) {
-      // a time series being written or damaged: the frames go without k/k0
-    }
-  }
+  const FrameNotes notes = fields ? readFrameNotes(run) : FrameNotes{};
   std::string folder;
   if (o.all) {
     folder = o.output.empty() ? (fs::path(run) / ("frames_" + o.view)).string() : o.output;
     prepareOutputDirectory(folder);
   }
-  const std::string single_out = o.all ? "" : outputFile(o.view + ".png");
+  const std::string single_out = o.all ? "" : preparedOutput(run, o.output, o.view + ".png");
   OffscreenContext context(o.width, o.height);
-  std::unique_ptr<FlowView> flowView;
-  std::unique_ptr<MicroscopeView> microscopeView;
-  if (flow) {
-    FlowViewOptions fo;
-    fo.wallThickness = std::max(1.5, 0.04 * info.lx);
-    fo.valueMin = 0.0;
-    fo.valueMax = topSpeed > 0.0 ? topSpeed : 1.0;
-    flowView = std::make_unique<FlowView>(context, fo);
-  } else {
-    microscopeView = std::make_unique<MicroscopeView>(context, o.microscope);
-  }
+  const FrameViews views = makeViews(context, o.view, info, o.sliceZ, topSpeed, o.microscope);
   for (const SeriesEntry& e : chosen) {
     StopSignal::checkStop("rendering frames");
     const std::string label = timeLabel(e.time, info.secondsPerTime);
     vtkSmartPointer<vtkImageData> image;
-    if (flow) {
-      std::string annotation = label;
-      const auto k = kOverK0.find(e.step);
-      if (k != kOverK0.end() && std::isfinite(k->second)) {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "   k/k0 = %.3f", k->second);
-        annotation += buf;
-      }
-      const auto w = openWidth.find(e.step);
-      if (w != openWidth.end() && std::isfinite(w->second)) {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "   narrowest gap %.1f a0", w->second);
-        annotation += buf;
-      }
-      if (info.lz > 0.0) {  // a 3-D slot: which layer this is
-        char buf[64];
-        const int layer = o.sliceZ >= 0 ? o.sliceZ : static_cast<int>(info.lz) / 2;
-        std::snprintf(buf, sizeof buf, "   slice z = %g of %g a0", layer + 0.5, info.lz);
-        annotation += buf;
-      }
-      image = flowView->render(readSpeedField(e.path, o.sliceZ), discsOf(e), annotation + "   step " + std::to_string(e.step));
-    } else {
-      image = microscopeView->render(info.lx, info.ly, discsOf(e), label);
-    }
+    if (flow)
+      image = views.flow->render(readSpeedField(e.path, o.sliceZ), discsOf(e),
+                                 frameAnnotation(label, notes, e.step, info, o.sliceZ));
+    else if (perspective)
+      image = views.perspective->render(readSpeedVolume(e.path), spheresOf(e),
+                                        frameAnnotation(label, notes, e.step, info, o.sliceZ));
+    else
+      image = views.microscope->render(info.lx, info.ly, discsOf(e), label);
     const std::string out = o.all ? (fs::path(folder) / (PvdIndex::fileName("frame", e.step, "png"))).string()
                                   : single_out;
     writePng(image, out);
@@ -372,12 +463,9 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
                       "Theora); one named here or in $CLOGSIM_FFMPEG must exist");
   o.movie->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
 
-  o.render = app.add_subcommand("render", "views of a run's saved series as PNG: flow, microscope, deposits, montage");
+  o.render = app.add_subcommand("render", kRenderHelp);
   o.render->add_option("RUN_DIR", o.input, "run folder")->required();
-  o.render->add_option("--view", o.view,
-                       "flow: speed map with the discs; microscope: brightfield micrograph; deposits: wall "
-                       "coverage kymograph; montage: micrographs of a window at regular times")
-      ->capture_default_str();
+  o.render->add_option("--view", o.view, kViewHelp)->capture_default_str();
   o.render->add_option("-o,--output", o.output,
                        "PNG file (default: RUN_DIR/<view>.png), or the frames' folder with --all "
                        "(default: RUN_DIR/frames_<view>)");
@@ -385,10 +473,7 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
                                 ->check(cli::nonNegative());
   o.render->add_flag("--all", o.all, "one PNG per saved step, frame_<step>.png, for clogsim movie")
       ->excludes(stepOption);
-  o.render->add_option("--slice-z", o.sliceZ,
-                       "flow view of a 3-D slot: the layer of cells (z index, 0 at the lower wall) to show "
-                       "(default: mid-depth)")
-      ->check(cli::nonNegative());
+  o.render->add_option("--slice-z", o.sliceZ, kSliceHelp)->check(cli::nonNegative());
   o.render->add_option("--frames", o.montageFrames, "montage: number of times shown")
       ->check(cli::numberIn(1, 64))
       ->capture_default_str();

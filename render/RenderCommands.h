@@ -5,7 +5,8 @@
 //   clogsim plot series RUN_DIR|FILE.csv --y COL [--y COL ...] [--x time] [--overlay FILE --overlay-y COL]
 //   clogsim movie DIR [-o movie.mp4] [--fps 10] [--ffmpeg PATH]
 //   clogsim bench render [--frames 20]
-//   clogsim render RUN_DIR --view flow|microscope|deposits|montage [-o OUT] [--step N | --all]
+//   clogsim render RUN_DIR --view flow|microscope|deposits|montage|perspective [-o OUT] [--step N | --all]
+//                  [--slice-z K]
 //   clogsim compare-image --image MICROGRAPH RUN_DIR [--time-h H | --step N] [-o OUT.png]
 #include <memory>
 
@@ -14,6 +15,8 @@ class App;
 }
 
 namespace clogsim::render {
+
+struct RunInfo;
 
 class RenderCommands {
  public:
@@ -31,6 +34,7 @@ class RenderCommands {
  private:
   struct Options;
   static int renderRun(Options& o);
+  static int renderFrames(Options& o, const RunInfo& info);
   static int compareImageRun(Options& o);
   std::unique_ptr<Options> o_;
 };

@@ -133,6 +133,15 @@ fs::path makeRun(const std::string& name) {
   return run;
 }
 
+// A real 3-D slot run of 8 x 24 x 6 cells, fields saved at steps 100 and 200 (under a second).
+bool runTinySlot(const std::string& run) {
+  const std::string args =
+      "run -q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.density=10 "
+      "--set flow.mean_velocity=0.1 --set run.steps=200 --set output.vtk_interval=100 "
+      "--set output.field_sample_interval=10 --overwrite -o ";
+  return test::runClogsim(args + run) == 0;
+}
+
 int width(const fs::path& png) {
   int dims[3];
   render::readPng(png.string())->GetDimensions(dims);
@@ -184,7 +193,7 @@ TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step ar
     CHECK(err.find(expected) != std::string::npos);
   };
   fails(run.string() + " --view tomography",
-        "unknown view 'tomography' (choose flow, microscope, deposits or montage)");
+        "unknown view 'tomography' (choose flow, microscope, deposits, montage or perspective)");
   fails(run.string() + " --view microscope --step 1500",
         "step 1500 was not saved in colloids.pvd (saved: 0, 1000, 2000)");
   fails(run.string() + " --view deposits --all", "covers the whole run");
@@ -223,9 +232,7 @@ TEST_CASE("clogsim render: a missing series, an unknown view, an unsaved step ar
 TEST_CASE("clogsim render --view flow of a 3-D slot run: the mid-depth slice, or --slice-z", "[render][cli][srd3d]") {
   ::unsetenv("DISPLAY");
   const std::string dir = test::tempDir("slot-render");
-  REQUIRE(test::runClogsim("run -q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.density=10 "
-                           "--set flow.mean_velocity=0.1 --set run.steps=200 --set output.vtk_interval=100 "
-                           "--set output.field_sample_interval=10 --overwrite -o " + dir + "/run") == 0);
+  REQUIRE(runTinySlot(dir + "/run"));
   std::string out, err;
   CHECK(test::runClogsim("render " + dir + "/run --view flow -o " + dir + "/mid.png", &out, nullptr) == 0);
   CHECK(out.find("wrote " + dir + "/mid.png (step 200)") != std::string::npos);
@@ -235,4 +242,39 @@ TEST_CASE("clogsim render --view flow of a 3-D slot run: the mid-depth slice, or
   CHECK(test::runClogsim("render " + dir + "/run --view flow --slice-z 6 -o " + dir + "/bad.png", nullptr, &err) != 0);
   CHECK(err.find("--slice-z 6 is outside the slot's depth (cell layers 0 to 5)") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir + "/bad.png"));
+}
+
+TEST_CASE(
+    "clogsim render --view perspective of a 3-D slot run: one step, every step for a movie, refused on 2-D",
+    "[render][cli][srd3d][perspective]") {
+  ::unsetenv("DISPLAY");
+  const std::string dir = test::tempDir("slot-perspective");
+  REQUIRE(runTinySlot(dir + "/run"));
+  std::string out, err;
+  CHECK(test::runClogsim("render " + dir + "/run --view perspective --width 640 --height 360", &out, &err) ==
+        0);
+  INFO(err);
+  CHECK(out.find("wrote " + dir + "/run/perspective.png (step 200)") != std::string::npos);
+  CHECK(width(dir + "/run/perspective.png") == 640);
+  CHECK(test::runClogsim("render " + dir + "/run --view perspective --slice-z 0 --step 100 -o " + dir +
+                         "/low.png") == 0);
+  CHECK(fs::exists(dir + "/low.png"));
+  CHECK(test::runClogsim("render " + dir + "/run --view perspective --slice-z 6 -o " + dir + "/bad.png",
+                         nullptr, &err) != 0);
+  CHECK(err.find("--slice-z 6 is outside the slot's depth (cell layers 0 to 5)") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir + "/bad.png"));
+  // One frame per saved field, which clogsim movie encodes.
+  REQUIRE(test::runClogsim("render " + dir + "/run --view perspective --all --width 320 --height 180",
+                           &out) == 0);
+  CHECK(fs::exists(dir + "/run/frames_perspective/frame_000000000100.png"));
+  CHECK(fs::exists(dir + "/run/frames_perspective/frame_000000000200.png"));
+  REQUIRE(test::runClogsim("movie -q " + dir + "/run/frames_perspective --fps 2", &out) == 0);
+  CHECK(out.find("2 frames, 320x180") != std::string::npos);
+
+  // A 2-D run has no depth to show.
+  const fs::path flat = makeRun("perspective-2d");
+  CHECK(test::runClogsim("render " + flat.string() + " --view perspective", nullptr, &err) != 0);
+  CHECK(lines(err) == 1);
+  CHECK(err.find("clogsim: error: --view perspective needs a 3-D run (box.lz > 0; this run is 2-D)") == 0);
+  CHECK_FALSE(fs::exists(flat / "perspective.png"));
 }
