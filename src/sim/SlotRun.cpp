@@ -206,8 +206,9 @@ class SlotSeries {
     const SolventParticles3& p = sys.solvent().particles();
     const double u = meanVelocityY(p);
     char row[400];
-    int len = std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g", static_cast<unsigned long long>(step),
-                            static_cast<double>(step) * dt_, u, clean, kineticTemperature(p, mass_, u));
+    int len = std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g,%.10g",
+                            static_cast<unsigned long long>(step), static_cast<double>(step) * dt_, u, clean,
+                            clean != 0.0 ? u / clean : std::nan(""), kineticTemperature(p, mass_, u));
     if (deposits_) {
       last_ = deposits_->analyse(sys.spheres());
       const SphereDepositSummary& d = last_;
@@ -229,13 +230,14 @@ class SlotSeries {
   static std::string header(bool spheres) {
     return provenanceComment() +
            "# 3-D slot; mean_vy: mean solvent velocity along y, a0/t0; clean_mean_vy: the clean slot's series "
-           "solution with the analytic nu; kT: kinetic temperature about the mean flow" +
+           "solution with the analytic nu; k_over_k0: their ratio, the conductivity against the clean duct's; kT: "
+           "kinetic temperature about the mean flow" +
            std::string(spheres ? "; spheres: free, on_wall (touching or bound to a wall), deposited (on a wall or "
                                  "bonded to one), largest_cluster, blocked (1: a cluster touches every walled side), "
                                  "open_fraction (the narrowest cross-section's area not covered by deposits)\n"
-                                 "step,time,mean_vy,clean_mean_vy,kT,free,on_wall,deposited,largest_cluster,blocked,"
-                                 "open_fraction\n"
-                               : "\nstep,time,mean_vy,clean_mean_vy,kT\n");
+                                 "step,time,mean_vy,clean_mean_vy,k_over_k0,kT,free,on_wall,deposited,largest_cluster,"
+                                 "blocked,open_fraction\n"
+                               : "\nstep,time,mean_vy,clean_mean_vy,k_over_k0,kT\n");
   }
   void writeCoverage(std::uint64_t step) {
     for (int k = 0; k < 4; ++k) {
