@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "DiscSet.h"
 #include "LabelCanvas.h"
@@ -67,6 +68,35 @@ struct Micrograph {
 Micrograph micrograph(double lx, double ly, const DiscSet& discs, const MicroscopeOptions& options, int width,
                       int height);
 
+// The pieces micrograph() is made of, shared with the 3-D slot's view
+// (SlotMicroscope.h): where the capillary lies on the pixels, the glass,
+// the field stop and blur, and the grey picture with its vignette, grain and bar.
+
+/// Where the capillary window lies on a width x height picture.
+struct MicrographFrame {
+  int width = 0, height = 0;
+  double pixelsPerA0 = 0.0;
+  double windowStart = 0.0, windowLength = 0.0;  ///< a0 along the capillary
+  double fieldX0 = 0.0, fieldWidth = 0.0;        ///< pixels: the window's columns
+  double channelY0 = 0.0;                        ///< pixel row of x = 0
+};
+
+/// The frame of a capillary of lx x ly a0 (std::invalid_argument as micrograph()).
+MicrographFrame micrographFrame(double lx, double ly, const MicroscopeOptions& options, int width, int height);
+
+/// Optical density of the wall glass and its inner-surface lines, per pixel (row-major).
+std::vector<double> glassDensity(const MicrographFrame& frame, double lx, const MicroscopeOptions& options);
+
+/// exp(-od) in the window, the nearly dark field stop outside it, blurred by
+/// a Gaussian of options.defocus (a0), per pixel.
+std::vector<double> fieldTransmittance(const std::vector<double>& od, const MicrographFrame& frame,
+                                       const MicroscopeOptions& options);
+
+/// The grey picture I = I0 T v + grain of the transmitted fraction T (one per
+/// pixel), with the scale bar when options.scaleBar.
+Micrograph finishMicrograph(const std::vector<double>& transmitted, const MicrographFrame& frame,
+                            const MicroscopeOptions& options);
+
 /// "20 um": the scale bar's label (micro sign in UTF-8).
 std::string micrometres(double um);
 
@@ -84,6 +114,8 @@ class MicroscopeView {
   /// The micrograph with its scale bar and `timeStamp` (top left), the context's size.
   vtkSmartPointer<vtkImageData> render(double lx, double ly, const DiscSet& discs,
                                        const std::string& timeStamp);
+  /// A micrograph made elsewhere (e.g. slotMicrograph) with its scale bar and `timeStamp`.
+  vtkSmartPointer<vtkImageData> render(const Micrograph& micrograph, const std::string& timeStamp);
 
   const MicroscopeOptions& options() const { return options_; }
 
