@@ -46,7 +46,7 @@ add_library(clogsim_render STATIC
   BaselineCheck.cpp DemoScene.cpp DepositKymograph.cpp DiscSet.cpp FlowView.cpp FrameWriter.cpp HeadlessGL.cpp
   ImageCompare.cpp ImageIO.cpp LabelCanvas.cpp LinePlot.cpp MicrographCompare.cpp MicroscopeView.cpp Montage.cpp
   MovieEncoder.cpp PngFile.cpp RenderBench.cpp RenderCommands.cpp ReportCommands.cpp ReportFigures.cpp
-  PerspectiveView.cpp RunFolder.cpp RunPlots.cpp SpeedVolume.cpp SphereShadow.cpp ViewParts.cpp)
+  PerspectiveView.cpp RunFolder.cpp RunPlots.cpp SlotMicroscope.cpp SpeedVolume.cpp SphereShadow.cpp ViewParts.cpp)
 clogsim_layer(clogsim_render render)
 target_include_directories(clogsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                           SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})

@@ -28,6 +28,7 @@
 #include "RenderBench.h"
 #include "RunFolder.h"
 #include "RunPlots.h"
+#include "SlotMicroscope.h"
 #include "core/CliChecks.h"
 #include "core/CsvTable.h"
 #include "core/Files.h"
@@ -52,6 +53,8 @@ struct RenderCommands::Options {
   int montageFrames = 4;
   int sliceZ = -1;
   MicroscopeOptions microscope;
+  SlotFocus slot;
+  CLI::Option* focusZ = nullptr;
   std::string input, output;
   int width = 1280, height = 720;
   SeriesPlotOptions series;
@@ -225,6 +228,7 @@ int RenderCommands::renderRun(Options& o) {
   const RunInfo info = readRunInfo(run);
   if (o.view == "perspective" && !(info.lz > 0.0))
     throw std::invalid_argument("--view perspective needs a 3-D run (box.lz > 0; this run is 2-D)");
+  if (o.focusZ->count() > 0) checkFocusOption(o.slot.focusZ, info.lz, o.view);
 
   auto outputFile = [&](const std::string& fallback) { return preparedOutput(run, o.output, fallback); };
   if (o.view == "deposits") {
@@ -268,10 +272,11 @@ int RenderCommands::renderFrames(Options& o, const RunInfo& info) {
   const bool flow = o.view == "flow", perspective = o.view == "perspective", fields = flow || perspective;
   const double radius = 0.5 * info.diameter;
   const std::string colloidNeed = "the " + o.view + " view needs the colloid series of a run with colloids";
+  const std::string name = fields ? "fields" : info.lz > 0.0 ? "spheres" : "colloids";  // a 3-D slot's are spheres
   const std::vector<SeriesEntry> series =
       fields ? readSeries(run, "fields",
                           "the " + o.view + " view needs the solvent field series (output.vtk_interval > 0)")
-             : readSeries(run, "colloids", colloidNeed);
+             : readSeries(run, name, colloidNeed);
   // The flow view draws the colloids of the same step when the run saved
   // them, the perspective view the spheres of that step or the last before it.
   std::vector<SeriesEntry> colloids, spheres;
@@ -282,7 +287,7 @@ int RenderCommands::renderFrames(Options& o, const RunInfo& info) {
   if (o.all) chosen = series;
   else
     chosen.push_back(o.step >= 0
-                         ? entryAt(series, static_cast<std::uint64_t>(o.step), fields ? "fields" : "colloids")
+                         ? entryAt(series, static_cast<std::uint64_t>(o.step), name)
                          : series.back());
   auto discsOf = [&](const SeriesEntry& e) {
     if (!flow) return readDiscs(e.path, radius);
@@ -323,6 +328,10 @@ int RenderCommands::renderFrames(Options& o, const RunInfo& info) {
     else if (perspective)
       image = views.perspective->render(readSpeedVolume(e.path), spheresOf(e),
                                         frameAnnotation(label, notes, e.step, info, o.sliceZ));
+    else if (info.lz > 0.0)  // a 3-D slot, seen through its depth
+      image = views.microscope->render(slotMicrograph(info.lx, info.ly, info.lz, readSpheres(e.path, radius),
+                                                      o.microscope, o.slot, o.width, o.height),
+                                       label + focusNote(o.slot, info.lz));
     else
       image = views.microscope->render(info.lx, info.ly, discsOf(e), label);
     const std::string out = o.all ? (fs::path(folder) / (PvdIndex::fileName("frame", e.step, "png"))).string()
@@ -474,6 +483,9 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
   o.render->add_flag("--all", o.all, "one PNG per saved step, frame_<step>.png, for clogsim movie")
       ->excludes(stepOption);
   o.render->add_option("--slice-z", o.sliceZ, kSliceHelp)->check(cli::nonNegative());
+  o.focusZ = o.render->add_option("--focus-z", o.slot.focusZ,
+                                  "microscope view of a 3-D slot: a0 above the lower wall in focus, 0 to box.lz "
+                                  "(default: mid-depth)");
   o.render->add_option("--frames", o.montageFrames, "montage: number of times shown")
       ->check(cli::numberIn(1, 64))
       ->capture_default_str();
