@@ -69,7 +69,8 @@ namespace {
 const char* const kRenderHelp =
     "views of a run's saved series as PNG: flow, microscope, deposits, montage, perspective";
 const char* const kViewHelp =
-    "flow: speed map with the discs; microscope: brightfield micrograph; deposits: wall coverage kymograph; "
+    "flow: speed map with the discs; microscope: brightfield micrograph (a 3-D slot: through its depth, in "
+    "focus at --focus-z); deposits: wall coverage kymograph; "
     "montage: micrographs of a window at regular times; perspective: a 3-D slot in perspective, translucent "
     "walls, the speed of a z layer and of the inlet's cross-section, the spheres";
 const char* const kSliceHelp =

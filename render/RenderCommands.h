@@ -6,7 +6,7 @@
 //   clogsim movie DIR [-o movie.mp4] [--fps 10] [--ffmpeg PATH]
 //   clogsim bench render [--frames 20]
 //   clogsim render RUN_DIR --view flow|microscope|deposits|montage|perspective [-o OUT] [--step N | --all]
-//                  [--slice-z K]
+//                  [--slice-z K] [--focus-z Z]
 //   clogsim compare-image --image MICROGRAPH RUN_DIR [--time-h H | --step N] [-o OUT.png]
 #include <memory>
 
