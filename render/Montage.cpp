@@ -100,4 +100,48 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
   return canvas.render(image, labels);
 }
 
+vtkSmartPointer<vtkImageData> renderComparison(OffscreenContext& context, const std::vector<ComparisonTile>& tiles,
+                                               const std::string& title) {
+  if (tiles.empty()) throw std::invalid_argument("comparison: no runs");
+  const int w = context.width(), h = context.height();
+  const int font = std::max(11, static_cast<int>(std::lround(h / 24.0)));
+  const int titleHeight = font + std::max(6, h / 40), gap = std::max(2, h / 120);
+  const int n = static_cast<int>(tiles.size());
+  const int tileHeight = (h - titleHeight - (n + 1) * gap) / n;
+  if (tileHeight < 16) throw std::invalid_argument("comparison: the picture is too small for " + std::to_string(n) + " runs");
+  auto image = filledImage(w, h, 30);
+  auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
+  std::vector<ImageLabel> labels;
+  const int tileFont = std::max(10, std::min(font, tileHeight / 8));
+  for (int t = 0; t < n; ++t) {
+    const int yTop = h - titleHeight - gap - t * (tileHeight + gap), y0 = yTop - tileHeight;
+    const Micrograph m = tiles[static_cast<std::size_t>(t)].draw(w, tileHeight);
+    const auto* src = static_cast<const unsigned char*>(m.image->GetScalarPointer());
+    for (int py = 0; py < tileHeight; ++py)
+      std::copy(src + 3 * static_cast<std::size_t>(py) * w, src + 3 * static_cast<std::size_t>(py + 1) * w,
+                out + 3 * static_cast<std::size_t>(y0 + py) * w);
+    ImageLabel l;
+    l.text = tiles[static_cast<std::size_t>(t)].label;
+    l.x = m.fieldX0 + std::max(4, tileFont / 3);
+    l.y = yTop - std::max(3, tileFont / 4);
+    l.top = true;
+    l.fontSize = tileFont;
+    l.colour = {0.05, 0.05, 0.05};
+    l.backdrop = true;
+    labels.push_back(l);
+    if (m.scaleBarUm > 0.0) labels.push_back(scaleBarLabel(m, 0, y0, tileFont));
+  }
+  ImageLabel heading;
+  heading.text = title;
+  heading.x = w / 2.0;
+  heading.align = ImageLabel::Align::Centre;
+  heading.y = h - std::max(3, h / 80);
+  heading.top = true;
+  heading.fontSize = font;
+  heading.colour = {0.92, 0.92, 0.92};
+  labels.push_back(heading);
+  LabelCanvas canvas(context);
+  return canvas.render(image, labels);
+}
+
 }  // namespace clogsim::render

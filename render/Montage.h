@@ -6,6 +6,7 @@
 #include <vtkImageData.h>  // complete type: returned in a smart pointer
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,18 @@ struct MontageLayout {
 };
 MontageLayout montageLayout(int frames, double length, double lx, int width, int height, int titleHeight,
                             int gap);
+
+/// One run's micrograph in a comparison: drawn at the tile's size, and its label.
+struct ComparisonTile {
+  std::function<Micrograph(int width, int height)> draw;
+  std::string label;
+};
+
+/// Runs beside each other: one tile per run, stacked (a capillary is a long
+/// strip), each labelled at its top-left with its own scale bar, under
+/// `title`. Throws std::invalid_argument without tiles.
+vtkSmartPointer<vtkImageData> renderComparison(OffscreenContext& context, const std::vector<ComparisonTile>& tiles,
+                                               const std::string& title);
 
 /// Throws std::invalid_argument without frames.
 vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx, double ly,

@@ -51,6 +51,7 @@ struct RenderCommands::Options {
   std::int64_t step = -1;
   bool all = false;
   int montageFrames = 4;
+  std::string beside;  ///< montage: a second run shown beside this one
   int sliceZ = -1;
   MicroscopeOptions microscope;
   SlotFocus slot;
@@ -213,7 +214,54 @@ double colourTop(const std::vector<SeriesEntry>& chosen, bool perspective, int s
   return top > 0.0 ? top : 1.0;
 }
 
+// One run's tile of a comparison: its micrograph at its last saved step (a
+// 3-D slot's through the depth, in focus at mid-depth) and its label.
+ComparisonTile comparisonTile(const std::string& run, const RunInfo& ri, const MicroscopeOptions& mo) {
+  const double radius = 0.5 * ri.diameter;
+  char what[200];
+  const std::string need = "--beside needs runs with colloids";
+  if (ri.lz > 0.0) {
+    const SeriesEntry last = readSeries(run, "spheres", need).back();
+    const SphereSet s = readSpheres(last.path, radius);
+    std::snprintf(what, sizeof what, "3-D slot %g x %g x %g a0, through the depth, eps_cc = %g kT, %s", ri.lx, ri.ly,
+                  ri.lz, ri.epsCC, timeLabel(last.time, ri.secondsPerTime).c_str());
+    return {[=](int w, int h) { return slotMicrograph(ri.lx, ri.ly, ri.lz, s, mo, SlotFocus{}, w, h); }, what};
+  }
+  const SeriesEntry last = readSeries(run, "colloids", need).back();
+  const DiscSet d = readDiscs(last.path, radius);
+  std::snprintf(what, sizeof what, "2-D capillary %g x %g a0, eps_cc = %g kT, %s", ri.lx, ri.ly, ri.epsCC,
+                timeLabel(last.time, ri.secondsPerTime).c_str());
+  return {[=](int w, int h) { return micrograph(ri.lx, ri.ly, d, mo, w, h); }, what};
+}
+
 }  // namespace
+
+// --view montage --beside OTHER: this run's micrograph above the other's, the
+// same length of capillary (the shorter one's, or --window-length) on both,
+// so at the same scale. Different well depths are said in the title.
+int RenderCommands::renderBeside(const Options& o, const RunInfo& info) {
+  const RunInfo other = readRunInfo(o.beside);
+  MicroscopeOptions mo = o.microscope;
+  const double shorter = std::min(info.ly, other.ly);
+  mo.windowLength = mo.windowLength > 0.0 ? mo.windowLength : shorter - mo.windowStart;
+  if (mo.windowStart < 0.0 || mo.windowStart + mo.windowLength > shorter + 1e-9)
+    throw std::invalid_argument("the window does not fit in the shorter capillary (" + std::to_string(shorter) + " a0)");
+  const std::vector<ComparisonTile> tiles{comparisonTile(o.input, info, mo), comparisonTile(o.beside, other, mo)};
+  char title[160];
+  if (info.epsCC == other.epsCC)
+    std::snprintf(title, sizeof title, "the same well, eps_cc = %g kT: capillary at y = %g - %g a0, flow -->",
+                  info.epsCC, mo.windowStart, mo.windowStart + mo.windowLength);
+  else
+    std::snprintf(title, sizeof title, "different wells: eps_cc = %g and %g kT", info.epsCC, other.epsCC);
+  if (info.epsCC != other.epsCC)
+    std::fprintf(stderr, "clogsim render: warning: the runs have different eps_cc (%g and %g kT)\n", info.epsCC,
+                 other.epsCC);
+  const std::string out = preparedOutput(o.input, o.output, "beside.png");
+  OffscreenContext context(o.width, o.height);
+  writePng(renderComparison(context, tiles, title), out);
+  std::printf("wrote %s: %s beside %s\n", out.c_str(), o.input.c_str(), o.beside.c_str());
+  return 0;
+}
 
 // clogsim render: every input is read and checked before the first PNG is written.
 int RenderCommands::renderRun(Options& o) {
@@ -247,6 +295,7 @@ int RenderCommands::renderRun(Options& o) {
                                 std::to_string(info.ly) + " a0)");
   const double radius = 0.5 * info.diameter;
   const std::string colloidNeed = "the " + o.view + " view needs the colloid series of a run with colloids";
+  if (o.view == "montage" && !o.beside.empty()) return renderBeside(o, info);
   if (o.view == "montage") {
     const std::vector<SeriesEntry> series = readSeries(run, "colloids", colloidNeed);
     const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(o.montageFrames), series.size());
@@ -487,6 +536,9 @@ RenderCommands::RenderCommands(CLI::App& app, CLI::App& bench) : o_(std::make_un
   o.focusZ = o.render->add_option("--focus-z", o.slot.focusZ,
                                   "microscope view of a 3-D slot: a0 above the lower wall in focus, 0 to box.lz "
                                   "(default: mid-depth)");
+  o.render->add_option("--beside", o.beside,
+                       "montage: a second run (2-D or 3-D) whose micrograph at its last step is set below this "
+                       "run's, at the same scale (a 3-D slot seen through its depth)");
   o.render->add_option("--frames", o.montageFrames, "montage: number of times shown")
       ->check(cli::numberIn(1, 64))
       ->capture_default_str();

@@ -35,6 +35,7 @@ class RenderCommands {
   struct Options;
   static int renderRun(Options& o);
   static int renderFrames(Options& o, const RunInfo& info);
+  static int renderBeside(const Options& o, const RunInfo& info);
   static int compareImageRun(Options& o);
   std::unique_ptr<Options> o_;
 };

@@ -135,6 +135,7 @@ RunInfo readRunInfo(const std::string& runDir) {
   get("box.ly", r.ly, true);
   get("box.lz", r.lz, false);
   get("colloids.diameter", r.diameter, false);
+  get("colloids.eps_cc", r.epsCC, false);
   get("solvent.dt", r.dt, false);
   get("output.seconds_per_time", r.secondsPerTime, false);
   auto walls = [&](const char* key) {  // "walls" (the default) or "periodic"

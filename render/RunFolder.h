@@ -22,6 +22,7 @@ struct RunInfo {
   double lx = 0.0, ly = 0.0;    ///< a0
   double lz = 0.0;              ///< a0; 0 for a 2-D run
   double diameter = 3.0;        ///< a0, colloids.diameter (a disc without a radius array)
+  double epsCC = 10.0;          ///< kT, colloids.eps_cc (the pair well's depth)
   double dt = 0.1;              ///< t0 per collision step, solvent.dt
   double secondsPerTime = 0.0;  ///< s per t0; 0 = not calibrated
   bool wallsX = true, wallsZ = true;  ///< box.x_boundary, box.z_boundary are "walls"

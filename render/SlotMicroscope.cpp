@@ -60,7 +60,13 @@ Micrograph slotMicrograph(double lx, double ly, double lz, const SphereSet& sphe
   dof.numericalAperture = focus.numericalAperture;
   dof.sigma0 = o.defocus;
   const std::vector<double> tau = opticalDepth(shadowSpheres(spheres, ly, o, focus), grid, dof);
-  for (std::size_t k = 0; k < t.size(); ++k) t[k] *= std::exp(-tau[k]);
+  // The spheres absorb inside the field only: the field stop stays dark beyond it.
+  for (int py = 0; py < height; ++py)
+    for (int px = 0; px < width; ++px)
+      if (px + 0.5 >= f.fieldX0 && px + 0.5 <= f.fieldX0 + f.fieldWidth) {
+        const std::size_t k = static_cast<std::size_t>(py) * width + px;
+        t[k] *= std::exp(-tau[k]);
+      }
   return finishMicrograph(t, f, o);
 }
 

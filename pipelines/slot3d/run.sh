@@ -15,6 +15,7 @@ $CLOGSIM plot series "$OUT" --y k_over_k0 -o "$OUT/k_over_k0.png"
 $CLOGSIM plot series "$OUT" --y deposited --y on_wall --y largest_cluster -o "$OUT/deposits.png"
 $CLOGSIM render "$OUT" --view perspective -o "$OUT/perspective.png"
 $CLOGSIM render "$OUT" --view flow -o "$OUT/flow.png"
+$CLOGSIM render "$OUT" --view microscope -o "$OUT/microscope.png"
 $CLOGSIM render "$OUT" --view deposits -o "$OUT/deposit_map.png"
 $CLOGSIM render "$OUT" --view perspective --all
 $CLOGSIM movie "$OUT/frames_perspective" -o "$OUT/movie.mp4"
