@@ -132,6 +132,12 @@ MicrographFrame micrographFrame(double lx, double ly, const MicroscopeOptions& o
   // The window fills the width unless the channel and a little glass either
   // side would not fit the height; the glass then fills the rest vertically.
   f.pixelsPerA0 = std::min(width / f.windowLength, height / (1.3 * lx));
+  if (o.pixelsPerA0 > 0.0) {  // a scale set from outside (runs compared at one scale)
+    if (o.pixelsPerA0 > f.pixelsPerA0 * (1.0 + 1e-9))
+      throw std::invalid_argument("micrograph: at " + std::to_string(o.pixelsPerA0) +
+                                  " pixels per a0 the window does not fit the picture");
+    f.pixelsPerA0 = o.pixelsPerA0;
+  }
   f.fieldWidth = f.windowLength * f.pixelsPerA0;
   f.fieldX0 = 0.5 * (width - f.fieldWidth);
   f.channelY0 = 0.5 * (height - lx * f.pixelsPerA0);

@@ -40,6 +40,7 @@ struct MicroscopeOptions {
   double umPerA0 = 2.0;          ///< micrometres per a0 (R = 3 um = 1.5 a0)
   double windowStart = 0.0;      ///< a0: position along the capillary at the field's left edge
   double windowLength = 0.0;     ///< a0: length of capillary in the field; 0 = all of it
+  double pixelsPerA0 = 0.0;      ///< the scale, when set (> 0; the field must fit); 0 = fitted to the picture
   double defocus = 0.35;         ///< a0: standard deviation of the Gaussian blur
   double discDensity = 1.2;      ///< OD through a free disc (off its bright centre)
   double depositFactor = 1.35;   ///< OD multiplier for discs on the wall or in a deposit

@@ -100,19 +100,34 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
   return canvas.render(image, labels);
 }
 
+namespace {
+struct ComparisonLayout {
+  int font, titleHeight, gap, tileHeight;
+};
+ComparisonLayout comparisonLayout(int h, int n) {
+  ComparisonLayout l;
+  l.font = std::max(11, static_cast<int>(std::lround(h / 24.0)));
+  l.titleHeight = l.font + std::max(6, h / 40);
+  l.gap = std::max(2, h / 120);
+  l.tileHeight = (h - l.titleHeight - (n + 1) * l.gap) / std::max(1, n);
+  return l;
+}
+}  // namespace
+
+int comparisonTileHeight(int height, int tiles) { return comparisonLayout(height, tiles).tileHeight; }
+
 vtkSmartPointer<vtkImageData> renderComparison(OffscreenContext& context, const std::vector<ComparisonTile>& tiles,
                                                const std::string& title) {
   if (tiles.empty()) throw std::invalid_argument("comparison: no runs");
   const int w = context.width(), h = context.height();
-  const int font = std::max(11, static_cast<int>(std::lround(h / 24.0)));
-  const int titleHeight = font + std::max(6, h / 40), gap = std::max(2, h / 120);
   const int n = static_cast<int>(tiles.size());
-  const int tileHeight = (h - titleHeight - (n + 1) * gap) / n;
+  const ComparisonLayout lay = comparisonLayout(h, n);
+  const int font = lay.font, titleHeight = lay.titleHeight, gap = lay.gap, tileHeight = lay.tileHeight;
   if (tileHeight < 16) throw std::invalid_argument("comparison: the picture is too small for " + std::to_string(n) + " runs");
   auto image = filledImage(w, h, 30);
   auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
   std::vector<ImageLabel> labels;
-  const int tileFont = std::max(10, std::min(font, tileHeight / 8));
+  const int tileFont = std::max(10, std::min(3 * font / 4, tileHeight / 8));
   for (int t = 0; t < n; ++t) {
     const int yTop = h - titleHeight - gap - t * (tileHeight + gap), y0 = yTop - tileHeight;
     const Micrograph m = tiles[static_cast<std::size_t>(t)].draw(w, tileHeight);

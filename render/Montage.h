@@ -45,6 +45,8 @@ struct ComparisonTile {
 /// Runs beside each other: one tile per run, stacked (a capillary is a long
 /// strip), each labelled at its top-left with its own scale bar, under
 /// `title`. Throws std::invalid_argument without tiles.
+/// The height of each of `tiles` tiles in a comparison picture `height` pixels high.
+int comparisonTileHeight(int height, int tiles);
 vtkSmartPointer<vtkImageData> renderComparison(OffscreenContext& context, const std::vector<ComparisonTile>& tiles,
                                                const std::string& title);
 

@@ -223,7 +223,7 @@ ComparisonTile comparisonTile(const std::string& run, const RunInfo& ri, const M
   if (ri.lz > 0.0) {
     const SeriesEntry last = readSeries(run, "spheres", need).back();
     const SphereSet s = readSpheres(last.path, radius);
-    std::snprintf(what, sizeof what, "3-D slot %g x %g x %g a0, through the depth, eps_cc = %g kT, %s", ri.lx, ri.ly,
+    std::snprintf(what, sizeof what, "3-D slot %g x %g x %g a0 (through the depth), eps_cc = %g kT, %s", ri.lx, ri.ly,
                   ri.lz, ri.epsCC, timeLabel(last.time, ri.secondsPerTime).c_str());
     return {[=](int w, int h) { return slotMicrograph(ri.lx, ri.ly, ri.lz, s, mo, SlotFocus{}, w, h); }, what};
   }
@@ -238,7 +238,8 @@ ComparisonTile comparisonTile(const std::string& run, const RunInfo& ri, const M
 
 // --view montage --beside OTHER: this run's micrograph above the other's, the
 // same length of capillary (the shorter one's, or --window-length) on both,
-// so at the same scale. Different well depths are said in the title.
+// at one scale (the wider capillary's fits its tile). Different well depths
+// are said in the title.
 int RenderCommands::renderBeside(const Options& o, const RunInfo& info) {
   const RunInfo other = readRunInfo(o.beside);
   MicroscopeOptions mo = o.microscope;
@@ -246,6 +247,10 @@ int RenderCommands::renderBeside(const Options& o, const RunInfo& info) {
   mo.windowLength = mo.windowLength > 0.0 ? mo.windowLength : shorter - mo.windowStart;
   if (mo.windowStart < 0.0 || mo.windowStart + mo.windowLength > shorter + 1e-9)
     throw std::invalid_argument("the window does not fit in the shorter capillary (" + std::to_string(shorter) + " a0)");
+  // One scale for both: the smaller of the two that fit a tile (as renderComparison sizes them).
+  const int tileHeight = comparisonTileHeight(o.height, 2);
+  const double length = mo.windowLength;
+  mo.pixelsPerA0 = std::min({o.width / length, tileHeight / (1.3 * info.lx), tileHeight / (1.3 * other.lx)});
   const std::vector<ComparisonTile> tiles{comparisonTile(o.input, info, mo), comparisonTile(o.beside, other, mo)};
   char title[160];
   if (info.epsCC == other.epsCC)

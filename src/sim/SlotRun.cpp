@@ -230,8 +230,8 @@ class SlotSeries {
   static std::string header(bool spheres) {
     return provenanceComment() +
            "# 3-D slot; mean_vy: mean solvent velocity along y, a0/t0; clean_mean_vy: the clean slot's series "
-           "solution with the analytic nu; k_over_k0: their ratio, the conductivity against the clean duct's; kT: "
-           "kinetic temperature about the mean flow" +
+           "solution with the analytic nu; k_over_k0: mean_vy / clean_mean_vy; kT: kinetic temperature about the "
+           "mean flow" +
            std::string(spheres ? "; spheres: free, on_wall (touching or bound to a wall), deposited (on a wall or "
                                  "bonded to one), largest_cluster, blocked (1: a cluster touches every walled side), "
                                  "open_fraction (the narrowest cross-section's area not covered by deposits)\n"
