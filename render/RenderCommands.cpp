@@ -214,6 +214,16 @@ double colourTop(const std::vector<SeriesEntry>& chosen, bool perspective, int s
   return top > 0.0 ? top : 1.0;
 }
 
+// The discs a plane z = const cuts out of spheres: radius sqrt(R^2 - dz^2), the sphere's state.
+DiscSet cutBySlice(const SphereSet& s, double z) {
+  DiscSet d;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double dz = s.z[i] - z, r = s.discs.radius[i];
+    if (std::fabs(dz) < r) d.add(s.discs.x[i], s.discs.y[i], std::sqrt(r * r - dz * dz), static_cast<DiscState>(s.discs.state[i]));
+  }
+  return d;
+}
+
 // One run's tile of a comparison: its micrograph at its last saved step (a
 // 3-D slot's through the depth, in focus at mid-depth) and its label.
 ComparisonTile comparisonTile(const std::string& run, const RunInfo& ri, const MicroscopeOptions& mo) {
@@ -336,23 +346,27 @@ int RenderCommands::renderFrames(Options& o, const RunInfo& info) {
   // them, the perspective view the spheres of that step or the last before it.
   std::vector<SeriesEntry> colloids, spheres;
   if (flow && fs::exists(fs::path(run) / "colloids.pvd")) colloids = readSeries(run, "colloids", colloidNeed);
-  if (perspective && fs::exists(fs::path(run) / "spheres.pvd"))
-    spheres = readSeries(run, "spheres", "the perspective view draws the spheres it lists");
+  if ((perspective || (flow && info.lz > 0.0)) && fs::exists(fs::path(run) / "spheres.pvd"))
+    spheres = readSeries(run, "spheres", "the " + o.view + " view draws the spheres it lists");
   std::vector<SeriesEntry> chosen;
   if (o.all) chosen = series;
   else
     chosen.push_back(o.step >= 0
                          ? entryAt(series, static_cast<std::uint64_t>(o.step), name)
                          : series.back());
-  auto discsOf = [&](const SeriesEntry& e) {
-    if (!flow) return readDiscs(e.path, radius);
-    for (const SeriesEntry& c : colloids)
-      if (c.step == e.step) return readDiscs(c.path, radius);
-    return DiscSet{};
-  };
   auto spheresOf = [&](const SeriesEntry& e) {
     const SeriesEntry* s = entryAtOrBefore(spheres, e.step);
     return s ? readSpheres(s->path, radius) : SphereSet{};
+  };
+  auto discsOf = [&](const SeriesEntry& e) {
+    if (!flow) return readDiscs(e.path, radius);
+    if (info.lz > 0.0) {  // a 3-D slot: the spheres the slice's mid-plane cuts, as the discs of the cut
+      const int layer = o.sliceZ >= 0 ? o.sliceZ : static_cast<int>(info.lz) / 2;
+      return cutBySlice(spheresOf(e), layer + 0.5);
+    }
+    for (const SeriesEntry& c : colloids)
+      if (c.step == e.step) return readDiscs(c.path, radius);
+    return DiscSet{};
   };
   // Every file is read once before the first PNG is written (a damaged one
   // stops the command with nothing half done).

@@ -83,3 +83,21 @@ TEST_CASE("clogsim render --view montage --beside: a 2-D run beside a 3-D one", 
                          &out, &err) != 0);
   CHECK(err.find("--beside needs runs with colloids") != std::string::npos);
 }
+
+TEST_CASE("the flow view of a 3-D run draws the spheres its slice cuts", "[render][cli][spheres3d]") {
+  const std::string dir = test::tempDir("flow-cut");
+  REQUIRE(test::runClogsim("run -q --set box.lx=12 --set box.ly=24 --set box.lz=8 --set solvent.density=5 "
+                           "--set flow.mean_velocity=0.05 --set colloids.count=6 --set run.steps=20 "
+                           "--set output.vtk_interval=10 --set output.field_sample_interval=5 -o " + dir + "/run") == 0);
+  int cut = 0;
+  for (int k = 0; k < 8; ++k) {
+    const std::string layer = " --slice-z " + std::to_string(k);
+    REQUIRE(test::runClogsim("render " + dir + "/run --view flow" + layer + " -o " + dir + "/with.png") == 0);
+    std::filesystem::rename(dir + "/run/spheres.pvd", dir + "/run/hidden.pvd");
+    REQUIRE(test::runClogsim("render " + dir + "/run --view flow" + layer + " -o " + dir + "/without.png") == 0);
+    std::filesystem::rename(dir + "/run/hidden.pvd", dir + "/run/spheres.pvd");
+    cut += test::readText(dir + "/with.png") != test::readText(dir + "/without.png");
+  }
+  // Six spheres of diameter 3 in 8 layers: some layers cut one, and not every layer cuts the same.
+  CHECK(cut > 0);
+}
