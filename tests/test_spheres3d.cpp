@@ -186,3 +186,23 @@ TEST_CASE("3-D calibrate and flow.peclet: the spheres' D from their VACF drives 
   std::snprintf(want, sizeof want, "%.6g a0/t0", 2.0 * std::stod(fragment.substr(fragment.find("colloid_diffusion = ") + 20)) / 1.5);
   CHECK(summary.find(want) != std::string::npos);
 }
+
+TEST_CASE("3-D: flow.initial_profile = poiseuille starts the slot on the duct's series solution", "[cli][spheres3d]") {
+  const std::string dir = test::tempDir("slot-profile");
+  const std::string args = "run -q --set box.lx=10 --set box.ly=12 --set box.lz=6 --set solvent.density=10 "
+                           "--set flow.mean_velocity=0.2 --set colloids.count=2 --set run.steps=10 "
+                           "--set output.interval=10 --set output.vtk_interval=0";
+  REQUIRE(test::runClogsim(args + " --set flow.initial_profile='\"poiseuille\"' -o " + dir + "/profile") == 0);
+  REQUIRE(test::runClogsim(args + " -o " + dir + "/rest") == 0);
+  auto firstK = [&](const std::string& run) {
+    const std::string t = test::readText(std::filesystem::path(dir) / run / "timeseries.csv");
+    std::size_t at = t.find("\n10,");
+    REQUIRE(at != std::string::npos);
+    for (int comma = 0; comma < 4; ++comma) at = t.find(',', at + 1);  // step,time,mean_vy,clean_mean_vy,k_over_k0
+    return std::stod(t.substr(at + 1));
+  };
+  const double profile = firstK("profile"), rest = firstK("rest");
+  INFO("k/k0 after 10 steps: " << profile << " (on the profile), " << rest << " (from rest)");
+  CHECK(profile == Approx(1.0).margin(0.1));
+  CHECK(rest < 0.5);
+}

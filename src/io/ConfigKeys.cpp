@@ -294,7 +294,7 @@ std::vector<Key> makeKeys() {
       number("flow.colloid_diffusion", &C::flow, &FlowParams::colloidDiffusion, "a0^2/t0", closed(0, 1e6),
              "D of one colloid in the capillary, for Pe (measure it: clogsim calibrate)"),
       choice("flow.initial_profile", &C::flow, &FlowParams::initialFlow, kInitialFlow,
-             "solvent at rest, or on the analytic Poiseuille profile of the driving"),
+             "solvent at rest, or on the analytic Poiseuille profile of the driving (3-D: the duct's series solution)"),
       choice("flow.k0", &C::flow, &FlowParams::k0, kK0Source,
              "k0 of k/k0: analytic clean slit, a clean reference run first, or given"),
       number("flow.k0_value", &C::flow, &FlowParams::k0Value, "a0/t0", closed(0, 1e6),

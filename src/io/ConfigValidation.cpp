@@ -113,7 +113,8 @@ void validateDriving(const Config& c) {
               " a0/t0, Mach " + num(std::round(drive.mach * 1e3) / 1e3) +
               ": the flow would be supersonic for the SRD gas (lower the driving; below Mach 0.3 it is nearly "
               "incompressible)");
-  require(c.flow.initialFlow == InitialFlow::Rest || c.box.walls(),
+  require(c.flow.initialFlow == InitialFlow::Rest || c.box.walls() ||
+              (c.box.threeD() && c.box.zBoundary == XBoundary::Walls),
           "flow.initial_profile = \"poiseuille\" needs walls (box.x_boundary = \"walls\")");
   require(c.flow.k0 != K0Source::Given || c.flow.k0Value > 0.0, "flow.k0 = \"given\" needs flow.k0_value > 0");
   require(c.flow.k0 != K0Source::Reference || (c.box.walls() && drive.bodyForce != 0.0),

@@ -273,6 +273,7 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
   // The summary's mean velocity: the rows after run.warmup (default: the second half of the run).
   const auto averageFrom = static_cast<std::uint64_t>(c.run.warmup > 0 ? c.run.warmup : c.run.steps / 2);
   const std::string seriesPath = (fs::path(dir) / "timeseries.csv").string();
+  if (!resume && c.flow.initialFlow == InitialFlow::Poiseuille) sys.startOnCleanFlow(g, nu);
   if (resume) {
     sys.restore(resume->particles, resume->spheres, resume->step);
     try {

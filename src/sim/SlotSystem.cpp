@@ -27,6 +27,13 @@ void SlotSystem::step() {
   srd_.stepHolding(held_);
 }
 
+void SlotSystem::startOnCleanFlow(double g, double nu) {
+  const Slot& slot = srd_.slot();
+  SolventParticles3& p = srd_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) p.vy[i] += slot.cleanVelocity(p.x[i], p.z[i], g, nu);
+  for (std::size_t i = 0; i < spheres_.size(); ++i) spheres_.vy[i] = slot.cleanVelocity(spheres_.x[i], spheres_.z[i], g, nu);
+}
+
 void SlotSystem::restore(SolventParticles3 p, Spheres s, std::uint64_t step) {
   if (s.size() != spheres_.size())
     throw ConfigError("the saved slot holds " + std::to_string(s.size()) + " spheres, its config " +

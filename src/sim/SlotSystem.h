@@ -32,6 +32,10 @@ class SlotSystem {
   void advance(std::int64_t steps) {
     for (std::int64_t k = 0; k < steps; ++k) step();
   }
+  /// Puts the solvent (and the spheres) on the clean slot's steady flow under
+  /// g with viscosity nu (flow.initial_profile = "poiseuille"): v_y += the
+  /// series solution at each particle's (x, z), so k/k0 starts near 1.
+  void startOnCleanFlow(double g, double nu);
   /// Continues from a saved state after `step` collision steps (and `step * N_MD` MD steps).
   void restore(SolventParticles3 p, Spheres s, std::uint64_t step);
 
