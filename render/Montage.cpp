@@ -34,6 +34,44 @@ MontageLayout montageLayout(int frames, double length, double lx, int width, int
   return best;
 }
 
+namespace {
+
+// Copies a tile's RGB pixels into the picture at column x0, row y0 (rows from the bottom).
+void pasteTile(const Micrograph& m, int tileWidth, int tileHeight, unsigned char* out, int width, int x0, int y0) {
+  const auto* src = static_cast<const unsigned char*>(m.image->GetScalarPointer());
+  for (int py = 0; py < tileHeight; ++py)
+    std::copy(src + 3 * static_cast<std::size_t>(py) * tileWidth, src + 3 * static_cast<std::size_t>(py + 1) * tileWidth,
+              out + 3 * (static_cast<std::size_t>(y0 + py) * width + x0));
+}
+
+// A tile's label at its top-left, dark on a backdrop (tiles are small: it may sit on a wall line or a disc).
+ImageLabel tileLabel(const std::string& text, double x, double yTop, int font) {
+  ImageLabel l;
+  l.text = text;
+  l.x = x + std::max(4, font / 3);
+  l.y = yTop - std::max(3, font / 4);
+  l.top = true;
+  l.fontSize = font;
+  l.colour = {0.05, 0.05, 0.05};
+  l.backdrop = true;
+  return l;
+}
+
+// The picture's title, centred at the top in light grey.
+ImageLabel titleLabel(const std::string& text, int w, int h, int font) {
+  ImageLabel t;
+  t.text = text;
+  t.x = w / 2.0;
+  t.align = ImageLabel::Align::Centre;
+  t.y = h - std::max(3, h / 80);
+  t.top = true;
+  t.fontSize = font;
+  t.colour = {0.92, 0.92, 0.92};
+  return t;
+}
+
+}  // namespace
+
 vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx, double ly,
                                             const std::vector<MontageFrame>& frames,
                                             const MontageOptions& options) {
@@ -61,41 +99,21 @@ vtkSmartPointer<vtkImageData> renderMontage(OffscreenContext& context, double lx
     MicroscopeOptions tileOptions = mo;
     tileOptions.scaleBar = f + 1 == frames.size();  // one bar, on the last tile
     const Micrograph m = micrograph(lx, ly, frames[f].discs, tileOptions, lay.tileWidth, lay.tileHeight);
-    const auto* src = static_cast<const unsigned char*>(m.image->GetScalarPointer());
-    for (int py = 0; py < lay.tileHeight; ++py)
-      std::copy(src + 3 * static_cast<std::size_t>(py) * lay.tileWidth,
-                src + 3 * static_cast<std::size_t>(py + 1) * lay.tileWidth,
-                out + 3 * (static_cast<std::size_t>(y0 + py) * w + x0));
-    ImageLabel l;
-    l.text = frames[f].label;
-    l.x = x0 + m.fieldX0 + std::max(4, tileFont / 3);
-    l.y = yTop - std::max(3, tileFont / 4);
-    l.top = true;
-    l.fontSize = tileFont;
-    l.colour = {0.05, 0.05, 0.05};
-    l.backdrop = true;  // tiles are small: the label may sit on the wall line or a disc
-    labels.push_back(l);
+    pasteTile(m, lay.tileWidth, lay.tileHeight, out, w, x0, y0);
+    labels.push_back(tileLabel(frames[f].label, x0 + m.fieldX0, yTop, tileFont));
     if (m.scaleBarUm > 0.0) {
       labels.push_back(scaleBarLabel(m, x0, y0, tileFont));
     }
   }
-  ImageLabel title;
-  if (options.title.empty()) {
+  std::string title = options.title;
+  if (title.empty()) {
     char buf[160];
     const double y0 = mo.windowStart, y1 = mo.windowStart + length;
     std::snprintf(buf, sizeof buf, "capillary at y = %g - %g a0 (%g - %g \xC2\xB5m), flow -->", y0, y1,
                   y0 * mo.umPerA0, y1 * mo.umPerA0);
-    title.text = buf;
-  } else {
-    title.text = options.title;
+    title = buf;
   }
-  title.x = w / 2.0;
-  title.align = ImageLabel::Align::Centre;
-  title.y = h - std::max(3, h / 80);
-  title.top = true;
-  title.fontSize = font;
-  title.colour = {0.92, 0.92, 0.92};
-  labels.push_back(title);
+  labels.push_back(titleLabel(title, w, h, font));
   LabelCanvas canvas(context);
   return canvas.render(image, labels);
 }
@@ -131,30 +149,11 @@ vtkSmartPointer<vtkImageData> renderComparison(OffscreenContext& context, const 
   for (int t = 0; t < n; ++t) {
     const int yTop = h - titleHeight - gap - t * (tileHeight + gap), y0 = yTop - tileHeight;
     const Micrograph m = tiles[static_cast<std::size_t>(t)].draw(w, tileHeight);
-    const auto* src = static_cast<const unsigned char*>(m.image->GetScalarPointer());
-    for (int py = 0; py < tileHeight; ++py)
-      std::copy(src + 3 * static_cast<std::size_t>(py) * w, src + 3 * static_cast<std::size_t>(py + 1) * w,
-                out + 3 * static_cast<std::size_t>(y0 + py) * w);
-    ImageLabel l;
-    l.text = tiles[static_cast<std::size_t>(t)].label;
-    l.x = m.fieldX0 + std::max(4, tileFont / 3);
-    l.y = yTop - std::max(3, tileFont / 4);
-    l.top = true;
-    l.fontSize = tileFont;
-    l.colour = {0.05, 0.05, 0.05};
-    l.backdrop = true;
-    labels.push_back(l);
+    pasteTile(m, w, tileHeight, out, w, 0, y0);
+    labels.push_back(tileLabel(tiles[static_cast<std::size_t>(t)].label, m.fieldX0, yTop, tileFont));
     if (m.scaleBarUm > 0.0) labels.push_back(scaleBarLabel(m, 0, y0, tileFont));
   }
-  ImageLabel heading;
-  heading.text = title;
-  heading.x = w / 2.0;
-  heading.align = ImageLabel::Align::Centre;
-  heading.y = h - std::max(3, h / 80);
-  heading.top = true;
-  heading.fontSize = font;
-  heading.colour = {0.92, 0.92, 0.92};
-  labels.push_back(heading);
+  labels.push_back(titleLabel(title, w, h, font));
   LabelCanvas canvas(context);
   return canvas.render(image, labels);
 }

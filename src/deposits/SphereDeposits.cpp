@@ -94,12 +94,21 @@ void SphereDeposits::openFraction(const Spheres& s, SphereDepositSummary& d) con
       if (r2 <= 0.0) continue;
       const int plane = ((k % planes) + planes) % planes;
       std::uint8_t* img = covered.data() + static_cast<std::size_t>(plane) * nx * nz;
-      for (int iz = 0; iz < nz; ++iz)
-        for (int ix = 0; ix < nx; ++ix) {
+      // Only the pixels of the disc's bounding box (wrapped onto a periodic axis, clipped at a wall).
+      const double r = std::sqrt(r2);
+      const int x0 = static_cast<int>(std::floor((s.x[i] - r) / px)), x1 = static_cast<int>(std::floor((s.x[i] + r) / px));
+      const int z0 = static_cast<int>(std::floor((s.z[i] - r) / pz)), z1 = static_cast<int>(std::floor((s.z[i] + r) / pz));
+      for (int kz = z0; kz <= z1; ++kz) {
+        const int iz = slot_.wallsZ() ? kz : ((kz % nz) + nz) % nz;
+        if (iz < 0 || iz >= nz) continue;
+        for (int kx = x0; kx <= x1; ++kx) {
+          const int ix = slot_.wallsX() ? kx : ((kx % nx) + nx) % nx;
+          if (ix < 0 || ix >= nx) continue;
           double dx, dyy, dz;
           slot_.separation((ix + 0.5) * px, s.y[i], (iz + 0.5) * pz, s.x[i], s.y[i], s.z[i], dx, dyy, dz);
           if (dx * dx + dz * dz < r2) img[static_cast<std::size_t>(iz) * nx + ix] = 1;
         }
+      }
     }
   }
   d.openFraction = 1.0;
