@@ -41,6 +41,21 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums (XXH3)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+# MPI (Debian's OpenMPI): runs over several ranks (src/parallel). AUTO: when found.
+set(CLOGSIM_MPI AUTO CACHE STRING "Build with MPI: AUTO, ON or OFF")
+set(CLOGSIM_HAVE_MPI OFF)
+if(NOT CLOGSIM_MPI STREQUAL "OFF")
+  if(CLOGSIM_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS C)
+  else()
+    find_package(MPI COMPONENTS C)
+  endif()
+  if(MPI_C_FOUND)
+    set(CLOGSIM_HAVE_MPI ON)
+    find_program(CLOGSIM_MPIEXEC NAMES mpirun mpiexec)
+  endif()
+endif()
+message(STATUS "clogsim: MPI ${CLOGSIM_HAVE_MPI}")
 
 # The code revision is stamped into every output file. It is read at build
 # time (not configure time) so it follows new commits without a re-configure.
@@ -53,7 +68,7 @@ add_custom_target(clogsim_revision
 
 # ---- the libraries, one per folder, each linking only the ones below it ------
 include(cmake/Layers.cmake)
-foreach(layer core geometry solvent colloids deposits sim io vtkio study)
+foreach(layer core geometry solvent colloids deposits sim parallel io vtkio study)
   add_subdirectory(src/${layer})
 endforeach()
 

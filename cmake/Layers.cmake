@@ -8,13 +8,14 @@
 #   colloids  discs, potentials, MD with the near solvent, wall binding
 #   deposits  bonds, clusters, deposits, coverage, open width, deposit map
 #   sim       config structs, state, integrator, run loop, its own outputs
+#   parallel  MPI: the run's ranks, the slab decomposition of the solvent, gathers for output
 #   io        config files and key registry, validation, HDF5 checkpoints, restart
 #   vtkio     VTK series for ParaView
 #   catalyst  ParaView Catalyst in situ: the channels, the hook, the ParaView module
 #   study     physical units, experiment logs, matching, study files, Darcy
 #   render    off-screen views, plots, movies, image comparison (render/)
 #   app       the command line (one file per command)
-set(CLOGSIM_LAYERS core geometry solvent colloids deposits sim io vtkio catalyst study render app)
+set(CLOGSIM_LAYERS core geometry solvent colloids deposits sim parallel io vtkio catalyst study render app)
 
 # clogsim_layer(<target> <layer>): compiles <target> against a view of the
 # source tree that holds only its own folder and the folders below it

@@ -10,7 +10,7 @@ if(NOT CLOGSIM_HAVE_CATALYST)  # no ParaView Catalyst: src/catalyst built its st
 endif()
 add_executable(clogsim_tests ${CLOGSIM_TEST_SOURCES})
 clogsim_layer(clogsim_tests app)  # the tests see every folder
-target_link_libraries(clogsim_tests PRIVATE clogsim_study clogsim_vtkio Catch2::Catch2 $<TARGET_NAME_IF_EXISTS:clogsim_render>)
+target_link_libraries(clogsim_tests PRIVATE clogsim_study clogsim_vtkio clogsim_parallel Catch2::Catch2 $<TARGET_NAME_IF_EXISTS:clogsim_render>)
 target_compile_definitions(clogsim_tests PRIVATE
   CLOGSIM_BINARY="$<TARGET_FILE:clogsim>" CLOGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CLOGSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
@@ -63,6 +63,27 @@ set_tests_properties(paraview_colloid_run_first_half PROPERTIES FIXTURES_SETUP "
 set_tests_properties(paraview_colloid_run_restart PROPERTIES FIXTURES_SETUP paraview_colloid_run
                      FIXTURES_REQUIRED paraview_colloid_run_half)
 set_tests_properties(paraview_check_colloid_run PROPERTIES FIXTURES_REQUIRED paraview_colloid_run)
+
+# ---- MPI (src/parallel) ----
+# tests/mpi/decomposition.sh: the same state on 1-4 ranks, a restart on another
+# number of ranks, SIGTERM, SIGKILL of a rank, an error on one rank, bad input
+# (mpirun --oversubscribe --allow-run-as-root). ParaView then reads the 1-rank
+# and the 2-rank run's series and finds the same counts and values.
+if(CLOGSIM_HAVE_MPI AND CLOGSIM_MPIEXEC)
+  set(CLOGSIM_MPI_WORK ${CMAKE_CURRENT_BINARY_DIR}/mpi-decomposition)
+  add_test(NAME mpi_decomposition
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/mpi/decomposition.sh $<TARGET_FILE:clogsim> ${CLOGSIM_MPIEXEC}
+                   ${CLOGSIM_MPI_WORK})
+  add_test(NAME mpi_paraview_compare
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
+                   ${CMAKE_SOURCE_DIR}/pipelines/paraview/compare_runs.py ${CLOGSIM_MPI_WORK}/np1/run
+                   ${CLOGSIM_MPI_WORK}/np2/run)
+  set_tests_properties(mpi_decomposition PROPERTIES FIXTURES_SETUP mpi_runs TIMEOUT 600 RUN_SERIAL TRUE)
+  set_tests_properties(mpi_paraview_compare PROPERTIES FIXTURES_REQUIRED mpi_runs)
+else()
+  add_test(NAME mpi_skipped COMMAND ${CMAKE_COMMAND} -E echo "built without MPI (CLOGSIM_MPI=OFF or no MPI found)")
+  set_tests_properties(mpi_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "built without MPI")
+endif()
 
 # ---- ParaView Catalyst in situ ----
 # pipelines/catalyst/extracts.py during a colloid run that is stopped and

@@ -6,7 +6,7 @@ add_executable(clogsim
 clogsim_layer(clogsim app)
 # build/clogsim, where the README, the pipelines and the tests expect it.
 set_target_properties(clogsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(clogsim PRIVATE clogsim_study clogsim_vtkio clogsim_catalyst CLI11::CLI11)
+target_link_libraries(clogsim PRIVATE clogsim_study clogsim_vtkio clogsim_catalyst clogsim_parallel CLI11::CLI11)
 if(CLOGSIM_RENDER)
   # The program links the renderer (plot, movie, render, frames, report); the libraries do not.
   target_sources(clogsim PRIVATE RenderCommand.cpp ReportCommand.cpp)

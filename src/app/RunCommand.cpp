@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <thread>
 
 #include "app/CliConfig.h"
 #include "app/Command.h"
@@ -21,6 +23,8 @@
 #include "io/PvdIndex.h"
 #include "io/Restart.h"
 #include "io/RunRecord.h"
+#include "parallel/DistributedSolvent.h"
+#include "parallel/MpiWorld.h"
 #include "sim/MemoryEstimate.h"
 #include "sim/Simulation.h"
 #include "sim/SlotRun.h"
@@ -265,6 +269,142 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
   return exit_code::kOk;
 }
 
+// ---- an MPI run (mpirun -np N clogsim run ...) -----------------------------------
+
+// What an MPI run takes in this version: the 2-D solvent, with or without
+// walls, driven or not. The rest is refused before anything is written.
+void requireMpiSupport(const Config& c, const RunOptions& o) {
+  if (c.box.threeD())
+    throw ConfigError("an MPI run of a 3-D slot (box.lz > 0) is not built yet; run it without mpirun");
+  if (c.colloids.enabled())
+    throw ConfigError("an MPI run with colloids (colloids.count > 0) is not built yet; set colloids.count = 0 or run "
+                      "without mpirun");
+  if (c.output.frameInterval > 0)
+    throw ConfigError("output.frame_interval: an MPI run draws no frames yet; set it to 0 and render the run folder "
+                      "afterwards");
+  if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take an MPI run yet");
+}
+
+// Threads per rank: run.threads, or else the machine's cores shared by the ranks on it.
+int threadsPerRank(const Config& c) {
+  if (c.run.threads > 0) return c.run.threads;
+  if (std::getenv("OMP_NUM_THREADS")) return 0;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / std::max(1, mpi::localSize()));
+}
+
+void printExchanges(const DistributedSolvent& d, int threads) {
+  const ExchangeCounts& x = d.exchanges();
+  const double steps = static_cast<double>(std::max<std::uint64_t>(x.steps, 1));
+  std::printf("MPI: %d ranks x %d threads, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, "
+              "%.1f particles migrated, %.3f ms exchanging; gathers for output every %lld steps: %.1f s\n",
+              d.slabs().ranks(), threads, d.slabs().thinnest(), d.slabs().rowsOf(0), static_cast<double>(x.messages) / steps,
+              static_cast<double>(x.bytes) / steps, static_cast<double>(x.migrated) / steps, 1e3 * x.seconds / steps,
+              static_cast<long long>(d.gatherInterval()), x.gatherSeconds);
+}
+
+// The exit code main() gives an error (ExitCodes.h).
+int exitCodeOf(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const ConfigError&) {
+    return exit_code::kBadInput;
+  } catch (const IoError&) {
+    return exit_code::kFileError;
+  } catch (...) {
+    return exit_code::kFailure;
+  }
+}
+
+// The checks of an MPI run, on every rank; no rank goes on (and writes)
+// before all passed. A failure is reported by the lowest rank that met it,
+// and every rank exits with its code.
+struct MpiRunStart {
+  std::string dir;
+  std::optional<Restart> restart;
+  Config config;
+};
+
+void checkMpiRun(const RunOptions& o, MpiRunStart& start) {
+  std::string& dir = start.dir;
+  std::optional<Restart>& restart = start.restart;
+  Config& config = start.config;
+  dir = o.output;
+  if (o.restart.empty()) {
+    config = checkedNewRun(o, dir);
+  } else {
+    restart.emplace(openRestart(o.restart, [&](Config& c) { applyOptions(c, o.common); }));
+    dir = restartFolder(dir, *restart);
+    config = restart->config;
+    if (restart->state.step >= static_cast<std::uint64_t>(config.run.steps))
+      throw ConfigError("the checkpoint is at step " + std::to_string(restart->state.step) + " and run.steps = " +
+                        std::to_string(config.run.steps) + ": nothing to continue; raise it with --set run.steps=N");
+  }
+  config.solvent.exactSums = true;  // sums independent of the decomposition
+  requireMpiSupport(config, o);
+  DistributedSolvent::checkDecomposition(config, mpi::size());
+}
+
+int mpiRun(const RunOptions& o) {
+  MpiRunStart start;
+  std::exception_ptr failure;
+  try {
+    checkMpiRun(o, start);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  if (const int first = mpi::firstFailingRank(failure != nullptr); first >= 0) {
+    const int code = mpi::broadcast(failure ? exitCodeOf(failure) : 0, first);
+    if (mpi::rank() != first) return code;
+    mpi::setReporter(true);
+    std::rethrow_exception(failure);
+  }
+  std::string& dir = start.dir;
+  std::optional<Restart>& restart = start.restart;
+  const Config& config = start.config;
+  // Not written into the config: the run's files stay the same on any layout.
+  const int threads = configureThreads(threadsPerRank(config), false);
+  // From here an error on one rank ends them all (main.cpp).
+  mpi::setRunning(true);
+  if (mpi::rank() != 0) {
+    State whole = restart ? std::move(restart->state) : makeInitialState(config);
+    State local;
+    local.config = config;
+    local.step = whole.step;
+    DistributedSolvent share(config, whole);
+    whole = State{};
+    while (local.step < static_cast<std::uint64_t>(config.run.steps)) {
+      share.step(local);
+      if (share.stopSignal()) return exit_code::signalled(share.stopSignal());
+    }
+    return exit_code::kOk;
+  }
+  std::unique_ptr<Simulation> sim;
+  if (restart) {
+    restart->config = config;
+    sim = continuedRun(o, dir, std::move(*restart));
+    configureThreads(threads, false);  // continuedRun set the config's
+  } else {
+    sim = newRun(config, dir);
+  }
+  auto share = std::make_unique<DistributedSolvent>(config, sim->state());
+  const DistributedSolvent& view = *share;
+  sim->setStepper(std::move(share));
+  addOutputs(*sim, dir, o.catalystScripts);
+  const RunSummary s = sim->run(dir, showProgress(o, config));
+  if (s.stoppedBySignal) {
+    std::fprintf(stderr, "clogsim: stopped by signal %d at step %llu; checkpoint %s; continue with: mpirun ... "
+                 "clogsim run --restart %s\n", s.stoppedBySignal,
+                 static_cast<unsigned long long>(sim->state().step), s.lastCheckpoint.c_str(), dir.c_str());
+    return exit_code::signalled(s.stoppedBySignal);
+  }
+  if (!o.quiet) {
+    printResult(*sim, s, dir);
+    printExchanges(view, threads);
+  }
+  return exit_code::kOk;
+}
+
 class RunCommand : public Command {
  public:
   explicit RunCommand(CLI::App& app) {
@@ -289,6 +429,7 @@ class RunCommand : public Command {
   bool chosen() const override { return cmd_->parsed(); }
   int run() override {
     if (o_.check) return checkOnly(o_);
+    if (mpi::active()) return mpiRun(o_);
     std::string dir = o_.output;
     std::unique_ptr<Simulation> sim;
     if (o_.restart.empty()) {

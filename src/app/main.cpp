@@ -12,6 +12,7 @@
 #include "core/Errors.h"
 #include "core/Files.h"
 #include "core/StopSignal.h"
+#include "parallel/MpiWorld.h"
 #include "vtkio/VtkMessages.h"
 
 namespace {
@@ -40,9 +41,17 @@ std::string oneLine(std::string text) {
   return out;
 }
 
-// The one line of every error.
+// The one line of every error. Under MPI: an error of the checks before a
+// run (a bad config, met by every rank alike) is printed once, by the lowest
+// rank that met it; one in the run is printed by the rank that met it, which then ends
+// every rank (the others would wait for it for ever).
 int reportError(const std::string& what, int code) {
-  std::fprintf(stderr, "clogsim: error: %s\n", oneLine(what).c_str());
+  if (mpi::active() && mpi::running()) {
+    std::fprintf(stderr, "clogsim: error (%s): %s\n", mpi::where().c_str(), oneLine(what).c_str());
+    std::fflush(stderr);
+    mpi::abortAll(code);
+  }
+  if (mpi::reporter()) std::fprintf(stderr, "clogsim: error: %s\n", oneLine(what).c_str());
   return code;
 }
 
@@ -59,8 +68,17 @@ std::string unknownCommand(CLI::App& app, int argc, char** argv) {
 
 }  // namespace
 
+int runProgram(int argc, char** argv);
+
 int main(int argc, char** argv) {
   ensureSpinWait(argv);
+  mpi::init(argc, argv);  // only under mpirun / srun
+  const int code = runProgram(argc, argv);
+  mpi::finalize();
+  return code;
+}
+
+int runProgram(int argc, char** argv) {
   // From the start, so that a SIGTERM during set-up also ends in a checkpoint after the first step.
   StopSignal::install();
   vtkmessages::quiet();  // VTK's messages kept, not printed (CLOGSIM_VTK_VERBOSE=1 shows them)

@@ -8,10 +8,10 @@
 
 namespace clogsim {
 
-int configureThreads(int requested) {
+int configureThreads(int requested, bool pin) {
   if (requested > 0) omp_set_num_threads(requested);
   const int threads = omp_get_max_threads();
-  if (std::getenv("OMP_PROC_BIND") != nullptr) return threads;
+  if (!pin || std::getenv("OMP_PROC_BIND") != nullptr) return threads;
   cpu_set_t allowed;
   if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) return threads;
   std::vector<int> cpus;

@@ -116,12 +116,26 @@ struct H5Types<std::int64_t> {
   static hid_t mem() { return H5T_NATIVE_INT64; }
 };
 
+// Creation properties without the objects' modification times, which HDF5
+// records by default: the same state then gives the same checkpoint bytes
+// (whenever, and on however many MPI ranks, it is written).
+hid_t untimed(hid_t kind) {
+  const hid_t plist = H5Pcreate(kind);
+  if (plist >= 0) H5Pset_obj_track_times(plist, false);
+  return plist;
+}
+
+hid_t makeGroup(hid_t file, const char* name) {
+  const Hid gcpl(untimed(H5P_GROUP_CREATE), H5Pclose);
+  return H5Gcreate2(file, name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+}
+
 template <class T>
 void writeArray(hid_t group, const std::string& name, const std::vector<T>& v, const std::string& path) {
   const hsize_t n = v.size();
   Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Hid ds(H5Dcreate2(group, name.c_str(), H5Types<T>::file(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-         H5Dclose);
+  const Hid dcpl(untimed(H5P_DATASET_CREATE), H5Pclose);
+  Hid ds(H5Dcreate2(group, name.c_str(), H5Types<T>::file(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
   if (!ds.ok() || (n > 0 && H5Dwrite(ds, H5Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0))
     fail(path, "cannot write dataset " + name);
 }
@@ -142,7 +156,7 @@ std::vector<T> readArray(hid_t group, const std::string& name, const std::string
 }
 
 void writeColloids(hid_t file, const Colloids& c, const std::string& path) {
-  Hid g(H5Gcreate2(file, "colloids", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  Hid g(makeGroup(file, "colloids"), H5Gclose);
   if (!g.ok()) fail(path, "cannot create group /colloids");
   writeArray(g, "x", c.x, path);
   writeArray(g, "y", c.y, path);
@@ -279,7 +293,7 @@ std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedA
   writeStringAttr(file, "program", versionString(), path);
   writeStringAttr(file, "config", toToml(s.config), path);
   {
-    Hid g(H5Gcreate2(file, "solvent", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Hid g(makeGroup(file, "solvent"), H5Gclose);
     if (!g.ok()) fail(path, "cannot create group /solvent");
     writeArray(g, "x", *solvent.x, path);
     writeArray(g, "y", *solvent.y, path);
@@ -298,7 +312,7 @@ std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedA
     writeArray(g, "fz", solvent.spheres->fz, path);
   }
   {
-    Hid g(H5Gcreate2(file, "accumulators", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Hid g(makeGroup(file, "accumulators"), H5Gclose);
     if (!g.ok()) fail(path, "cannot create group /accumulators");
     for (const auto& [name, v] : accumulators) writeArray(g, name, v, path);
   }

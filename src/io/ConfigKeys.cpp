@@ -206,6 +206,8 @@ std::vector<Key> makeKeys() {
              "maxwell: Maxwell-Boltzmann at kT; equal_speed: all at sqrt(2kT/m)"),
       integer("solvent.sort_interval", &C::solvent, &SolventParams::sortInterval, "steps", closed(0, 1e9),
               "re-sort particles by cell every this many steps (0 = never)"),
+      boolean("solvent.exact_sums", &SolventParams::exactSums, &C::solvent,
+              "cell sums in fixed point: the same bits in any particle order (forced on by MPI runs)"),
       restartable(integer("run.steps", &C::run, &RunParams::steps, "steps", closed(0, kHuge),
                           "SRD collision steps to run")),
       integer("run.seed", &C::run, &RunParams::seed, "", closed(0, 9e15), "seed of every random number"),

@@ -20,11 +20,13 @@ Integrator::Integrator(const Config& config)
     dynamics_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
 }
 
-GridShift Integrator::gridShift(std::uint64_t step) const {
-  if (!config_.solvent.gridShift) return {};
-  Rng rng(config_.run.seed, RngStream::GridShift, step, 0);
+GridShift gridShiftOf(const Config& config, std::uint64_t step) {
+  if (!config.solvent.gridShift) return {};
+  Rng rng(config.run.seed, RngStream::GridShift, step, 0);
   return {rng.uniform(), rng.uniform()};
 }
+
+GridShift Integrator::gridShift(std::uint64_t step) const { return gridShiftOf(config_, step); }
 
 void Integrator::step(State& state) {
   SolventParticles& p = state.solvent;

@@ -28,6 +28,9 @@
 
 namespace clogsim {
 
+/// The random grid shift of a step (zero when config.solvent.gridShift is off).
+GridShift gridShiftOf(const Config& config, std::uint64_t step);
+
 class Integrator {
  public:
   explicit Integrator(const Config& config);

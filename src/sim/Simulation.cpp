@@ -55,10 +55,13 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   std::vector<double> hookSeconds(hooks_.size(), 0.0);
   Progress progress(progressOn, static_cast<std::int64_t>(total - startStep), "step");
   while (state_.step < total) {
-    integrator_.step(state_);
+    if (stepper_)
+      stepper_->step(state_);
+    else
+      integrator_.step(state_);
     afterStep(sum, hookSeconds);
     progress.update(static_cast<std::int64_t>(state_.step - startStep));
-    if ((sum.stoppedBySignal = StopSignal::received())) break;
+    if ((sum.stoppedBySignal = stepper_ ? stepper_->stopSignal() : StopSignal::received())) break;
     for (const auto& h : hooks_)
       if (sum.settled.empty()) sum.settled = h->stopReason();
     if (!sum.settled.empty()) break;

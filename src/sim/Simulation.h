@@ -23,6 +23,7 @@
 #include "sim/OutputHook.h"
 #include "sim/ProfileHook.h"
 #include "sim/State.h"
+#include "sim/Stepper.h"
 #include "sim/TimeSeriesHook.h"
 
 namespace clogsim {
@@ -52,6 +53,9 @@ class Simulation {
   void addHook(std::unique_ptr<OutputHook> hook);
   /// Where the run puts its checkpoints (none without one: tests, benchmarks).
   void setCheckpointer(std::unique_ptr<Checkpointer> checkpointer);
+  /// What steps the state in run() (default: the Integrator, here). An MPI
+  /// run's rank 0 sets its share of the decomposed solvent.
+  void setStepper(std::unique_ptr<Stepper> stepper) { stepper_ = std::move(stepper); }
 
   State& state() { return state_; }
   const State& state() const { return state_; }
@@ -80,6 +84,7 @@ class Simulation {
   ProfileHook* profile_ = nullptr;
   std::vector<std::unique_ptr<OutputHook>> hooks_;
   std::unique_ptr<Checkpointer> checkpointer_;
+  std::unique_ptr<Stepper> stepper_;
 };
 
 }  // namespace clogsim

@@ -2,7 +2,7 @@
 
 namespace clogsim {
 
-void CellList::sort(SolventParticles& p) {
+void CellList::sort(SolventParticles& p, std::vector<std::uint32_t>* ids) {
   const std::size_t n = p.size();
   const std::size_t ncell = fixedCellCount();
   start_.assign(ncell + 1, 0);
@@ -28,6 +28,11 @@ void CellList::sort(SolventParticles& p) {
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < sn; ++i) dst[dest[i]] = src[i];
     a->swap(scratch_);
+  }
+  if (ids) {
+    std::vector<std::uint32_t> sorted(n);
+    for (std::size_t i = 0; i < n; ++i) sorted[p.cell[i]] = (*ids)[i];
+    ids->swap(sorted);
   }
 }
 

@@ -70,8 +70,9 @@ class CellList {
   }
 
   // ---- the sorted order --------------------------------------------------------
-  /// Re-orders the particle arrays by fixed cell (stable counting sort).
-  void sort(SolventParticles& p);
+  /// Re-orders the particle arrays by fixed cell (stable counting sort), and
+  /// `ids` (one per particle: an MPI rank's global particle ids) with them.
+  void sort(SolventParticles& p, std::vector<std::uint32_t>* ids = nullptr);
   /// After sort(): the particles of fixed cell c are [start[c], start[c + 1]).
   const std::vector<std::uint32_t>& cellStart() const { return start_; }
   /// Scratch bytes the sort holds per particle.

@@ -40,6 +40,11 @@ struct SolventParams {
   int thermostatInterval = 10;
   InitialVelocities initialVelocities = InitialVelocities::Maxwell;
   int sortInterval = 20;     ///< re-sort particles by cell every this many steps (0 = never)
+  /// Cell sums in 64-bit fixed point (2^-32 units) instead of floating point:
+  /// exact, so independent of the order of the particles (an MPI run's
+  /// decomposition); the rotations differ from the floating sums' in the last
+  /// bits only. Every MPI run uses them.
+  bool exactSums = false;
 };
 
 }  // namespace clogsim

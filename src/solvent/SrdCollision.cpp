@@ -21,6 +21,9 @@ SrdCollision::SrdCollision(const Channel& channel, const SolventParams& params)
   cosA_ = std::cos(alpha);
   sinA_ = std::sin(alpha);
   for (auto& s : slots_) s.assign(cells_.cellCount(), Slot{{0, 0, 0, 0}});
+  exact_ = params.exactSums;
+  if (exact_)
+    for (auto& s : exactSlots_) s.assign(cells_.cellCount(), ExactSums{{0, 0, 0, 0}});
   wallRef_.assign(static_cast<std::size_t>(2 * cells_.rows()), WallReference{});
 }
 
@@ -35,6 +38,13 @@ void SrdCollision::computeWallReferences() {
         if (d == 0) continue;  // not the cell itself: no feedback on its own particles
         const int r = ((row + d) % rows + rows) % rows;
         const std::size_t c = static_cast<std::size_t>(r) * ncx + column;
+        if (exact_) {
+          const Slot t = cellTotals(c);
+          n += t.w[kN];
+          px += t.w[kPx];
+          py += t.w[kPy];
+          continue;
+        }
         for (const auto& chunk : slots_) {
           n += chunk[c].w[kN];
           px += chunk[c].w[kPx];
@@ -46,7 +56,13 @@ void SrdCollision::computeWallReferences() {
   }
 }
 
-void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
+SrdCollision::Slot SrdCollision::cellTotals(std::size_t c) const {
+  const ExactSums t = exactSums(c);
+  return Slot{{static_cast<double>(t.w[kN]), static_cast<double>(t.w[kPx]) / kFixedUnit,
+               static_cast<double>(t.w[kPy]) / kFixedUnit, static_cast<double>(t.w[kV2]) / kFixedUnit}};
+}
+
+void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step, int rowBegin, int rowEnd) {
   // Cells are done in tiles, in loops over the tile that the compiler
   // vectorises: the cell totals, the random words (two Philox blocks per
   // cell: word 0 gives the rotation sign, the other seven the uniforms of the
@@ -55,7 +71,9 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
   // same counter sequence with Rng.
   constexpr int kTile = 256;
   constexpr int kWords = 8;
-  const auto ncell = static_cast<std::ptrdiff_t>(cells_.cellCount());
+  const auto cellBegin = static_cast<std::ptrdiff_t>(rowBegin) * cells_.columns();
+  const auto ncell = (rowEnd < 0 ? static_cast<std::ptrdiff_t>(cells_.cellCount())
+                                 : static_cast<std::ptrdiff_t>(rowEnd) * cells_.columns()) - cellBegin;
   const double m = params_.mass, kT = params_.kT, M = params_.density;
   const bool thermostat = params_.thermostat == Thermostat::MaxwellBoltzmannScaling &&
                           step % static_cast<std::uint64_t>(params_.thermostatInterval) == 0;
@@ -74,12 +92,21 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
   const bool timing = omp_get_thread_num() == 0;
 #pragma omp for schedule(static)
   for (std::ptrdiff_t tile = 0; tile < tiles; ++tile) {
-    const std::ptrdiff_t c0 = tile * kTile;
-    const int len = static_cast<int>(std::min<std::ptrdiff_t>(kTile, ncell - c0));
+    const std::ptrdiff_t c0 = cellBegin + tile * kTile;
+    const int len = static_cast<int>(std::min<std::ptrdiff_t>(kTile, cellBegin + ncell - c0));
     alignas(64) std::uint32_t words[kWords][kTile];
     alignas(64) double n[kTile], px[kTile], py[kTile], v2[kTile];
     alignas(64) double vn[kTile], vpx[kTile], vpy[kTile];  // virtual particles: count, momentum
-    for (int j = 0; j < len; ++j) {
+    for (int j = 0; j < len && exact_; ++j) {  // exact sums: read back, and zeroed for the next step
+      const Slot t = cellTotals(static_cast<std::size_t>(c0 + j));
+      for (auto& chunk : exactSlots_) chunk[static_cast<std::size_t>(c0 + j)] = ExactSums{{0, 0, 0, 0}};
+      n[j] = t.w[kN];
+      px[j] = t.w[kPx];
+      py[j] = t.w[kPy];
+      v2[j] = t.w[kV2];
+      vn[j] = vpx[j] = vpy[j] = 0.0;
+    }
+    for (int j = 0; j < len && !exact_; ++j) {
       Slot t = slots_[0][c0 + j];
       for (int k = 1; k < kChunks; ++k) {
         Slot& o = slots_[k][c0 + j];
@@ -162,11 +189,13 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step) {
   }
 }
 
-void SrdCollision::endCollision() {
-  const auto ncell = static_cast<std::ptrdiff_t>(cells_.cellCount());
+void SrdCollision::endCollision(int rowBegin, int rowEnd) {
+  const auto c0 = static_cast<std::ptrdiff_t>(rowBegin) * cells_.columns();
+  const auto c1 = rowEnd < 0 ? static_cast<std::ptrdiff_t>(cells_.cellCount())
+                             : static_cast<std::ptrdiff_t>(rowEnd) * cells_.columns();
   Slot* r = slots_[0].data();
 #pragma omp for schedule(static)
-  for (std::ptrdiff_t c = 0; c < ncell; ++c) r[c] = Slot{{0, 0, 0, 0}};
+  for (std::ptrdiff_t c = c0; c < c1; ++c) r[c] = Slot{{0, 0, 0, 0}};
 }
 
 }  // namespace clogsim

@@ -16,7 +16,15 @@
 // which are then added in chunk order. The floating-point result is the same
 // on any number of threads.
 //
-// Memory: a cell holds kChunks slots of four doubles. Chunk 0's slot holds
+// Exact sums (SolventParams::exactSums): each velocity, and v^2, is rounded
+// to a 64-bit integer in units of 2^-32 before it is added, so a cell's sums
+// are exact and the same in any order of its particles, on any thread or MPI
+// rank; the rotation then reads them back as doubles. The rounding is below
+// 1e-9 a0/t0 per particle, and only the sums see it (each particle keeps its
+// own velocity).
+//
+// Memory: a cell holds kChunks slots of four doubles (and as many of four
+// 64-bit integers with exact sums). Chunk 0's slot holds
 // the cell's sums while particles are binned and its rotation from
 // computeRotations() until endCollision() zeroes it, so the rotations need
 // no array of their own (32 bytes per cell less: 6.5 per particle at 5 per
@@ -35,6 +43,15 @@ namespace clogsim {
 class SrdCollision {
  public:
   static constexpr int kChunks = 2;
+  /// A cell's exact sums: count, momentum / m and sum of v^2, in units of 2^-32.
+  struct ExactSums {
+    std::int64_t w[4];
+  };
+  static constexpr double kFixedUnit = 4294967296.0;  ///< 2^32: fixed-point units per a0/t0
+  static std::int64_t toFixed(double v) {
+    const double s = v * kFixedUnit;
+    return static_cast<std::int64_t>(s >= 0.0 ? s + 0.5 : s - 0.5);
+  }
 
   SrdCollision(const Channel& channel, const SolventParams& params);
 
@@ -50,8 +67,12 @@ class SrdCollision {
   void bin(int k, SolventParticles& p, std::size_t i, const GridShift& s) {
     const std::uint32_t c = cells_.cellOf(p.x[i], p.y[i], s);
     p.cell[i] = c;
-    Slot& a = slots_[k][c];
     const double vx = p.vx[i], vy = p.vy[i];
+    if (exact_) {
+      addExact(exactSlots_[k][c], vx, vy);
+      return;
+    }
+    Slot& a = slots_[k][c];
     a.w[kN] += 1.0;
     a.w[kPx] += vx;
     a.w[kPy] += vy;
@@ -68,9 +89,15 @@ class SrdCollision {
     const double* y = p.y.data();
     std::uint32_t* cell = p.cell.data();
     for (std::size_t i = b; i < e; ++i) cell[i] = cells_.cellOf(x[i], y[i], s);
-    Slot* sums = slots_[k].data();
     const double* vxs = p.vx.data();
     const double* vys = p.vy.data();
+    if (exact_) {
+      ExactSums* exact = exactSlots_[k].data();
+      for (std::size_t i = b; i < e; ++i)
+        if (!skip || !skip[i - b]) addExact(exact[cell[i]], vxs[i], vys[i]);
+      return;
+    }
+    Slot* sums = slots_[k].data();
     for (std::size_t i = b; i < e; ++i) {
       if (skip && skip[i - b]) continue;
       Slot& a = sums[cell[i]];
@@ -82,8 +109,10 @@ class SrdCollision {
     }
   }
   /// Turns the sums into one rotation per cell, kept in chunk 0's slot, and
-  /// zeroes the other chunks' sums (call inside a parallel region).
-  void computeRotations(std::uint64_t seed, std::uint64_t step);
+  /// zeroes the other chunks' sums (call inside a parallel region). Only the
+  /// rows [rowBegin, rowEnd) of the shifted grid (an MPI rank's; rowEnd < 0:
+  /// all); the random numbers are keyed by the global cell.
+  void computeRotations(std::uint64_t seed, std::uint64_t step, int rowBegin = 0, int rowEnd = -1);
   /// Applies the cell rotation to particle i (between computeRotations()
   /// and endCollision()).
   void rotate(SolventParticles& p, std::size_t i) const {
@@ -94,7 +123,23 @@ class SrdCollision {
   }
   /// Zeroes the rotations, ready for the next step's sums (call inside a
   /// parallel region, after every particle is rotated).
-  void endCollision();
+  void endCollision(int rowBegin = 0, int rowEnd = -1);
+
+  // ---- exact sums (an MPI rank's halo of wall cells) ---------------------------
+  bool exact() const { return exact_; }
+  /// Cell c's exact sums over every chunk (after binning).
+  ExactSums exactSums(std::size_t c) const {
+    ExactSums t{{0, 0, 0, 0}};
+    for (const auto& chunk : exactSlots_)
+      for (int w = 0; w < 4; ++w) t.w[w] += chunk[c].w[w];
+    return t;
+  }
+  /// Sets cell c's sums (a cell this rank does not collide: another rank's,
+  /// read by the mirror wall fill); clear them with setExactSums(c, {}).
+  void setExactSums(std::size_t c, const ExactSums& sums) {
+    for (auto& chunk : exactSlots_) chunk[c] = ExactSums{{0, 0, 0, 0}};
+    exactSlots_[0][c] = sums;
+  }
 
   /// Wall time spent on the virtual wall particles (the mirror references
   /// and the fill of the wall-cut cells) by the thread that does it on one
@@ -104,7 +149,9 @@ class SrdCollision {
 
   /// Bytes held per cell.
   static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(Slot); }
-  std::size_t bytes() const { return cells_.cellCount() * bytesPerCell(); }
+  std::size_t bytes() const {
+    return cells_.cellCount() * (bytesPerCell() + (exact_ ? kChunks * sizeof(ExactSums) : 0));
+  }
 
  private:
   // One chunk's slot of a cell. While binning: the sums over the chunk's
@@ -120,6 +167,16 @@ class SrdCollision {
   SolventParams params_;
   double cosA_, sinA_;
   std::vector<Slot> slots_[kChunks];
+  bool exact_ = false;
+  std::vector<ExactSums> exactSlots_[kChunks];  // exact sums while binning (empty without)
+  static void addExact(ExactSums& a, double vx, double vy) {
+    a.w[kN] += 1;
+    a.w[kPx] += toFixed(vx);
+    a.w[kPy] += toFixed(vy);
+    a.w[kV2] += toFixed(vx * vx + vy * vy);
+  }
+  /// Cell c's totals over the chunks, as doubles (count, momentum / m, sum of v^2).
+  Slot cellTotals(std::size_t c) const;
   // Mirror wall fill: reference fluid of the wall cells of each row, index
   // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
   void computeWallReferences();

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# The speed of an MPI run on this machine, in one go: the default 2-D system
+# (75 x 450 cells, 5 per cell: 168,750 solvent particles) as
+#   * one process, 2 OpenMP threads (clogsim run, floating sums: the default);
+#   * one process, 2 threads, exact sums (what every MPI run computes);
+#   * 2 MPI ranks x 1 thread (mpirun -np 2 clogsim run);
+#   * LAMMPS fix srd on 2 MPI ranks (in.pure, periodic, no thermostat);
+# each in the like-for-like box of in.pure (periodic, no thermostat) and, for
+# clogsim, also the production box (walls, MBS thermostat). It prints M
+# particle-steps/s, the ratio of 2 ranks to 1 rank x 2 threads, and of 2
+# ranks to LAMMPS on 2 ranks. clogsim's figure is `clogsim run`'s own (all
+# steps, outputs at their default intervals but the profile samples and the
+# time series every 1000 steps, no VTK), so it includes the gathers an MPI
+# run makes for its outputs.
+#
+# Colloids do not run under MPI yet: the MD steps/s row says so.
+set -euo pipefail
+shopt -s inherit_errexit
+
+usage() {
+  cat <<'USAGE'
+Usage: pipelines/bench/compare_mpi.sh [--steps N] [--repeat R]
+
+  --steps N    steps per run (env NSTEPS, default 1000)
+  --repeat R   keep the fastest of R runs of each case (env REPEAT, default 1)
+  -h, --help   this text
+Environment: CLOGSIM, CLOGSIM_LAMMPS_REF, LMP, MPIRUN, MPIRUN_FLAGS (as compare_lammps.sh).
+USAGE
+}
+
+script_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo_root="$(cd "${script_dir}/../.." && pwd)"
+script_name=compare_mpi.sh
+# shellcheck source=bench_lib.sh
+source "${script_dir}/bench_lib.sh"
+nsteps="${NSTEPS:-1000}" repeat="${REPEAT:-1}"
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --steps) [[ $# -ge 2 ]] || die "--steps needs a value"; nsteps="$2"; shift 2 ;;
+    --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) usage >&2; die "unknown argument: $1" ;;
+  esac
+done
+[[ "$nsteps" =~ ^[1-9][0-9]*$ ]] || die "--steps must be a positive integer (got '$nsteps')"
+[[ "$repeat" =~ ^[1-9][0-9]*$ ]] || die "--repeat must be a positive integer (got '$repeat')"
+bench_setup "$repo_root" in.pure
+
+bulk=(--set box.x_boundary='"periodic"' --set solvent.thermostat='"none"')
+quiet=(--set colloids.count=0 --set run.steps="$nsteps" --set run.warmup=0 --set output.vtk_interval=0
+       --set output.interval=1000 --set output.sample_interval=1000 --set output.checkpoint_interval=0)
+
+# clogsim_once LAYOUT MODE -> "<M particle-steps/s>"; LAYOUT 1x2, 1x2exact or 2x1; MODE bulk or walls.
+clogsim_once() {
+  local layout="$1" mode="$2" out="$work/clogsim.$1.$2.txt" cmd
+  cmd=("$clogsim" run "${quiet[@]}" --overwrite -o "$work/run.$1.$2")
+  [[ "$mode" == bulk ]] && cmd+=("${bulk[@]}")
+  case "$layout" in
+    1x2) cmd+=(--set run.threads=2) ;;
+    1x2exact) cmd+=(--set run.threads=2 --set solvent.exact_sums=true) ;;
+    2x1) cmd=("$mpirun" "${mpi_flags[@]}" -np 2 "${cmd[@]}" --set run.threads=1) ;;
+  esac
+  (cd "$work" && "${cmd[@]}") >"$out" 2>&1 </dev/null || { echo "command: ${cmd[*]}" >&2; fail_run "clogsim $layout $mode" "$out"; }
+  sed -n 's/.*(\([0-9.]*\) M particle-steps\/s).*/\1/p' "$out" | head -1 | grep . ||
+    fail_run "clogsim $layout $mode" "$out" "no particle-steps/s in its output"
+}
+
+lammps_once() {
+  local out="$work/lammps.txt"
+  (cd "$work" && OMP_NUM_THREADS=1 "$mpirun" "${mpi_flags[@]}" -np 2 "$lmp" -in "$ref_dir/in.pure" -var SORTF 1000 \
+    -var NSTEPS "$nsteps" -log none) >"$out" 2>&1 </dev/null || fail_run "LAMMPS (2 ranks)" "$out"
+  local rate
+  rate="$(lammps_loop_rate 2 "$nsteps" "$out")" || exit 1
+  awk '{ printf "%.2f\n", $1 * $2 / 1e6 }' <<<"$rate"
+}
+
+best() {  # best KIND ARGS... : the largest of $repeat figures
+  local b="" r i
+  for ((i = 1; i <= repeat; i++)); do
+    r="$("$@")" || exit 1
+    if [[ -z "$b" ]] || awk -v a="$r" -v c="$b" 'BEGIN { exit !(a > c) }'; then b="$r"; fi
+  done
+  echo "$b"
+}
+
+echo "MPI speed, default 2-D system (168,750 solvent particles), $nsteps steps per run, best of $repeat ($ncores cores)"
+lmp2="$(best lammps_once)"
+printf '  %-46s %8s M particle-steps/s\n' "LAMMPS fix srd, 2 MPI ranks (in.pure)" "$lmp2"
+for mode in bulk walls; do
+  label=$([[ "$mode" == bulk ]] && echo "periodic, no thermostat" || echo "walls + MBS thermostat")
+  a="$(best clogsim_once 1x2 "$mode")"; b="$(best clogsim_once 1x2exact "$mode")"; c="$(best clogsim_once 2x1 "$mode")"
+  printf '  %-46s %8s M particle-steps/s\n' "clogsim 1 rank x 2 threads, $label" "$a" \
+    "clogsim 1 rank x 2 threads, exact sums, $label" "$b" "clogsim 2 ranks x 1 thread, $label" "$c"
+  echo "  $label: 2 ranks / (1 rank x 2 threads) = $(ratio "$c" "$a")  (target >= 0.87); 2 ranks / exact-sum 1 rank = $(ratio "$c" "$b")"
+  [[ "$mode" == bulk ]] && echo "  periodic, no thermostat: clogsim 2 ranks / LAMMPS 2 ranks = $(ratio "$c" "$lmp2")  (target >= 4)"
+done
+echo "  colloid MD steps/s on 2 ranks: n/a (colloids do not run under MPI yet)"

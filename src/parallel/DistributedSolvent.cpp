@@ -1,0 +1,324 @@
+#include "parallel/DistributedSolvent.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "core/Errors.h"
+#include "core/StopSignal.h"
+#include "parallel/MpiWorld.h"
+#include "sim/Integrator.h"
+
+#ifdef CLOGSIM_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace clogsim {
+namespace {
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr int kFields = 5;  // x, y, vx, vy, id of a migrating particle
+constexpr std::size_t kBlock = 256;
+
+// The rows of wall-cell sums the mirror fill reads on each side of a row (as SrdCollision takes them).
+int mirrorRows(const Config& c) {
+  const int rows = c.box.ly;
+  return std::min(c.solvent.wallMirrorRows, (rows - 1) / 2);
+}
+}  // namespace
+
+int DistributedSolvent::haloRows(const Config& c) {
+  const bool mirror = c.box.walls() && c.solvent.virtualWallParticles && c.solvent.wallFill == WallFill::Mirror;
+  return mirror ? mirrorRows(c) : 0;
+}
+
+void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
+  if (!config.solvent.exactSums)
+    throw ConfigError("an MPI run needs solvent.exact_sums = true (its sums must not depend on the decomposition)");
+  if (ranks < 2) return;
+  const SlabDecomposition slabs(config.box.ly, ranks);
+  const int halo = haloRows(config), need = std::max(2, halo);
+  if (slabs.thinnest() < need)
+    throw ConfigError("box.ly = " + std::to_string(config.box.ly) + " over " + std::to_string(ranks) +
+                      " MPI ranks leaves slabs of " + std::to_string(slabs.thinnest()) + " rows; each needs at least " +
+                      std::to_string(need) + (halo > 2 ? " (the mirror wall fill's solvent.wall_mirror_rows)" : "") +
+                      ": use fewer ranks or a longer box");
+}
+
+std::int64_t outputGcd(const Config& c) {
+  std::int64_t g = 0;
+  for (const std::int64_t every : {c.output.interval, c.output.sampleInterval, c.output.checkpointInterval,
+                                   c.output.vtkInterval > 0 ? c.output.vtkInterval : 0,
+                                   c.output.vtkInterval > 0 ? c.output.fieldSampleInterval : 0})
+    if (every > 0) g = std::gcd(g, every);
+  return g > 0 ? g : 1;
+}
+
+DistributedSolvent::DistributedSolvent(const Config& config, const State& whole)
+    : config_(config),
+      g_(bodyForce(config)),
+      channel_(config.box),
+      cells_(channel_),
+      collision_(channel_, config.solvent),
+      slabs_(config.box.ly, mpi::size()),
+      rank_(mpi::rank()),
+      size_(mpi::size()),
+      total_(whole.solvent.size()),
+      gatherEvery_(outputGcd(config)) {
+  checkDecomposition(config, size_);
+  halo_ = size_ > 1 ? haloRows(config) : 0;
+  if (total_ > 0xffffffffULL) throw ConfigError("an MPI run holds at most 2^32 - 1 solvent particles");
+  // This rank keeps the particles whose unshifted row is in its slab: after
+  // the first streaming they are at most one slab away from their owner.
+  const SolventParticles& w = whole.solvent;
+  const int b = slabs_.begin(rank_), e = slabs_.end(rank_);
+  for (std::size_t i = 0; i < total_; ++i) {
+    const int row = std::min(static_cast<int>(w.y[i]), config.box.ly - 1);
+    if (row < b || row >= e) continue;
+    p_.x.push_back(w.x[i]);
+    p_.y.push_back(w.y[i]);
+    p_.vx.push_back(w.vx[i]);
+    p_.vy.push_back(w.vy[i]);
+    id_.push_back(static_cast<std::uint32_t>(i));
+  }
+  p_.cell.resize(p_.size());
+}
+
+void DistributedSolvent::stream() {
+  const std::size_t n = p_.size();
+  const double dt = config_.solvent.dt, g = g_;
+  const auto blocks = static_cast<std::ptrdiff_t>((n + kBlock - 1) / kBlock);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < blocks; ++k) {
+    const std::size_t b0 = static_cast<std::size_t>(k) * kBlock, len = std::min(kBlock, n - b0);
+    std::uint8_t scratch[kBlock];
+    channel_.streamBlock(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], nullptr, len, dt, g, scratch);
+  }
+}
+
+#ifdef CLOGSIM_HAVE_MPI
+namespace {
+// Sends `out` to `to` and receives from `from` (counts first, then data); returns what arrived.
+template <class T>
+std::vector<T> swap(const std::vector<T>& out, int to, int from, int tag, MPI_Datatype type, ExchangeCounts& c) {
+  long long sendCount = static_cast<long long>(out.size()), recvCount = 0;
+  MPI_Sendrecv(&sendCount, 1, MPI_LONG_LONG, to, tag, &recvCount, 1, MPI_LONG_LONG, from, tag, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
+  std::vector<T> in(static_cast<std::size_t>(recvCount));
+  MPI_Sendrecv(out.data(), static_cast<int>(out.size()), type, to, tag + 1, in.data(), static_cast<int>(in.size()),
+               type, from, tag + 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  c.messages += 2;
+  c.bytes += sizeof(long long) + out.size() * sizeof(T);
+  return in;
+}
+}  // namespace
+#endif
+
+void DistributedSolvent::migrate(const GridShift& shift) {
+  if (size_ == 1) return;
+#ifdef CLOGSIM_HAVE_MPI
+  const int left = slabs_.left(rank_), right = slabs_.right(rank_);
+  const int ncx = cells_.columns();
+  std::vector<double> toLeft, toRight;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const int row = static_cast<int>(cells_.cellOf(p_.x[i], p_.y[i], shift)) / ncx;  // as the binning will see it
+    const int owner = slabs_.ownerOfRow(row);
+    if (owner == rank_) {
+      p_.x[kept] = p_.x[i];
+      p_.y[kept] = p_.y[i];
+      p_.vx[kept] = p_.vx[i];
+      p_.vy[kept] = p_.vy[i];
+      id_[kept] = id_[i];
+      ++kept;
+      continue;
+    }
+    std::vector<double>* out = owner == left ? &toLeft : (owner == right ? &toRight : nullptr);
+    if (!out)
+      throw std::runtime_error("solvent particle " + std::to_string(id_[i]) + " at y = " + std::to_string(p_.y[i]) +
+                               " moved past the neighbouring slabs of rank " + std::to_string(rank_) +
+                               " in one step (is the flow far too fast for the slabs of " +
+                               std::to_string(slabs_.thinnest()) + " rows?)");
+    out->insert(out->end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
+  }
+  counts_.migrated += (toLeft.size() + toRight.size()) / kFields;
+  const std::vector<double> fromRight = swap(toLeft, left, right, 10, MPI_DOUBLE, counts_);
+  const std::vector<double> fromLeft = swap(toRight, right, left, 20, MPI_DOUBLE, counts_);
+  const std::size_t n = kept + (fromRight.size() + fromLeft.size()) / kFields;
+  p_.resize(n);
+  id_.resize(n);
+  for (const std::vector<double>* in : {&fromLeft, &fromRight})
+    for (std::size_t j = 0; j < in->size(); j += kFields) {
+      p_.x[kept] = (*in)[j];
+      p_.y[kept] = (*in)[j + 1];
+      p_.vx[kept] = (*in)[j + 2];
+      p_.vy[kept] = (*in)[j + 3];
+      id_[kept] = static_cast<std::uint32_t>((*in)[j + 4]);
+      ++kept;
+    }
+#else
+  (void)shift;
+#endif
+}
+
+void DistributedSolvent::bin(const GridShift& shift) {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < SrdCollision::kChunks; ++k) {
+    std::size_t b, e;
+    SrdCollision::chunkRange(k, n, b, e);
+    collision_.binRange(k, p_, b, e, shift);
+  }
+}
+
+void DistributedSolvent::exchangeWallHalo() {
+  haloCells_.clear();
+  if (halo_ == 0) return;
+#ifdef CLOGSIM_HAVE_MPI
+  // Each rank sends the wall cells of its first halo_ rows down (they are
+  // the left neighbour's upper halo) and of its last halo_ rows up.
+  const int ly = config_.box.ly, ncx = cells_.columns();
+  const int walls[2] = {cells_.columnOfWall(0), cells_.columnOfWall(1)};
+  auto pack = [&](int row0) {
+    std::vector<std::int64_t> out;
+    for (int r = row0; r < row0 + halo_; ++r)
+      for (int column : walls) {
+        const auto s = collision_.exactSums(static_cast<std::size_t>(r) * ncx + column);
+        out.insert(out.end(), s.w, s.w + 4);
+      }
+    return out;
+  };
+  auto unpack = [&](const std::vector<std::int64_t>& in, int row0) {
+    std::size_t j = 0;
+    for (int r = row0; r < row0 + halo_; ++r)
+      for (int column : walls) {
+        const int row = ((r % ly) + ly) % ly;
+        const std::size_t c = static_cast<std::size_t>(row) * ncx + column;
+        SrdCollision::ExactSums s;
+        std::copy(in.begin() + static_cast<std::ptrdiff_t>(j), in.begin() + static_cast<std::ptrdiff_t>(j + 4), s.w);
+        j += 4;
+        collision_.setExactSums(c, s);
+        haloCells_.push_back(c);
+      }
+  };
+  const int b = slabs_.begin(rank_), e = slabs_.end(rank_);
+  const int left = slabs_.left(rank_), right = slabs_.right(rank_);
+  const auto fromRight = swap(pack(b), left, right, 30, MPI_INT64_T, counts_);
+  const auto fromLeft = swap(pack(e - halo_), right, left, 40, MPI_INT64_T, counts_);
+  unpack(fromRight, e);
+  unpack(fromLeft, b - halo_);
+#endif
+}
+
+void DistributedSolvent::collide(std::uint64_t step) {
+  const int b = slabs_.begin(rank_), e = slabs_.end(rank_);
+  const auto n = static_cast<std::ptrdiff_t>(p_.size());
+#pragma omp parallel
+  {
+    collision_.computeRotations(config_.run.seed, step, b, e);
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) collision_.rotate(p_, static_cast<std::size_t>(i));
+    collision_.endCollision(b, e);
+  }
+  for (std::size_t c : haloCells_) collision_.setExactSums(c, SrdCollision::ExactSums{{0, 0, 0, 0}});
+}
+
+int DistributedSolvent::voteStop() {
+  int mine = StopSignal::received(), all = mine;
+#ifdef CLOGSIM_HAVE_MPI
+  if (size_ > 1) MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+#endif
+  return all;
+}
+
+void DistributedSolvent::gather(State& s) {
+  SolventParticles& w = s.solvent;
+  if (size_ == 1) {  // one rank (or no MPI): the local particles are all of them; put them in id order
+    w.resize(total_);
+    for (std::size_t j = 0; j < p_.size(); ++j) {
+      w.x[id_[j]] = p_.x[j];
+      w.y[id_[j]] = p_.y[j];
+      w.vx[id_[j]] = p_.vx[j];
+      w.vy[id_[j]] = p_.vy[j];
+    }
+    return;
+  }
+#ifdef CLOGSIM_HAVE_MPI
+  const int n = static_cast<int>(p_.size());
+  std::vector<int> counts(rank_ == 0 ? static_cast<std::size_t>(size_) : 0), offsets(counts.size());
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::size_t all = 0;
+  if (rank_ == 0)
+    for (int r = 0; r < size_; ++r) {
+      offsets[static_cast<std::size_t>(r)] = static_cast<int>(all);
+      all += static_cast<std::size_t>(counts[static_cast<std::size_t>(r)]);
+    }
+  std::vector<double> buffer(rank_ == 0 ? all : 0);
+  std::vector<std::uint32_t> ids(buffer.size());
+  MPI_Gatherv(id_.data(), n, MPI_UINT32_T, ids.data(), counts.data(), offsets.data(), MPI_UINT32_T, 0,
+              MPI_COMM_WORLD);
+  if (rank_ == 0 && all != total_)
+    throw std::runtime_error("gather: " + std::to_string(all) + " solvent particles on the ranks, the run has " +
+                             std::to_string(total_));
+  if (rank_ == 0) w.resize(total_);
+  std::vector<double>* fields[4] = {&p_.x, &p_.y, &p_.vx, &p_.vy};
+  std::vector<double>* whole[4] = {&w.x, &w.y, &w.vx, &w.vy};
+  for (int f = 0; f < 4; ++f) {
+    MPI_Gatherv(fields[f]->data(), n, MPI_DOUBLE, buffer.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
+                MPI_COMM_WORLD);
+    if (rank_ == 0)
+      for (std::size_t j = 0; j < all; ++j) (*whole[f])[ids[j]] = buffer[j];
+  }
+#endif
+}
+
+namespace {
+// CLOGSIM_FAIL_AT=R:S makes rank R throw before step S: how the tests check
+// that an error on one rank stops the whole job with its message.
+void injectedFailure(int rank, std::uint64_t step) {
+  static const char* spec = std::getenv("CLOGSIM_FAIL_AT");
+  if (!spec) return;
+  int r = -1;
+  unsigned long long s = 0;
+  if (std::sscanf(spec, "%d:%llu", &r, &s) == 2 && r == rank && s == step)
+    throw std::runtime_error("failure injected by CLOGSIM_FAIL_AT=" + std::string(spec) + " at step " +
+                             std::to_string(step));
+}
+}  // namespace
+
+void DistributedSolvent::step(State& s) {
+  injectedFailure(rank_, s.step);
+  const GridShift shift = gridShiftOf(config_, s.step);
+  stream();
+  const auto t0 = Clock::now();
+  migrate(shift);
+  counts_.seconds += secondsSince(t0);
+  bin(shift);
+  const auto t1 = Clock::now();
+  exchangeWallHalo();
+  counts_.seconds += secondsSince(t1);
+  collide(s.step);
+  ++s.step;
+  ++counts_.steps;
+  const int every = config_.solvent.sortInterval;
+  if (every > 0 && s.step % static_cast<std::uint64_t>(every) == 0) cells_.sort(p_, &id_);
+  const auto t2 = Clock::now();
+  stop_ = voteStop();
+  counts_.seconds += secondsSince(t2);
+  const bool due = s.step % static_cast<std::uint64_t>(gatherEvery_) == 0 ||
+                   s.step >= static_cast<std::uint64_t>(config_.run.steps) || stop_ != 0;
+  if (due) {
+    const auto t3 = Clock::now();
+    gather(s);
+    counts_.gatherSeconds += secondsSince(t3);
+  }
+}
+
+}  // namespace clogsim

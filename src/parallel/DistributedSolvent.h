@@ -1,0 +1,98 @@
+#pragma once
+// One MPI rank's share of a 2-D SRD solvent (pure solvent, walls or not),
+// decomposed in slabs along y (SlabDecomposition.h). A step, on every rank:
+//   1. stream its particles (bounce-back, body force), as on one process;
+//   2. migrate: each particle goes to the rank that owns the row of its
+//      collision cell in this step's shifted grid (at most a neighbour);
+//   3. bin them into exact cell sums (SrdCollision, exact sums);
+//   4. mirror wall fill: the wall cells' sums of the few rows next to the
+//      slab come from the neighbours (the halo), so that each rank forms the
+//      same reference velocities as one process would;
+//   5. rotate per cell (random numbers keyed by the global cell) and sort
+//      the particles locally every sort_interval steps.
+// Because the sums are exact and every per-particle operation is the same
+// arithmetic wherever the particle is, the state after N steps is bitwise
+// the same on any number of ranks (and threads), and equals a one-process
+// run with solvent.exact_sums and no sort (whose storage order is the ids').
+//
+// Outputs: on the steps an output reads the state (every gcd of the output
+// intervals), the particles are gathered to rank 0 in the order of their
+// global ids (their index in the initial state, or in the checkpoint) and
+// rank 0's run loop writes every file as a one-process run does. The gather
+// is O(N) per output step on rank 0: fine for the few ranks of one machine,
+// the first thing to distribute for many.
+#include <cstdint>
+#include <vector>
+
+#include "parallel/SlabDecomposition.h"
+#include "sim/Config.h"
+#include "sim/Stepper.h"
+#include "solvent/CellList.h"
+#include "solvent/SrdCollision.h"
+
+namespace clogsim {
+
+/// What a rank sent in one run, for the scaling figures.
+struct ExchangeCounts {
+  std::uint64_t steps = 0;
+  std::uint64_t messages = 0;      ///< point-to-point messages sent (counts and data)
+  std::uint64_t bytes = 0;         ///< bytes sent point to point
+  std::uint64_t migrated = 0;      ///< particles sent to a neighbour
+  double seconds = 0.0;            ///< wall time in the exchanges (migration, halo, stop vote)
+  double gatherSeconds = 0.0;      ///< wall time in the gathers for outputs
+};
+
+class DistributedSolvent : public Stepper {
+ public:
+  /// `whole`: the run's whole state at its start (initial or restored), the
+  /// same on every rank; this rank keeps its slab's particles. Throws
+  /// ConfigError if the decomposition cannot hold (slabs too thin).
+  DistributedSolvent(const Config& config, const State& whole);
+
+  /// One step of this rank's share; on the steps an output needs it, rank 0's
+  /// `s.solvent` receives every particle (other ranks' `s` only counts steps).
+  void step(State& s) override;
+  int stopSignal() override { return stop_; }
+
+  /// Throws ConfigError when `config` cannot be decomposed over `ranks`.
+  static void checkDecomposition(const Config& config, int ranks);
+  /// Rows of wall-cell sums exchanged on each side (the mirror fill's reach).
+  static int haloRows(const Config& config);
+
+  std::size_t localParticles() const { return p_.size(); }
+  const ExchangeCounts& exchanges() const { return counts_; }
+  const SlabDecomposition& slabs() const { return slabs_; }
+  /// Steps between gathers (the gcd of the output intervals).
+  std::int64_t gatherInterval() const { return gatherEvery_; }
+
+ private:
+  void stream();
+  void migrate(const GridShift& shift);
+  void bin(const GridShift& shift);
+  void exchangeWallHalo();
+  void collide(std::uint64_t step);
+  void gather(State& s);
+  int voteStop();
+
+  Config config_;
+  double g_;
+  Channel channel_;
+  CellList cells_;
+  SrdCollision collision_;
+  SlabDecomposition slabs_;
+  int rank_, size_;
+  int halo_ = 0;  ///< rows of wall-cell sums exchanged on each side (mirror fill), 0 without
+  SolventParticles p_;
+  std::vector<std::uint32_t> id_;
+  std::size_t total_;
+  std::int64_t gatherEvery_;
+  int stop_ = 0;
+  ExchangeCounts counts_;
+  std::vector<std::size_t> haloCells_;  ///< cells set from the neighbours this step
+};
+
+/// The steps between outputs that read the solvent: the gcd of the config's
+/// output intervals (time series, profile samples, VTK fields, checkpoints).
+std::int64_t outputGcd(const Config& config);
+
+}  // namespace clogsim

@@ -1,0 +1,38 @@
+#pragma once
+// Slabs of the 2-D capillary along the flow direction y: rank r of P owns the
+// rows [r Ly / P, (r + 1) Ly / P) of the SHIFTED collision grid, whatever the
+// step's shift. A particle belongs to the rank that owns the row its
+// collision cell is in, so every collision cell lies on one rank and is
+// summed there whole; the shift moves the ownership with the grid, and the
+// particles with it (DistributedSolvent.h).
+#include <string>
+#include <vector>
+
+namespace clogsim {
+
+class SlabDecomposition {
+ public:
+  SlabDecomposition(int rows, int ranks) : rows_(rows), ranks_(ranks), owner_(static_cast<std::size_t>(rows)) {
+    for (int r = 0; r < ranks; ++r)
+      for (int row = begin(r); row < end(r); ++row) owner_[static_cast<std::size_t>(row)] = r;
+  }
+  int ranks() const { return ranks_; }
+  int begin(int r) const { return static_cast<int>(static_cast<long long>(r) * rows_ / ranks_); }
+  int end(int r) const { return begin(r + 1); }
+  int rowsOf(int r) const { return end(r) - begin(r); }
+  /// The thinnest slab, rows.
+  int thinnest() const {
+    int m = rows_;
+    for (int r = 0; r < ranks_; ++r) m = rowsOf(r) < m ? rowsOf(r) : m;
+    return m;
+  }
+  int ownerOfRow(int row) const { return owner_[static_cast<std::size_t>(row)]; }
+  int left(int r) const { return (r + ranks_ - 1) % ranks_; }   ///< the slab below in y (periodic)
+  int right(int r) const { return (r + 1) % ranks_; }           ///< the slab above in y (periodic)
+
+ private:
+  int rows_, ranks_;
+  std::vector<int> owner_;
+};
+
+}  // namespace clogsim

@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# MPI runs of the 2-D solvent (tests/CMakeLists.txt runs this under CTest):
+#   1. the same state, bit for bit, on 1, 2, 3 and 4 ranks (walls, mirror fill,
+#      thermostat, body force), and the same as one process with exact sums
+#      and no sort; the run folders hold the same bytes (the timing summary
+#      aside); a periodic box likewise;
+#   2. a 2-rank run continued on 3 ranks equals the straight run;
+#   3. faults: SIGTERM to mpirun stops every rank with a checkpoint that
+#      continues the run exactly; SIGKILL of one rank leaves the last
+#      checkpoint whole and the run restartable; an error on one rank stops
+#      the job with its message (no hang).
+# Usage: tests/mpi/decomposition.sh CLOGSIM MPIRUN WORKDIR
+set -euo pipefail
+clogsim=$1 mpirun=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+mpi=("$mpirun" --allow-run-as-root --oversubscribe)
+exec < /dev/null  # mpirun forwards its standard input to rank 0: none here
+base=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.body_force=0.002
+      --set run.steps=300 --set run.warmup=100 --set output.vtk_interval=100 --set output.checkpoint_interval=150)
+fail() { echo "FAIL: $*" >&2; exit 1; }
+digest() { "$clogsim" inspect "$1" | sed -n 's/^state digest: //p'; }
+same_folder() {  # every file of two run folders, summary.txt (timings) aside
+  diff -rq -x summary.txt "$1" "$2" >/dev/null || { diff -rq -x summary.txt "$1" "$2" >&2; fail "$1 and $2 differ"; }
+}
+
+echo "== 1. decomposition independence"
+mkdir -p serial && (cd serial && "$clogsim" run "${base[@]}" --set solvent.exact_sums=true --set solvent.sort_interval=0 -o run)
+ref=$(digest serial/run/checkpoints/checkpoint_000000000300.h5)
+[ -n "$ref" ] || fail "no digest of the one-process run"
+for n in 1 2 3 4; do
+  mkdir -p np$n && (cd np$n && timeout 120 "${mpi[@]}" -np "$n" "$clogsim" run "${base[@]}" -o run)
+  d=$(digest np$n/run/checkpoints/checkpoint_000000000300.h5)
+  echo "ranks $n: $d (one process, exact sums, no sort: $ref)"
+  [ "$d" = "$ref" ] || fail "$n ranks end in state $d, one process in $ref"
+  for f in timeseries.csv profile.csv; do cmp -s serial/run/$f np$n/run/$f || fail "$f of $n ranks differs"; done
+  [ "$n" = 1 ] || same_folder np1/run np$n/run
+done
+# A floating-sum run is a different state (the comparison can fail).
+mkdir -p plain && (cd plain && "$clogsim" run "${base[@]}" -o run)
+[ "$(digest plain/run/checkpoints/checkpoint_000000000300.h5)" != "$ref" ] || fail "floating sums gave the exact state"
+periodic=(-q --set colloids.count=0 --set box.lx=12 --set box.ly=24 --set box.x_boundary='"periodic"' --set run.steps=200)
+mkdir -p p1 p3
+(cd p1 && "${mpi[@]}" -np 1 "$clogsim" run "${periodic[@]}" -o run)
+(cd p3 && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run "${periodic[@]}" -o run)
+same_folder p1/run p3/run
+
+echo "== bad input: one line, a non-zero exit, nothing written"
+for bad in "--set colloids.count=4" "--set box.ly=6" "--set box.lz=8"; do
+  rc=0
+  timeout 60 "${mpi[@]}" -np 4 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
+  lines=$(grep -c "clogsim: error" refused.err || true)
+  echo "$bad: exit $rc, $(grep "clogsim: error" refused.err | head -1)"
+  [ "$rc" != 0 ] && [ "$rc" != 124 ] && [ "$lines" = 1 ] || { cat refused.err >&2; fail "$bad: exit $rc, $lines error lines"; }
+  [ ! -e refused ] || fail "$bad: the refused run wrote its folder"
+done
+
+echo "== 2. restart on another number of ranks"
+mkdir -p half && (cd half && timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set run.steps=150 -o run)
+(cd half && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart run --set run.steps=300)
+d=$(digest half/run/checkpoints/checkpoint_000000000300.h5)
+echo "2 ranks to step 150, then 3 ranks to 300: $d"
+[ "$d" = "$ref" ] || fail "the continued run ends in $d, the straight run in $ref"
+cmp -s np2/run/timeseries.csv half/run/timeseries.csv || fail "the continued run's time series differs"
+
+echo "== 3a. SIGTERM to mpirun"
+long=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.body_force=0.002
+      --set run.steps=100000000 --set output.checkpoint_interval=1000000)
+"${mpi[@]}" -np 2 "$clogsim" run "${long[@]}" -o term 2> term.err &
+pid=$!
+sleep 1.5
+kill -TERM $pid
+rc=0; wait $pid || rc=$?
+grep -q "stopped by signal 15" term.err || { cat term.err >&2; fail "no stop message after SIGTERM"; }
+[ "$rc" != 0 ] || fail "mpirun exited 0 after SIGTERM"
+ckpt=$(ls term/checkpoints/checkpoint_*.h5 | tail -1)
+step=$((10#$(basename "$ckpt" .h5 | sed 's/checkpoint_//')))
+echo "stopped at step $step (mpirun exit $rc)"
+[ "$step" -gt 0 ] || fail "no checkpoint after SIGTERM"
+to=$((step + 50))
+timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart term --set run.steps=$to
+"$clogsim" run "${long[@]}" --set run.steps=$to --set solvent.exact_sums=true --set solvent.sort_interval=0 \
+  --set output.checkpoint_interval=0 -o straight
+[ "$(digest term)" = "$(digest straight)" ] || fail "the run stopped by SIGTERM and continued differs from a straight one"
+
+echo "== 3b. SIGKILL of one rank"
+"${mpi[@]}" -np 2 "$clogsim" run "${long[@]}" --set output.checkpoint_interval=200 -o killed 2> killed.err &
+pid=$!
+for _ in $(seq 1 100); do compgen -G "killed/checkpoints/checkpoint_*.h5" >/dev/null && break; sleep 0.1; done
+sleep 0.3  # a few more checkpoints: one may be being written when the rank dies
+victim=$(pgrep -f "clogsim run .* -o killed" | tail -1)
+[ -n "$victim" ] || fail "no rank to kill"
+kill -KILL "$victim"
+rc=0; timeout 60 tail --pid=$pid -f /dev/null || fail "mpirun still runs 60 s after a rank was killed"
+wait $pid || rc=$?
+[ "$rc" != 0 ] || fail "mpirun exited 0 after a rank was killed"
+"$clogsim" inspect killed > killed.inspect || { cat killed.inspect >&2; fail "the last checkpoint does not pass inspect"; }
+last=$((10#$(sed -n 's/^step: //p' killed.inspect)))
+echo "rank $victim killed; newest whole checkpoint at step $last"
+timeout 120 "${mpi[@]}" -np 2 "$clogsim" run -q --restart killed --set run.steps=$((last + 30))
+"$clogsim" run "${long[@]}" --set run.steps=$((last + 30)) --set solvent.exact_sums=true --set solvent.sort_interval=0 \
+  --set output.checkpoint_interval=0 -o straight2
+[ "$(digest killed)" = "$(digest straight2)" ] || fail "the run continued after SIGKILL differs from a straight one"
+
+echo "== 3c. an error on one rank"
+rc=0
+CLOGSIM_FAIL_AT=1:40 timeout 60 "${mpi[@]}" -x CLOGSIM_FAIL_AT -np 3 "$clogsim" run "${base[@]}" -o failing \
+  2> failing.err || rc=$?
+[ "$rc" != 0 ] && [ "$rc" != 124 ] || { cat failing.err >&2; fail "exit $rc (124: a hang) after an error on rank 1"; }
+grep -q "clogsim: error (rank 1 of 3): failure injected by CLOGSIM_FAIL_AT=1:40 at step 40" failing.err ||
+  { cat failing.err >&2; fail "the error's message is missing"; }
+echo "rank 1 failed at step 40: job ended with exit $rc and the message"
+echo "decomposition.sh: all checks passed"
