@@ -85,11 +85,11 @@ best() {  # best KIND ARGS... : the largest of $repeat figures
 
 echo "MPI speed, default 2-D system (168,750 solvent particles), $nsteps steps per run, best of $repeat ($ncores cores)"
 lmp2="$(best lammps_once)"
-printf '  %-46s %8s M particle-steps/s\n' "LAMMPS fix srd, 2 MPI ranks (in.pure)" "$lmp2"
+printf '  %-62s %8s M particle-steps/s\n' "LAMMPS fix srd, 2 MPI ranks (in.pure)" "$lmp2"
 for mode in bulk walls; do
   label=$([[ "$mode" == bulk ]] && echo "periodic, no thermostat" || echo "walls + MBS thermostat")
   a="$(best clogsim_once 1x2 "$mode")"; b="$(best clogsim_once 1x2exact "$mode")"; c="$(best clogsim_once 2x1 "$mode")"
-  printf '  %-46s %8s M particle-steps/s\n' "clogsim 1 rank x 2 threads, $label" "$a" \
+  printf '  %-62s %8s M particle-steps/s\n' "clogsim 1 rank x 2 threads, $label" "$a" \
     "clogsim 1 rank x 2 threads, exact sums, $label" "$b" "clogsim 2 ranks x 1 thread, $label" "$c"
   echo "  $label: 2 ranks / (1 rank x 2 threads) = $(ratio "$c" "$a")  (target >= 0.87); 2 ranks / exact-sum 1 rank = $(ratio "$c" "$b")"
   [[ "$mode" == bulk ]] && echo "  periodic, no thermostat: clogsim 2 ranks / LAMMPS 2 ranks = $(ratio "$c" "$lmp2")  (target >= 4)"

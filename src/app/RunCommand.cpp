@@ -301,6 +301,9 @@ void printExchanges(const DistributedSolvent& d, int threads) {
               d.slabs().ranks(), threads, d.slabs().thinnest(), d.slabs().rowsOf(0), static_cast<double>(x.messages) / steps,
               static_cast<double>(x.bytes) / steps, static_cast<double>(x.migrated) / steps, 1e3 * x.seconds / steps,
               static_cast<long long>(d.gatherInterval()), x.gatherSeconds);
+  std::printf("MPI: rank 0's time per phase, ms per step:");
+  for (const auto& [name, seconds] : d.phaseSeconds()) std::printf(" %s %.3f;", name.c_str(), 1e3 * seconds / steps);
+  std::printf("\n");
 }
 
 // The exit code main() gives an error (ExitCodes.h).

@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <numeric>
@@ -21,9 +20,6 @@
 
 namespace clogsim {
 namespace {
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 constexpr int kFields = 5;  // x, y, vx, vy, id of a migrating particle
 constexpr std::size_t kBlock = 256;
 
@@ -91,15 +87,34 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State& whole)
   p_.cell.resize(p_.size());
 }
 
-void DistributedSolvent::stream() {
+void DistributedSolvent::streamAndBin(const GridShift& shift) {
+  // As the integrator's fused pass, in blocks that stay in the first-level
+  // cache: stream, then bin the particles that stay on this rank; the ones
+  // whose collision cell another rank owns are set aside for migrate().
   const std::size_t n = p_.size();
   const double dt = config_.solvent.dt, g = g_;
-  const auto blocks = static_cast<std::ptrdiff_t>((n + kBlock - 1) / kBlock);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t k = 0; k < blocks; ++k) {
-    const std::size_t b0 = static_cast<std::size_t>(k) * kBlock, len = std::min(kBlock, n - b0);
-    std::uint8_t scratch[kBlock];
-    channel_.streamBlock(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], nullptr, len, dt, g, scratch);
+  const std::uint32_t c0 = static_cast<std::uint32_t>(slabs_.begin(rank_) * cells_.columns()),
+                      c1 = static_cast<std::uint32_t>(slabs_.end(rank_) * cells_.columns());
+  const bool alone = size_ == 1;
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < SrdCollision::kChunks; ++k) {
+    std::size_t begin, end;
+    SrdCollision::chunkRange(k, n, begin, end);
+    std::vector<std::uint32_t>& leaving = leaving_[k];
+    leaving.clear();
+    std::uint8_t skip[kBlock], scratch[kBlock];
+    for (std::size_t b0 = begin; b0 < end; b0 += kBlock) {
+      const std::size_t e0 = std::min(end, b0 + kBlock), len = e0 - b0;
+      channel_.streamBlock(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], nullptr, len, dt, g, scratch);
+      collision_.assignCells(p_, b0, e0, shift);
+      if (!alone) {
+        const std::uint32_t* cell = &p_.cell[b0];
+        for (std::size_t j = 0; j < len; ++j) skip[j] = static_cast<std::uint8_t>(cell[j] < c0 || cell[j] >= c1);
+        for (std::size_t j = 0; j < len; ++j)
+          if (skip[j]) leaving.push_back(static_cast<std::uint32_t>(b0 + j));
+      }
+      collision_.sumRange(k, p_, b0, e0, alone ? nullptr : skip);
+    }
   }
 }
 
@@ -126,20 +141,11 @@ void DistributedSolvent::migrate(const GridShift& shift) {
 #ifdef CLOGSIM_HAVE_MPI
   const int left = slabs_.left(rank_), right = slabs_.right(rank_);
   const int ncx = cells_.columns();
+  std::vector<std::uint32_t> leaving;
+  for (const auto& l : leaving_) leaving.insert(leaving.end(), l.begin(), l.end());  // ascending
   std::vector<double> toLeft, toRight;
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    const int row = static_cast<int>(cells_.cellOf(p_.x[i], p_.y[i], shift)) / ncx;  // as the binning will see it
-    const int owner = slabs_.ownerOfRow(row);
-    if (owner == rank_) {
-      p_.x[kept] = p_.x[i];
-      p_.y[kept] = p_.y[i];
-      p_.vx[kept] = p_.vx[i];
-      p_.vy[kept] = p_.vy[i];
-      id_[kept] = id_[i];
-      ++kept;
-      continue;
-    }
+  for (const std::uint32_t i : leaving) {
+    const int owner = slabs_.ownerOfRow(static_cast<int>(cells_.cellOf(p_.x[i], p_.y[i], shift)) / ncx);
     std::vector<double>* out = owner == left ? &toLeft : (owner == right ? &toRight : nullptr);
     if (!out)
       throw std::runtime_error("solvent particle " + std::to_string(id_[i]) + " at y = " + std::to_string(p_.y[i]) +
@@ -148,34 +154,37 @@ void DistributedSolvent::migrate(const GridShift& shift) {
                                std::to_string(slabs_.thinnest()) + " rows?)");
     out->insert(out->end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
   }
-  counts_.migrated += (toLeft.size() + toRight.size()) / kFields;
+  // The leavers' places are filled from the end (the order of a rank's
+  // particles does not matter: the sums are exact, the ids keep the order).
+  std::size_t n = p_.size();
+  for (auto it = leaving.rbegin(); it != leaving.rend(); ++it) {
+    const std::size_t i = *it, last = --n;
+    p_.x[i] = p_.x[last];
+    p_.y[i] = p_.y[last];
+    p_.vx[i] = p_.vx[last];
+    p_.vy[i] = p_.vy[last];
+    p_.cell[i] = p_.cell[last];
+    id_[i] = id_[last];
+  }
+  counts_.migrated += leaving.size();
   const std::vector<double> fromRight = swap(toLeft, left, right, 10, MPI_DOUBLE, counts_);
   const std::vector<double> fromLeft = swap(toRight, right, left, 20, MPI_DOUBLE, counts_);
-  const std::size_t n = kept + (fromRight.size() + fromLeft.size()) / kFields;
+  std::size_t at = n;
+  n += (fromRight.size() + fromLeft.size()) / kFields;
   p_.resize(n);
   id_.resize(n);
   for (const std::vector<double>* in : {&fromLeft, &fromRight})
-    for (std::size_t j = 0; j < in->size(); j += kFields) {
-      p_.x[kept] = (*in)[j];
-      p_.y[kept] = (*in)[j + 1];
-      p_.vx[kept] = (*in)[j + 2];
-      p_.vy[kept] = (*in)[j + 3];
-      id_[kept] = static_cast<std::uint32_t>((*in)[j + 4]);
-      ++kept;
+    for (std::size_t j = 0; j < in->size(); j += kFields, ++at) {
+      p_.x[at] = (*in)[j];
+      p_.y[at] = (*in)[j + 1];
+      p_.vx[at] = (*in)[j + 2];
+      p_.vy[at] = (*in)[j + 3];
+      id_[at] = static_cast<std::uint32_t>((*in)[j + 4]);
+      collision_.bin(0, p_, at, shift);
     }
 #else
   (void)shift;
 #endif
-}
-
-void DistributedSolvent::bin(const GridShift& shift) {
-  const std::size_t n = p_.size();
-#pragma omp parallel for schedule(static, 1)
-  for (int k = 0; k < SrdCollision::kChunks; ++k) {
-    std::size_t b, e;
-    SrdCollision::chunkRange(k, n, b, e);
-    collision_.binRange(k, p_, b, e, shift);
-  }
 }
 
 void DistributedSolvent::exchangeWallHalo() {
@@ -296,29 +305,38 @@ void injectedFailure(int rank, std::uint64_t step) {
 void DistributedSolvent::step(State& s) {
   injectedFailure(rank_, s.step);
   const GridShift shift = gridShiftOf(config_, s.step);
-  stream();
-  const auto t0 = Clock::now();
+  clock_.start();
+  streamAndBin(shift);
+  clock_.lap(kStreamBin);
   migrate(shift);
-  counts_.seconds += secondsSince(t0);
-  bin(shift);
-  const auto t1 = Clock::now();
+  clock_.lap(kMigrate);
   exchangeWallHalo();
-  counts_.seconds += secondsSince(t1);
+  clock_.lap(kHalo);
   collide(s.step);
+  clock_.lap(kCollide);
   ++s.step;
   ++counts_.steps;
   const int every = config_.solvent.sortInterval;
   if (every > 0 && s.step % static_cast<std::uint64_t>(every) == 0) cells_.sort(p_, &id_);
-  const auto t2 = Clock::now();
+  clock_.lap(kSort);
   stop_ = voteStop();
-  counts_.seconds += secondsSince(t2);
+  clock_.lap(kVote);
   const bool due = s.step % static_cast<std::uint64_t>(gatherEvery_) == 0 ||
                    s.step >= static_cast<std::uint64_t>(config_.run.steps) || stop_ != 0;
   if (due) {
-    const auto t3 = Clock::now();
     gather(s);
-    counts_.gatherSeconds += secondsSince(t3);
+    clock_.lap(kGather);
   }
+  counts_.seconds = clock_.seconds(kMigrate) + clock_.seconds(kHalo) + clock_.seconds(kVote);
+  counts_.gatherSeconds = clock_.seconds(kGather);
+}
+
+std::vector<std::pair<std::string, double>> DistributedSolvent::phaseSeconds() const {
+  static const char* names[kPhases] = {"stream + cell sums", "migration", "wall-cell halo", "rotations",
+                                       "sort", "stop vote", "gathers for output"};
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t k = 0; k < kPhases; ++k) out.emplace_back(names[k], clock_.seconds(k));
+  return out;
 }
 
 }  // namespace clogsim

@@ -1,10 +1,13 @@
 #pragma once
 // One MPI rank's share of a 2-D SRD solvent (pure solvent, walls or not),
 // decomposed in slabs along y (SlabDecomposition.h). A step, on every rank:
-//   1. stream its particles (bounce-back, body force), as on one process;
-//   2. migrate: each particle goes to the rank that owns the row of its
-//      collision cell in this step's shifted grid (at most a neighbour);
-//   3. bin them into exact cell sums (SrdCollision, exact sums);
+//   1. stream its particles (bounce-back, body force), as on one process,
+//      and bin those that stay into exact cell sums (SrdCollision) in the
+//      same pass;
+//   2. migrate: a particle whose collision cell in this step's shifted grid
+//      lies in another rank's rows goes there (always a neighbour) and is
+//      binned on arrival;
+//   3. (the sums are exact: the order of the binning does not matter);
 //   4. mirror wall fill: the wall cells' sums of the few rows next to the
 //      slab come from the neighbours (the halo), so that each rank forms the
 //      same reference velocities as one process would;
@@ -22,8 +25,11 @@
 // is O(N) per output step on rank 0: fine for the few ranks of one machine,
 // the first thing to distribute for many.
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "core/PhaseClock.h"
 #include "parallel/SlabDecomposition.h"
 #include "sim/Config.h"
 #include "sim/Stepper.h"
@@ -62,13 +68,14 @@ class DistributedSolvent : public Stepper {
   std::size_t localParticles() const { return p_.size(); }
   const ExchangeCounts& exchanges() const { return counts_; }
   const SlabDecomposition& slabs() const { return slabs_; }
+  /// This rank's wall time per phase of the step, in step order: (name, seconds).
+  std::vector<std::pair<std::string, double>> phaseSeconds() const;
   /// Steps between gathers (the gcd of the output intervals).
   std::int64_t gatherInterval() const { return gatherEvery_; }
 
  private:
-  void stream();
+  void streamAndBin(const GridShift& shift);
   void migrate(const GridShift& shift);
-  void bin(const GridShift& shift);
   void exchangeWallHalo();
   void collide(std::uint64_t step);
   void gather(State& s);
@@ -89,6 +96,9 @@ class DistributedSolvent : public Stepper {
   int stop_ = 0;
   ExchangeCounts counts_;
   std::vector<std::size_t> haloCells_;  ///< cells set from the neighbours this step
+  std::vector<std::uint32_t> leaving_[SrdCollision::kChunks];  ///< this step's leavers, per chunk, ascending
+  enum Phase : std::size_t { kStreamBin, kMigrate, kHalo, kCollide, kSort, kVote, kGather, kPhases };
+  PhaseClock clock_{kPhases};
 };
 
 /// The steps between outputs that read the solvent: the gcd of the config's

@@ -29,6 +29,8 @@
 // computeRotations() until endCollision() zeroes it, so the rotations need
 // no array of their own (32 bytes per cell less: 6.5 per particle at 5 per
 // cell).
+#include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -48,10 +50,22 @@ class SrdCollision {
     std::int64_t w[4];
   };
   static constexpr double kFixedUnit = 4294967296.0;  ///< 2^32: fixed-point units per a0/t0
+  /// v in fixed point, rounded to nearest (ties to even) by one addition
+  /// that a vector unit does: for |v| 2^32 < 2^51 the low bits of
+  /// v 2^32 + 1.5 2^52 are the integer. Valid for |v| < 2^19 a0/t0.
+  static std::int64_t fastFixed(double v) {
+    const double d = v * kFixedUnit + 6755399441055744.0;
+    return std::bit_cast<std::int64_t>(d) - 0x4338000000000000LL;
+  }
+  /// v in fixed point for any |v| below 2^31 (ties away from zero).
   static std::int64_t toFixed(double v) {
     const double s = v * kFixedUnit;
     return static_cast<std::int64_t>(s >= 0.0 ? s + 0.5 : s - 0.5);
   }
+  /// Which rounding a particle's sums take: fastFixed while v^2 < 2^18
+  /// (every thermal SRD particle), toFixed above; a property of the particle
+  /// alone, so the sums stay independent of the order.
+  static constexpr double kFastV2 = 262144.0;
 
   SrdCollision(const Channel& channel, const SolventParams& params);
 
@@ -85,16 +99,52 @@ class SrdCollision {
   /// until they are binned with bin().
   void binRange(int k, SolventParticles& p, std::size_t b, std::size_t e, const GridShift& s,
                 const std::uint8_t* skip = nullptr) {
+    assignCells(p, b, e, s);
+    sumRange(k, p, b, e, skip);
+  }
+  /// The first pass of binRange(): the cells of the particles [b, e).
+  void assignCells(SolventParticles& p, std::size_t b, std::size_t e, const GridShift& s) const {
     const double* x = p.x.data();
     const double* y = p.y.data();
     std::uint32_t* cell = p.cell.data();
     for (std::size_t i = b; i < e; ++i) cell[i] = cells_.cellOf(x[i], y[i], s);
+  }
+  /// The second pass of binRange(): the sums of the particles [b, e) into
+  /// the cells assignCells() gave them.
+  void sumRange(int k, const SolventParticles& p, std::size_t b, std::size_t e, const std::uint8_t* skip) {
+    const std::uint32_t* cell = p.cell.data();
     const double* vxs = p.vx.data();
     const double* vys = p.vy.data();
     if (exact_) {
+      // The fixed-point values in sub-blocks, in a loop the compiler
+      // vectorises, then the integer sums in particle order.
       ExactSums* exact = exactSlots_[k].data();
-      for (std::size_t i = b; i < e; ++i)
-        if (!skip || !skip[i - b]) addExact(exact[cell[i]], vxs[i], vys[i]);
+      constexpr std::size_t kSub = 256;
+      alignas(64) std::int64_t fx[kSub], fy[kSub], f2[kSub];
+      alignas(64) std::uint8_t slow[kSub];
+      for (std::size_t s0 = b; s0 < e; s0 += kSub) {
+        const std::size_t len = std::min(kSub, e - s0);
+        for (std::size_t j = 0; j < len; ++j) {
+          const double vx = vxs[s0 + j], vy = vys[s0 + j], v2 = vx * vx + vy * vy;
+          fx[j] = fastFixed(vx);
+          fy[j] = fastFixed(vy);
+          f2[j] = fastFixed(v2);
+          slow[j] = !(v2 < kFastV2);
+        }
+        for (std::size_t j = 0; j < len; ++j) {
+          const std::size_t i = s0 + j;
+          if (skip && skip[i - b]) continue;
+          if (slow[j]) {
+            addExact(exact[cell[i]], vxs[i], vys[i]);
+            continue;
+          }
+          ExactSums& a = exact[cell[i]];
+          a.w[kN] += 1;
+          a.w[kPx] += fx[j];
+          a.w[kPy] += fy[j];
+          a.w[kV2] += f2[j];
+        }
+      }
       return;
     }
     Slot* sums = slots_[k].data();
@@ -170,10 +220,12 @@ class SrdCollision {
   bool exact_ = false;
   std::vector<ExactSums> exactSlots_[kChunks];  // exact sums while binning (empty without)
   static void addExact(ExactSums& a, double vx, double vy) {
+    const double v2 = vx * vx + vy * vy;
+    const bool fast = v2 < kFastV2;
     a.w[kN] += 1;
-    a.w[kPx] += toFixed(vx);
-    a.w[kPy] += toFixed(vy);
-    a.w[kV2] += toFixed(vx * vx + vy * vy);
+    a.w[kPx] += fast ? fastFixed(vx) : toFixed(vx);
+    a.w[kPy] += fast ? fastFixed(vy) : toFixed(vy);
+    a.w[kV2] += fast ? fastFixed(v2) : toFixed(v2);
   }
   /// Cell c's totals over the chunks, as doubles (count, momentum / m, sum of v^2).
   Slot cellTotals(std::size_t c) const;
