@@ -79,7 +79,11 @@ if(CLOGSIM_HAVE_MPI AND CLOGSIM_MPIEXEC)
                    ${CMAKE_SOURCE_DIR}/pipelines/paraview/compare_runs.py ${CLOGSIM_MPI_WORK}/np1/run
                    ${CLOGSIM_MPI_WORK}/np2/run)
   set_tests_properties(mpi_decomposition PROPERTIES FIXTURES_SETUP mpi_runs TIMEOUT 600 RUN_SERIAL TRUE)
-  set_tests_properties(mpi_paraview_compare PROPERTIES FIXTURES_REQUIRED mpi_runs)
+  add_test(NAME mpi_paraview_compare_colloids
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
+                   ${CMAKE_SOURCE_DIR}/pipelines/paraview/compare_runs.py ${CLOGSIM_MPI_WORK}/c1/run
+                   ${CLOGSIM_MPI_WORK}/c2/run)
+  set_tests_properties(mpi_paraview_compare mpi_paraview_compare_colloids PROPERTIES FIXTURES_REQUIRED mpi_runs)
 else()
   add_test(NAME mpi_skipped COMMAND ${CMAKE_COMMAND} -E echo "built without MPI (CLOGSIM_MPI=OFF or no MPI found)")
   set_tests_properties(mpi_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "built without MPI")

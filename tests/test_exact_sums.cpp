@@ -124,3 +124,29 @@ TEST_CASE("The decomposed solvent refuses floating sums", "[mpi][config]") {
   const State s = makeInitialState(c);
   CHECK_THROWS_WITH(DistributedSolvent(c, s), Catch::Contains("solvent.exact_sums"));
 }
+
+TEST_CASE("The decomposed solvent with colloids on one rank steps bitwise as the integrator", "[mpi][colloids]") {
+  Config c = wallConfig(true);
+  c.box.lx = 16;
+  c.box.ly = 40;
+  c.colloids.count = 4;
+  c.solvent.sortInterval = 0;
+  c.output.interval = 10;
+  c.output.sampleInterval = 10;
+  c.output.vtkInterval = 0;
+  c.output.checkpointInterval = 0;
+  validate(c);
+  State serial = makeInitialState(c);
+  REQUIRE(serial.colloids.size() == 4);
+  Integrator integrator(c);
+  for (int i = 0; i < 40; ++i) integrator.step(serial);
+
+  Config sorted = c;
+  sorted.solvent.sortInterval = 7;
+  State whole = makeInitialState(sorted);
+  DistributedSolvent share(sorted, whole);
+  for (int i = 0; i < 40; ++i) share.step(whole);
+  CHECK(digestHex(stateDigest(whole.step, whole.solvent, whole.colloids)) ==
+        digestHex(stateDigest(serial.step, serial.solvent, serial.colloids)));
+  CHECK(whole.colloids.x == serial.colloids.x);
+}

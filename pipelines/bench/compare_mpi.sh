@@ -13,7 +13,8 @@
 # time series every 1000 steps, no VTK), so it includes the gathers an MPI
 # run makes for its outputs.
 #
-# Colloids do not run under MPI yet: the MD steps/s row says so.
+# Then the default colloid system's MD steps/s, 1 rank x 2 threads and 2
+# ranks x 1 thread (LAMMPS: pipelines/bench/compare_lammps_colloids.sh).
 set -euo pipefail
 shopt -s inherit_errexit
 
@@ -94,4 +95,20 @@ for mode in bulk walls; do
   echo "  $label: 2 ranks / (1 rank x 2 threads) = $(ratio "$c" "$a")  (target >= 0.87); 2 ranks / exact-sum 1 rank = $(ratio "$c" "$b")"
   [[ "$mode" == bulk ]] && echo "  periodic, no thermostat: clogsim 2 ranks / LAMMPS 2 ranks = $(ratio "$c" "$lmp2")  (target >= 4)"
 done
-echo "  colloid MD steps/s on 2 ranks: n/a (colloids do not run under MPI yet)"
+# The default colloid system (clogsim bench colloids'): area fraction 0.04, sticky walls, 10 MD steps per collision.
+colloid_once() {  # LAYOUT -> "<MD steps/s>"
+  local layout="$1" out="$work/colloids.$1.txt" cmd
+  cmd=("$clogsim" run "${quiet[@]}" --set colloids.count=0 --set colloids.area_fraction=0.04 --set colloids.md_steps=10
+       --set run.steps=$((nsteps / 5)) --overwrite -o "$work/colloids.$1")
+  case "$layout" in
+    1x2) cmd+=(--set run.threads=2) ;;
+    2x1) cmd=("$mpirun" "${mpi_flags[@]}" -np 2 "${cmd[@]}" --set run.threads=1) ;;
+  esac
+  (cd "$work" && "${cmd[@]}") >"$out" 2>&1 </dev/null || { echo "command: ${cmd[*]}" >&2; fail_run "clogsim colloids $layout" "$out"; }
+  sed -n 's/.*: \([0-9]*\) steps of [0-9]* particles in \([0-9.]*\) s.*/\1 \2/p' "$out" | head -1 |
+    awk '{ if ($2 > 0) printf "%.0f\n", $1 * 10 / $2; else exit 1 }' || fail_run "clogsim colloids $layout" "$out" "no timing line"
+}
+m1="$(best colloid_once 1x2)"; m2="$(best colloid_once 2x1)"
+printf '  %-62s %8s MD steps/s\n' "clogsim colloids (area fraction 0.04), 1 rank x 2 threads" "$m1" \
+  "clogsim colloids, 2 ranks x 1 thread (replicated MD)" "$m2"
+echo "  colloids: 2 ranks / (1 rank x 2 threads) = $(ratio "$m2" "$m1")"

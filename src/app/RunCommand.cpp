@@ -271,14 +271,15 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
 
 // ---- an MPI run (mpirun -np N clogsim run ...) -----------------------------------
 
-// What an MPI run takes in this version: the 2-D solvent, with or without
-// walls, driven or not. The rest is refused before anything is written.
+// What an MPI run takes in this version: the 2-D capillary, with or
+// without walls and colloids, driven or not. The rest is refused before
+// anything is written.
 void requireMpiSupport(const Config& c, const RunOptions& o) {
   if (c.box.threeD())
     throw ConfigError("an MPI run of a 3-D slot (box.lz > 0) is not built yet; run it without mpirun");
-  if (c.colloids.enabled())
-    throw ConfigError("an MPI run with colloids (colloids.count > 0) is not built yet; set colloids.count = 0 or run "
-                      "without mpirun");
+  if (c.run.stopWhenSettled)
+    throw ConfigError("run.stop_when_settled: an MPI run cannot stop when settled yet; set it to false or run without "
+                      "mpirun");
   if (c.output.frameInterval > 0)
     throw ConfigError("output.frame_interval: an MPI run draws no frames yet; set it to 0 and render the run folder "
                       "afterwards");

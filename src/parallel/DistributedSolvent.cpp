@@ -85,37 +85,87 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State& whole)
     id_.push_back(static_cast<std::uint32_t>(i));
   }
   p_.cell.resize(p_.size());
+  if (config.colloids.enabled()) {  // replicated: every rank holds every colloid and runs the same MD
+    md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
+    colloids_ = whole.colloids;
+  }
 }
 
 void DistributedSolvent::streamAndBin(const GridShift& shift) {
   // As the integrator's fused pass, in blocks that stay in the first-level
-  // cache: stream, then bin the particles that stay on this rank; the ones
-  // whose collision cell another rank owns are set aside for migrate().
+  // cache: the near test (with colloids), streaming, then the sums of the
+  // particles that stay on this rank. Set aside: the near solvent (the MD
+  // moves it) and the particles whose collision cell another rank owns.
   const std::size_t n = p_.size();
   const double dt = config_.solvent.dt, g = g_;
   const std::uint32_t c0 = static_cast<std::uint32_t>(slabs_.begin(rank_) * cells_.columns()),
                       c1 = static_cast<std::uint32_t>(slabs_.end(rank_) * cells_.columns());
   const bool alone = size_ == 1;
+  const ColloidDynamics* md = md_.get();
+  if (md) md_->beginInterval(colloids_);
 #pragma omp parallel for schedule(static, 1)
   for (int k = 0; k < SrdCollision::kChunks; ++k) {
     std::size_t begin, end;
     SrdCollision::chunkRange(k, n, begin, end);
     std::vector<std::uint32_t>& leaving = leaving_[k];
+    std::vector<std::uint32_t>& near = near_[k];
     leaving.clear();
-    std::uint8_t skip[kBlock], scratch[kBlock];
+    near.clear();
+    std::uint8_t skip[kBlock], isNear[kBlock], scratch[kBlock];
     for (std::size_t b0 = begin; b0 < end; b0 += kBlock) {
       const std::size_t e0 = std::min(end, b0 + kBlock), len = e0 - b0;
-      channel_.streamBlock(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], nullptr, len, dt, g, scratch);
-      collision_.assignCells(p_, b0, e0, shift);
-      if (!alone) {
-        const std::uint32_t* cell = &p_.cell[b0];
-        for (std::size_t j = 0; j < len; ++j) skip[j] = static_cast<std::uint8_t>(cell[j] < c0 || cell[j] >= c1);
+      if (md) {
+        md->markNear(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], len, isNear);
         for (std::size_t j = 0; j < len; ++j)
-          if (skip[j]) leaving.push_back(static_cast<std::uint32_t>(b0 + j));
+          if (isNear[j]) near.push_back(static_cast<std::uint32_t>(b0 + j));
       }
-      collision_.sumRange(k, p_, b0, e0, alone ? nullptr : skip);
+      channel_.streamBlock(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], md ? isNear : nullptr, len, dt, g, scratch);
+      if (alone && !md) {
+        collision_.binRange(k, p_, b0, e0, shift);
+        continue;
+      }
+      collision_.assignCells(p_, b0, e0, shift);
+      const std::uint32_t* cell = &p_.cell[b0];
+      for (std::size_t j = 0; j < len; ++j) {
+        const bool mine = cell[j] >= c0 && cell[j] < c1;
+        const bool set = md && isNear[j];
+        skip[j] = static_cast<std::uint8_t>(set || !mine);
+        if (!set && !mine) leaving.push_back(static_cast<std::uint32_t>(b0 + j));
+      }
+      collision_.sumRange(k, p_, b0, e0, skip);
     }
   }
+}
+
+void DistributedSolvent::colloidMd(std::uint64_t step) {
+  // Every rank gathers the near solvent of all ranks, in the order of the
+  // particle ids (the order in which one process lists it), and runs the
+  // same MD on it: the colloids stay the same on every rank, bit for bit.
+  mdNear_ = SolventParticles{};
+  mdIds_.clear();
+  if (!md_) return;
+  std::vector<double> mine;
+  for (const auto& chunk : near_)
+    for (const std::uint32_t i : chunk) mine.insert(mine.end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
+  std::vector<double> all = allGather(mine);
+  const std::size_t m = all.size() / kFields;
+  std::vector<std::size_t> order(m);
+  for (std::size_t j = 0; j < m; ++j) order[j] = j;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[a * kFields + 4] < all[b * kFields + 4]; });
+  mdNear_.resize(m);
+  mdIds_.resize(m);
+  std::vector<std::uint32_t> index(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    const double* f = &all[order[j] * kFields];
+    mdNear_.x[j] = f[0];
+    mdNear_.y[j] = f[1];
+    mdNear_.vx[j] = f[2];
+    mdNear_.vy[j] = f[3];
+    mdIds_[j] = static_cast<std::uint32_t>(f[4]);
+    index[j] = static_cast<std::uint32_t>(j);
+  }
+  const auto nmd = static_cast<std::int64_t>(config_.colloids.mdSteps);
+  md_->integrate(colloids_, mdNear_, index, static_cast<std::int64_t>(step) * nmd);
 }
 
 #ifdef CLOGSIM_HAVE_MPI
@@ -136,14 +186,31 @@ std::vector<T> swap(const std::vector<T>& out, int to, int from, int tag, MPI_Da
 }  // namespace
 #endif
 
+std::vector<double> DistributedSolvent::allGather(const std::vector<double>& mine) const {
+  if (size_ == 1) return mine;
+  std::vector<double> all;
+#ifdef CLOGSIM_HAVE_MPI
+  const int n = static_cast<int>(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(counts.size());
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    offsets[r] = static_cast<int>(total);
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  all.resize(total);
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+#endif
+  return all;
+}
+
 void DistributedSolvent::migrate(const GridShift& shift) {
-  if (size_ == 1) return;
+  std::vector<std::uint32_t> leaving, removed;
+  for (const auto& l : leaving_) leaving.insert(leaving.end(), l.begin(), l.end());  // ascending
+  std::vector<double> toLeft, toRight;
 #ifdef CLOGSIM_HAVE_MPI
   const int left = slabs_.left(rank_), right = slabs_.right(rank_);
   const int ncx = cells_.columns();
-  std::vector<std::uint32_t> leaving;
-  for (const auto& l : leaving_) leaving.insert(leaving.end(), l.begin(), l.end());  // ascending
-  std::vector<double> toLeft, toRight;
   for (const std::uint32_t i : leaving) {
     const int owner = slabs_.ownerOfRow(static_cast<int>(cells_.cellOf(p_.x[i], p_.y[i], shift)) / ncx);
     std::vector<double>* out = owner == left ? &toLeft : (owner == right ? &toRight : nullptr);
@@ -154,10 +221,16 @@ void DistributedSolvent::migrate(const GridShift& shift) {
                                std::to_string(slabs_.thinnest()) + " rows?)");
     out->insert(out->end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
   }
-  // The leavers' places are filled from the end (the order of a rank's
-  // particles does not matter: the sums are exact, the ids keep the order).
+#endif
+  // The places of the leavers and of the near solvent (the MD's copy
+  // replaces it) are filled from the end: the order of a rank's particles
+  // does not matter (exact sums; the ids keep the order of the outputs).
+  std::vector<std::uint32_t> nearLocal;
+  for (const auto& l : near_) nearLocal.insert(nearLocal.end(), l.begin(), l.end());
+  removed.resize(leaving.size() + nearLocal.size());
+  std::merge(leaving.begin(), leaving.end(), nearLocal.begin(), nearLocal.end(), removed.begin());
   std::size_t n = p_.size();
-  for (auto it = leaving.rbegin(); it != leaving.rend(); ++it) {
+  for (auto it = removed.rbegin(); it != removed.rend(); ++it) {
     const std::size_t i = *it, last = --n;
     p_.x[i] = p_.x[last];
     p_.y[i] = p_.y[last];
@@ -167,10 +240,22 @@ void DistributedSolvent::migrate(const GridShift& shift) {
     id_[i] = id_[last];
   }
   counts_.migrated += leaving.size();
-  const std::vector<double> fromRight = swap(toLeft, left, right, 10, MPI_DOUBLE, counts_);
-  const std::vector<double> fromLeft = swap(toRight, right, left, 20, MPI_DOUBLE, counts_);
+  std::vector<double> fromRight, fromLeft;
+#ifdef CLOGSIM_HAVE_MPI
+  if (size_ > 1) {
+    fromRight = swap(toLeft, left, right, 10, MPI_DOUBLE, counts_);
+    fromLeft = swap(toRight, right, left, 20, MPI_DOUBLE, counts_);
+  }
+#endif
+  const std::uint32_t c0 = static_cast<std::uint32_t>(slabs_.begin(rank_) * cells_.columns()),
+                      c1 = static_cast<std::uint32_t>(slabs_.end(rank_) * cells_.columns());
+  std::vector<std::size_t> mdMine;  // the MD's near solvent whose cell this rank owns
+  for (std::size_t j = 0; j < mdNear_.size(); ++j) {
+    const std::uint32_t c = cells_.cellOf(mdNear_.x[j], mdNear_.y[j], shift);
+    if (c >= c0 && c < c1) mdMine.push_back(j);
+  }
   std::size_t at = n;
-  n += (fromRight.size() + fromLeft.size()) / kFields;
+  n += (fromRight.size() + fromLeft.size()) / kFields + mdMine.size();
   p_.resize(n);
   id_.resize(n);
   for (const std::vector<double>* in : {&fromLeft, &fromRight})
@@ -182,9 +267,15 @@ void DistributedSolvent::migrate(const GridShift& shift) {
       id_[at] = static_cast<std::uint32_t>((*in)[j + 4]);
       collision_.bin(0, p_, at, shift);
     }
-#else
-  (void)shift;
-#endif
+  for (const std::size_t j : mdMine) {
+    p_.x[at] = mdNear_.x[j];
+    p_.y[at] = mdNear_.y[j];
+    p_.vx[at] = mdNear_.vx[j];
+    p_.vy[at] = mdNear_.vy[j];
+    id_[at] = mdIds_[j];
+    collision_.bin(0, p_, at, shift);
+    ++at;
+  }
 }
 
 void DistributedSolvent::exchangeWallHalo() {
@@ -308,6 +399,8 @@ void DistributedSolvent::step(State& s) {
   clock_.start();
   streamAndBin(shift);
   clock_.lap(kStreamBin);
+  colloidMd(s.step);
+  clock_.lap(kColloids);
   migrate(shift);
   clock_.lap(kMigrate);
   exchangeWallHalo();
@@ -325,6 +418,7 @@ void DistributedSolvent::step(State& s) {
                    s.step >= static_cast<std::uint64_t>(config_.run.steps) || stop_ != 0;
   if (due) {
     gather(s);
+    s.colloids = colloids_;
     clock_.lap(kGather);
   }
   counts_.seconds = clock_.seconds(kMigrate) + clock_.seconds(kHalo) + clock_.seconds(kVote);
@@ -332,7 +426,7 @@ void DistributedSolvent::step(State& s) {
 }
 
 std::vector<std::pair<std::string, double>> DistributedSolvent::phaseSeconds() const {
-  static const char* names[kPhases] = {"stream + cell sums", "migration", "wall-cell halo", "rotations",
+  static const char* names[kPhases] = {"stream + cell sums", "colloid MD (near solvent gathered)", "migration", "wall-cell halo", "rotations",
                                        "sort", "stop vote", "gathers for output"};
   std::vector<std::pair<std::string, double>> out;
   for (std::size_t k = 0; k < kPhases; ++k) out.emplace_back(names[k], clock_.seconds(k));

@@ -1,12 +1,21 @@
 #pragma once
-// One MPI rank's share of a 2-D SRD solvent (pure solvent, walls or not),
-// decomposed in slabs along y (SlabDecomposition.h). A step, on every rank:
+// One MPI rank's share of a 2-D capillary (walls or not, colloids or not),
+// its solvent decomposed in slabs along y (SlabDecomposition.h); the
+// colloids are replicated: every rank holds all of them and runs the same
+// MD. A step, on every rank:
 //   1. stream its particles (bounce-back, body force), as on one process,
 //      and bin those that stay into exact cell sums (SrdCollision) in the
 //      same pass;
 //   2. migrate: a particle whose collision cell in this step's shifted grid
 //      lies in another rank's rows goes there (always a neighbour) and is
 //      binned on arrival;
+//   with colloids, between 1 and 2: the near solvent of every rank is
+//   gathered on every rank in id order (MPI_Allgatherv), and every rank runs
+//   the colloid MD on it (ColloidDynamics: the order and values one process
+//   would use), then keeps the near particles that end in its rows. The
+//   limit of this scheme is the serial MD and the all-gather of the near
+//   solvent (~30 particles per disc): fine for the hundreds of discs of the
+//   capillary, not for the thousands of the experiment's slot;
 //   3. (the sums are exact: the order of the binning does not matter);
 //   4. mirror wall fill: the wall cells' sums of the few rows next to the
 //      slab come from the neighbours (the halo), so that each rank forms the
@@ -25,10 +34,12 @@
 // is O(N) per output step on rank 0: fine for the few ranks of one machine,
 // the first thing to distribute for many.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "colloids/ColloidDynamics.h"
 #include "core/PhaseClock.h"
 #include "parallel/SlabDecomposition.h"
 #include "sim/Config.h"
@@ -75,6 +86,8 @@ class DistributedSolvent : public Stepper {
 
  private:
   void streamAndBin(const GridShift& shift);
+  void colloidMd(std::uint64_t step);
+  std::vector<double> allGather(const std::vector<double>& mine) const;
   void migrate(const GridShift& shift);
   void exchangeWallHalo();
   void collide(std::uint64_t step);
@@ -97,7 +110,13 @@ class DistributedSolvent : public Stepper {
   ExchangeCounts counts_;
   std::vector<std::size_t> haloCells_;  ///< cells set from the neighbours this step
   std::vector<std::uint32_t> leaving_[SrdCollision::kChunks];  ///< this step's leavers, per chunk, ascending
-  enum Phase : std::size_t { kStreamBin, kMigrate, kHalo, kCollide, kSort, kVote, kGather, kPhases };
+  // Colloids (replicated on every rank) and the MD's near solvent of this step, in id order.
+  std::unique_ptr<ColloidDynamics> md_;
+  Colloids colloids_;
+  std::vector<std::uint32_t> near_[SrdCollision::kChunks];  ///< this rank's near solvent, per chunk, ascending
+  SolventParticles mdNear_;
+  std::vector<std::uint32_t> mdIds_;
+  enum Phase : std::size_t { kStreamBin, kColloids, kMigrate, kHalo, kCollide, kSort, kVote, kGather, kPhases };
   PhaseClock clock_{kPhases};
 };
 

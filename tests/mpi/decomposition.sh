@@ -3,7 +3,8 @@
 #   1. the same state, bit for bit, on 1, 2, 3 and 4 ranks (walls, mirror fill,
 #      thermostat, body force), and the same as one process with exact sums
 #      and no sort; the run folders hold the same bytes (the timing summary
-#      aside); a periodic box likewise;
+#      aside); a periodic box likewise; and the sticky colloid system (discs
+#      that deposit on the walls) likewise;
 #   2. a 2-rank run continued on 3 ranks equals the straight run;
 #   3. faults: SIGTERM to mpirun stops every rank with a checkpoint that
 #      continues the run exactly; SIGKILL of one rank leaves the last
@@ -23,18 +24,28 @@ same_folder() {  # every file of two run folders, summary.txt (timings) aside
   diff -rq -x summary.txt "$1" "$2" >/dev/null || { diff -rq -x summary.txt "$1" "$2" >&2; fail "$1 and $2 differ"; }
 }
 
+# on_ranks PREFIX REF FILES ARGS...: runs ARGS on 1-4 ranks into PREFIX<n>/run; each
+# ends in state REF, has the FILES (space-separated) of serial PREFIXs/run, and the
+# folders of 2-4 ranks hold the bytes of the 1-rank one.
+on_ranks() {
+  local prefix=$1 want=$2 files=$3 n d f
+  shift 3
+  for n in 1 2 3 4; do
+    mkdir -p $prefix$n && (cd $prefix$n && timeout 120 "${mpi[@]}" -np "$n" "$clogsim" run "$@" -o run)
+    d=$(digest $prefix$n/run/checkpoints/checkpoint_000000000300.h5)
+    echo "ranks $n: $d (one process, exact sums, no sort: $want)"
+    [ "$d" = "$want" ] || fail "$n ranks end in state $d, one process in $want"
+    for f in $files; do cmp -s ${prefix}s/run/$f $prefix$n/run/$f || fail "$f of $n ranks differs"; done
+    [ "$n" = 1 ] || same_folder ${prefix}1/run $prefix$n/run
+  done
+}
+exact=(--set solvent.exact_sums=true --set solvent.sort_interval=0)
+
 echo "== 1. decomposition independence"
-mkdir -p serial && (cd serial && "$clogsim" run "${base[@]}" --set solvent.exact_sums=true --set solvent.sort_interval=0 -o run)
-ref=$(digest serial/run/checkpoints/checkpoint_000000000300.h5)
+mkdir -p nps && (cd nps && "$clogsim" run "${base[@]}" "${exact[@]}" -o run)
+ref=$(digest nps/run/checkpoints/checkpoint_000000000300.h5)
 [ -n "$ref" ] || fail "no digest of the one-process run"
-for n in 1 2 3 4; do
-  mkdir -p np$n && (cd np$n && timeout 120 "${mpi[@]}" -np "$n" "$clogsim" run "${base[@]}" -o run)
-  d=$(digest np$n/run/checkpoints/checkpoint_000000000300.h5)
-  echo "ranks $n: $d (one process, exact sums, no sort: $ref)"
-  [ "$d" = "$ref" ] || fail "$n ranks end in state $d, one process in $ref"
-  for f in timeseries.csv profile.csv; do cmp -s serial/run/$f np$n/run/$f || fail "$f of $n ranks differs"; done
-  [ "$n" = 1 ] || same_folder np1/run np$n/run
-done
+on_ranks np "$ref" "timeseries.csv profile.csv" "${base[@]}"
 # A floating-sum run is a different state (the comparison can fail).
 mkdir -p plain && (cd plain && "$clogsim" run "${base[@]}" -o run)
 [ "$(digest plain/run/checkpoints/checkpoint_000000000300.h5)" != "$ref" ] || fail "floating sums gave the exact state"
@@ -44,8 +55,20 @@ mkdir -p p1 p3
 (cd p3 && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run "${periodic[@]}" -o run)
 same_folder p1/run p3/run
 
+echo "== 1b. the sticky colloid system (replicated colloids, near solvent gathered)"
+sticky=(-q --set box.lx=20 --set box.ly=48 --set colloids.count=8 --set colloids.wall='"sticky"'
+        --set solvent.body_force=0.002 --set run.steps=300 --set output.vtk_interval=100
+        --set output.checkpoint_interval=150)
+mkdir -p cs && (cd cs && "$clogsim" run "${sticky[@]}" "${exact[@]}" -o run)
+cref=$(digest cs/run/checkpoints/checkpoint_000000000300.h5)
+deposited=$(grep -v '^#' cs/run/timeseries.csv | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "deposited") c = i }
+                                                          END { print $c }')
+echo "one process: $cref, $deposited disc(s) deposited at the end"
+[ "${deposited:-0}" -ge 1 ] || fail "no disc deposited: the colloid check would not see the sticky wall"
+on_ranks c "$cref" "timeseries.csv coverage.csv" "${sticky[@]}"
+
 echo "== bad input: one line, a non-zero exit, nothing written"
-for bad in "--set colloids.count=4" "--set box.ly=6" "--set box.lz=8"; do
+for bad in "--set colloids.count=4 --set run.stop_when_settled=true" "--set box.ly=6" "--set box.lz=8"; do
   rc=0
   timeout 60 "${mpi[@]}" -np 4 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)
@@ -61,6 +84,11 @@ d=$(digest half/run/checkpoints/checkpoint_000000000300.h5)
 echo "2 ranks to step 150, then 3 ranks to 300: $d"
 [ "$d" = "$ref" ] || fail "the continued run ends in $d, the straight run in $ref"
 cmp -s np2/run/timeseries.csv half/run/timeseries.csv || fail "the continued run's time series differs"
+mkdir -p chalf && (cd chalf && timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${sticky[@]}" --set run.steps=150 -o run)
+(cd chalf && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart run --set run.steps=300)
+d=$(digest chalf/run/checkpoints/checkpoint_000000000300.h5)
+echo "colloids, 2 ranks to step 150, then 3 ranks to 300: $d"
+[ "$d" = "$cref" ] || fail "the continued colloid run ends in $d, the straight run in $cref"
 
 echo "== 3a. SIGTERM to mpirun"
 long=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.body_force=0.002
@@ -78,7 +106,7 @@ echo "stopped at step $step (mpirun exit $rc)"
 [ "$step" -gt 0 ] || fail "no checkpoint after SIGTERM"
 to=$((step + 50))
 timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart term --set run.steps=$to
-"$clogsim" run "${long[@]}" --set run.steps=$to --set solvent.exact_sums=true --set solvent.sort_interval=0 \
+"$clogsim" run "${long[@]}" --set run.steps=$to "${exact[@]}" \
   --set output.checkpoint_interval=0 -o straight
 [ "$(digest term)" = "$(digest straight)" ] || fail "the run stopped by SIGTERM and continued differs from a straight one"
 
@@ -97,7 +125,7 @@ wait $pid || rc=$?
 last=$((10#$(sed -n 's/^step: //p' killed.inspect)))
 echo "rank $victim killed; newest whole checkpoint at step $last"
 timeout 120 "${mpi[@]}" -np 2 "$clogsim" run -q --restart killed --set run.steps=$((last + 30))
-"$clogsim" run "${long[@]}" --set run.steps=$((last + 30)) --set solvent.exact_sums=true --set solvent.sort_interval=0 \
+"$clogsim" run "${long[@]}" --set run.steps=$((last + 30)) "${exact[@]}" \
   --set output.checkpoint_interval=0 -o straight2
 [ "$(digest killed)" = "$(digest straight2)" ] || fail "the run continued after SIGKILL differs from a straight one"
 
