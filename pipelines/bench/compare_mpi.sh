@@ -99,14 +99,15 @@ done
 colloid_once() {  # LAYOUT -> "<MD steps/s>"
   local layout="$1" out="$work/colloids.$1.txt" cmd
   cmd=("$clogsim" run "${quiet[@]}" --set colloids.count=0 --set colloids.area_fraction=0.04 --set colloids.md_steps=10
-       --set run.steps=$((nsteps / 5)) --overwrite -o "$work/colloids.$1")
+       --overwrite -o "$work/colloids.$1")
   case "$layout" in
     1x2) cmd+=(--set run.threads=2) ;;
     2x1) cmd=("$mpirun" "${mpi_flags[@]}" -np 2 "${cmd[@]}" --set run.threads=1) ;;
   esac
   (cd "$work" && "${cmd[@]}") >"$out" 2>&1 </dev/null || { echo "command: ${cmd[*]}" >&2; fail_run "clogsim colloids $layout" "$out"; }
-  sed -n 's/.*: \([0-9]*\) steps of [0-9]* particles in \([0-9.]*\) s.*/\1 \2/p' "$out" | head -1 |
-    awk '{ if ($2 > 0) printf "%.0f\n", $1 * 10 / $2; else exit 1 }' || fail_run "clogsim colloids $layout" "$out" "no timing line"
+  # summary.txt: "steps: N  wall time: T s" (T to 6 digits)
+  awk '/^steps:/ { if ($5 > 0) { printf "%.0f\n", $2 * 10 / $5; ok = 1 } } END { exit !ok }' "$work/colloids.$1/summary.txt" ||
+    fail_run "clogsim colloids $layout" "$out" "no timing in its summary.txt"
 }
 m1="$(best colloid_once 1x2)"; m2="$(best colloid_once 2x1)"
 printf '  %-62s %8s MD steps/s\n' "clogsim colloids (area fraction 0.04), 1 rank x 2 threads" "$m1" \

@@ -80,7 +80,8 @@ class DistributedSolvent : public Stepper {
   const ExchangeCounts& exchanges() const { return counts_; }
   const SlabDecomposition& slabs() const { return slabs_; }
   /// This rank's wall time per phase of the step, in step order: (name, seconds).
-  std::vector<std::pair<std::string, double>> phaseSeconds() const;
+  std::vector<std::pair<std::string, double>> phaseSeconds() const override;
+  const ColloidDynamics* colloidDynamics() const override { return md_.get(); }
   /// Steps between gathers (the gcd of the output intervals).
   std::int64_t gatherInterval() const { return gatherEvery_; }
 

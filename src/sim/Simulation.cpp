@@ -151,15 +151,16 @@ void Simulation::writeSummary(const std::string& dir, const RunSummary& sum,
     os << hookSeconds[k] << " s (" << 100.0 * hookSeconds[k] / std::max(sum.seconds, 1e-9)
        << " % of the wall time)\n";
   }
-  os << "time per phase of the step (this run, ms per step and share of the wall time):\n";
+  os << "time per phase of the step (this run" << (stepper_ ? ", MPI rank 0" : "")
+     << ", ms per step and share of the wall time):\n";
   const double perStep = 1e3 / static_cast<double>(std::max<std::int64_t>(sum.steps, 1));
-  for (const auto& [name, seconds] : integrator_.phaseSeconds())
+  for (const auto& [name, seconds] : stepper_ ? stepper_->phaseSeconds() : integrator_.phaseSeconds())
     os << "  " << name << ": " << seconds * perStep << " ms (" << 100.0 * seconds / std::max(sum.seconds, 1e-9)
        << " %)\n";
   if (!sum.settled.empty())
     os << "stopped at step " << state_.step << " of " << c.run.steps << ": settled (" << sum.settled << ")\n";
   os << driving(c).text();
-  if (const ColloidDynamics* md = integrator_.colloidDynamics())
+  if (const ColloidDynamics* md = stepper_ ? stepper_->colloidDynamics() : integrator_.colloidDynamics())
     os << "colloid MD (this run): " << c.colloids.mdSteps << " MD steps per collision, " << md->meanNear()
        << " near solvent per collision, " << md->substeppedParticles() << " sub-cycled particle-steps ("
        << md->substeps() << " substeps, largest k " << md->maxSubstepsUsed() << "), skin margin violations "

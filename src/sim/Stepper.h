@@ -3,6 +3,11 @@
 // (Simulation) sees it: the Integrator on one process by default, or an MPI
 // rank's share of the solvent (parallel/DistributedSolvent.h), which hands
 // the loop the whole state on the steps an output reads it.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "colloids/ColloidDynamics.h"
 #include "sim/State.h"
 
 namespace clogsim {
@@ -14,6 +19,10 @@ class Stepper {
   virtual void step(State& s) = 0;
   /// The signal on which every process of the run agrees to stop now, else 0.
   virtual int stopSignal() = 0;
+  /// Wall time per phase of the step, in step order: (name, seconds).
+  virtual std::vector<std::pair<std::string, double>> phaseSeconds() const = 0;
+  /// The colloid MD (its counters for the summary), or null.
+  virtual const ColloidDynamics* colloidDynamics() const = 0;
 };
 
 }  // namespace clogsim
