@@ -93,7 +93,10 @@ Config checkedNewRun(const RunOptions& o, std::string& dir) {
   return config;
 }
 
+void requireMpiSupport(const Config& c, const RunOptions& o);
+
 // clogsim run --check: the checks of a run (or of a restart), then what it would hold; nothing is written.
+// Under mpirun also the checks of the decomposition, printed once (rank 0).
 int checkOnly(const RunOptions& o) {
   std::string dir = o.output;
   Config config;
@@ -105,6 +108,11 @@ int checkOnly(const RunOptions& o) {
     catalyst::checkScripts(o.catalystScripts);
     config = r.config;
     dir = r.runDir;
+  }
+  if (mpi::active()) {
+    config.solvent.exactSums = true;
+    requireMpiSupport(config, o);
+    DistributedSolvent::checkDecomposition(config, mpi::size());
   }
   const MemoryEstimate m = estimateMemory(config);
   const std::uint64_t available = availableMemoryBytes();
@@ -432,7 +440,7 @@ class RunCommand : public Command {
   }
   bool chosen() const override { return cmd_->parsed(); }
   int run() override {
-    if (o_.check) return checkOnly(o_);
+    if (o_.check) return mpi::rank() == 0 ? checkOnly(o_) : exit_code::kOk;  // under mpirun: said once
     if (mpi::active()) return mpiRun(o_);
     std::string dir = o_.output;
     std::unique_ptr<Simulation> sim;
