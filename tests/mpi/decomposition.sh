@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # MPI runs of the 2-D solvent (tests/CMakeLists.txt runs this under CTest):
-#   1. the same state, bit for bit, on 1, 2, 3 and 4 ranks (walls, mirror fill,
+#   1. the same state, bit for bit, on 1, 2, 3 and 4 ranks (and 2 x 2 threads; walls, mirror fill,
 #      thermostat, body force), and the same as one process with exact sums
 #      and no sort; the run folders hold the same bytes (the timing summary
 #      aside); a periodic box likewise; and the sticky colloid system (discs
@@ -46,6 +46,11 @@ mkdir -p nps && (cd nps && "$clogsim" run "${base[@]}" "${exact[@]}" -o run)
 ref=$(digest nps/run/checkpoints/checkpoint_000000000300.h5)
 [ -n "$ref" ] || fail "no digest of the one-process run"
 on_ranks np "$ref" "timeseries.csv profile.csv" "${base[@]}"
+mkdir -p np2t2 && (cd np2t2 && OMP_WAIT_POLICY=passive timeout 120 "${mpi[@]}" -x OMP_WAIT_POLICY -np 2 "$clogsim" run \
+  "${base[@]}" --set run.threads=2 -o run)
+d=$(digest np2t2/run/checkpoints/checkpoint_000000000300.h5)
+echo "2 ranks x 2 threads: $d"
+[ "$d" = "$ref" ] || fail "2 ranks x 2 threads end in state $d, one process in $ref"
 # A floating-sum run is a different state (the comparison can fail).
 mkdir -p plain && (cd plain && "$clogsim" run "${base[@]}" -o run)
 [ "$(digest plain/run/checkpoints/checkpoint_000000000300.h5)" != "$ref" ] || fail "floating sums gave the exact state"
