@@ -12,6 +12,15 @@
 # 0.1 t0 in L = 10), and the slope needs each D to ~1 %, i.e. ~1e6 steps per
 # box: hours on this kind of machine (L = 20 holds 40,000 particles). Each
 # box runs on one thread, two boxes at a time.
+#
+# Caveat (not yet run to a result): the VACF is integrated to --lags steps
+# (default 50 t0) in every box, but the hydrodynamic tail of a periodic box
+# lasts up to ~L^2/nu (200 t0 at L = 10, 800 t0 at L = 20), and the part of
+# it beyond 50 t0 (~0.002 a0^2/t0 here) is as large as the correction
+# between L = 10 and 20 (~0.003). Truncated alike in every box, it flattens
+# the fitted slope. Longer lags cost noise (the error of D grows with the
+# window), so a trustworthy check wants the long-time MSD slope or far
+# longer runs than the default.
 set -euo pipefail
 shopt -s inherit_errexit
 
