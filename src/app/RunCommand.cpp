@@ -303,7 +303,7 @@ int threadsPerRank(const Config& c) {
 }
 
 void printExchanges(const DistributedSolvent& d, int threads) {
-  const ExchangeCounts& x = d.exchanges();
+  const ExchangeCounts x = d.exchanges();
   const double steps = static_cast<double>(std::max<std::uint64_t>(x.steps, 1));
   std::printf("MPI: %d ranks x %d threads, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, "
               "%.1f particles migrated, %.3f ms exchanging; gathers for output every %lld steps: %.1f s\n",

@@ -22,17 +22,11 @@ namespace clogsim {
 namespace {
 constexpr int kFields = 5;  // x, y, vx, vy, id of a migrating particle
 constexpr std::size_t kBlock = 256;
-
-// The rows of wall-cell sums the mirror fill reads on each side of a row (as SrdCollision takes them).
-int mirrorRows(const Config& c) {
-  const int rows = c.box.ly;
-  return std::min(c.solvent.wallMirrorRows, (rows - 1) / 2);
-}
 }  // namespace
 
 int DistributedSolvent::haloRows(const Config& c) {
   const bool mirror = c.box.walls() && c.solvent.virtualWallParticles && c.solvent.wallFill == WallFill::Mirror;
-  return mirror ? mirrorRows(c) : 0;
+  return mirror ? mirrorRowsUsed(c.solvent.wallMirrorRows, c.box.ly) : 0;
 }
 
 void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
@@ -91,6 +85,15 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State& whole)
   }
 }
 
+std::pair<std::uint32_t, std::uint32_t> DistributedSolvent::ownedCells() const {
+  const int ncx = cells_.columns();
+  return {static_cast<std::uint32_t>(slabs_.begin(rank_) * ncx), static_cast<std::uint32_t>(slabs_.end(rank_) * ncx)};
+}
+
+void DistributedSolvent::pack(std::size_t i, std::vector<double>& out) const {
+  out.insert(out.end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
+}
+
 void DistributedSolvent::streamAndBin(const GridShift& shift) {
   // As the integrator's fused pass, in blocks that stay in the first-level
   // cache: the near test (with colloids), streaming, then the sums of the
@@ -98,8 +101,7 @@ void DistributedSolvent::streamAndBin(const GridShift& shift) {
   // moves it) and the particles whose collision cell another rank owns.
   const std::size_t n = p_.size();
   const double dt = config_.solvent.dt, g = g_;
-  const std::uint32_t c0 = static_cast<std::uint32_t>(slabs_.begin(rank_) * cells_.columns()),
-                      c1 = static_cast<std::uint32_t>(slabs_.end(rank_) * cells_.columns());
+  const auto [c0, c1] = ownedCells();
   const bool alone = size_ == 1;
   const ColloidDynamics* md = md_.get();
   if (md) md_->beginInterval(colloids_);
@@ -146,7 +148,7 @@ void DistributedSolvent::colloidMd(std::uint64_t step) {
   if (!md_) return;
   std::vector<double> mine;
   for (const auto& chunk : near_)
-    for (const std::uint32_t i : chunk) mine.insert(mine.end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
+    for (const std::uint32_t i : chunk) pack(i, mine);
   std::vector<double> all = allGather(mine);
   const std::size_t m = all.size() / kFields;
   std::vector<std::size_t> order(m);
@@ -212,14 +214,14 @@ void DistributedSolvent::migrate(const GridShift& shift) {
   const int left = slabs_.left(rank_), right = slabs_.right(rank_);
   const int ncx = cells_.columns();
   for (const std::uint32_t i : leaving) {
-    const int owner = slabs_.ownerOfRow(static_cast<int>(cells_.cellOf(p_.x[i], p_.y[i], shift)) / ncx);
+    const int owner = slabs_.ownerOfRow(static_cast<int>(p_.cell[i]) / ncx);  // the cell streamAndBin gave it
     std::vector<double>* out = owner == left ? &toLeft : (owner == right ? &toRight : nullptr);
     if (!out)
       throw std::runtime_error("solvent particle " + std::to_string(id_[i]) + " at y = " + std::to_string(p_.y[i]) +
                                " moved past the neighbouring slabs of rank " + std::to_string(rank_) +
                                " in one step (is the flow far too fast for the slabs of " +
                                std::to_string(slabs_.thinnest()) + " rows?)");
-    out->insert(out->end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
+    pack(i, *out);
   }
 #endif
   // The places of the leavers and of the near solvent (the MD's copy
@@ -247,35 +249,30 @@ void DistributedSolvent::migrate(const GridShift& shift) {
     fromLeft = swap(toRight, right, left, 20, MPI_DOUBLE, counts_);
   }
 #endif
-  const std::uint32_t c0 = static_cast<std::uint32_t>(slabs_.begin(rank_) * cells_.columns()),
-                      c1 = static_cast<std::uint32_t>(slabs_.end(rank_) * cells_.columns());
+  const auto [c0, c1] = ownedCells();
   std::vector<std::size_t> mdMine;  // the MD's near solvent whose cell this rank owns
   for (std::size_t j = 0; j < mdNear_.size(); ++j) {
     const std::uint32_t c = cells_.cellOf(mdNear_.x[j], mdNear_.y[j], shift);
     if (c >= c0 && c < c1) mdMine.push_back(j);
   }
-  std::size_t at = n;
-  n += (fromRight.size() + fromLeft.size()) / kFields + mdMine.size();
   p_.resize(n);
   id_.resize(n);
+  // The arrivals and this rank's share of the MD's near solvent, binned as they come.
+  auto append = [&](double x, double y, double vx, double vy, std::uint32_t id) {
+    p_.x.push_back(x);
+    p_.y.push_back(y);
+    p_.vx.push_back(vx);
+    p_.vy.push_back(vy);
+    p_.cell.push_back(0);
+    id_.push_back(id);
+    collision_.bin(0, p_, p_.size() - 1, shift);
+  };
   for (const std::vector<double>* in : {&fromLeft, &fromRight})
-    for (std::size_t j = 0; j < in->size(); j += kFields, ++at) {
-      p_.x[at] = (*in)[j];
-      p_.y[at] = (*in)[j + 1];
-      p_.vx[at] = (*in)[j + 2];
-      p_.vy[at] = (*in)[j + 3];
-      id_[at] = static_cast<std::uint32_t>((*in)[j + 4]);
-      collision_.bin(0, p_, at, shift);
+    for (std::size_t j = 0; j < in->size(); j += kFields) {
+      const double* f = &(*in)[j];
+      append(f[0], f[1], f[2], f[3], static_cast<std::uint32_t>(f[4]));
     }
-  for (const std::size_t j : mdMine) {
-    p_.x[at] = mdNear_.x[j];
-    p_.y[at] = mdNear_.y[j];
-    p_.vx[at] = mdNear_.vx[j];
-    p_.vy[at] = mdNear_.vy[j];
-    id_[at] = mdIds_[j];
-    collision_.bin(0, p_, at, shift);
-    ++at;
-  }
+  for (const std::size_t j : mdMine) append(mdNear_.x[j], mdNear_.y[j], mdNear_.vx[j], mdNear_.vy[j], mdIds_[j]);
 }
 
 void DistributedSolvent::exchangeWallHalo() {
@@ -421,8 +418,13 @@ void DistributedSolvent::step(State& s) {
     s.colloids = colloids_;
     clock_.lap(kGather);
   }
-  counts_.seconds = clock_.seconds(kMigrate) + clock_.seconds(kHalo) + clock_.seconds(kVote);
-  counts_.gatherSeconds = clock_.seconds(kGather);
+}
+
+ExchangeCounts DistributedSolvent::exchanges() const {
+  ExchangeCounts c = counts_;
+  c.seconds = clock_.seconds(kMigrate) + clock_.seconds(kHalo) + clock_.seconds(kVote);
+  c.gatherSeconds = clock_.seconds(kGather);
+  return c;
 }
 
 std::vector<std::pair<std::string, double>> DistributedSolvent::phaseSeconds() const {

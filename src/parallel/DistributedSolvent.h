@@ -77,7 +77,8 @@ class DistributedSolvent : public Stepper {
   static int haloRows(const Config& config);
 
   std::size_t localParticles() const { return p_.size(); }
-  const ExchangeCounts& exchanges() const { return counts_; }
+  /// What this rank sent, and the time it spent exchanging (from its phase clock).
+  ExchangeCounts exchanges() const;
   const SlabDecomposition& slabs() const { return slabs_; }
   /// This rank's wall time per phase of the step, in step order: (name, seconds).
   std::vector<std::pair<std::string, double>> phaseSeconds() const override;
@@ -86,6 +87,10 @@ class DistributedSolvent : public Stepper {
   std::int64_t gatherInterval() const { return gatherEvery_; }
 
  private:
+  /// This rank's cells of the shifted grid, [first, last): its rows, whole.
+  std::pair<std::uint32_t, std::uint32_t> ownedCells() const;
+  /// Appends particle i (x, y, vx, vy, id) to a message.
+  void pack(std::size_t i, std::vector<double>& out) const;
   void streamAndBin(const GridShift& shift);
   void colloidMd(std::uint64_t step);
   std::vector<double> allGather(const std::vector<double>& mine) const;
@@ -108,7 +113,7 @@ class DistributedSolvent : public Stepper {
   std::size_t total_;
   std::int64_t gatherEvery_;
   int stop_ = 0;
-  ExchangeCounts counts_;
+  ExchangeCounts counts_;  ///< messages, bytes, migrants (the seconds come from clock_)
   std::vector<std::size_t> haloCells_;  ///< cells set from the neighbours this step
   std::vector<std::uint32_t> leaving_[SrdCollision::kChunks];  ///< this step's leavers, per chunk, ascending
   // Colloids (replicated on every rank) and the MD's near solvent of this step, in id order.

@@ -22,7 +22,9 @@
 
 #include "colloids/ColloidDynamics.h"
 #include "core/PhaseClock.h"
+#include "core/StopSignal.h"
 #include "sim/State.h"
+#include "sim/Stepper.h"
 #include "solvent/CellList.h"
 #include "solvent/SrdCollision.h"
 
@@ -31,12 +33,14 @@ namespace clogsim {
 /// The random grid shift of a step (zero when config.solvent.gridShift is off).
 GridShift gridShiftOf(const Config& config, std::uint64_t step);
 
-class Integrator {
+class Integrator : public Stepper {
  public:
   explicit Integrator(const Config& config);
 
   /// Advances the state by one collision interval.
-  void step(State& state);
+  void step(State& state) override;
+  /// One process: the signal it received, if any.
+  int stopSignal() override { return StopSignal::received(); }
 
   /// The random grid shift of a given step (zero when switched off).
   GridShift gridShift(std::uint64_t step) const;
@@ -46,14 +50,14 @@ class Integrator {
 
   /// Wall time per phase of the step since construction, in step order:
   /// (name, seconds). Phases that run together in one pass are named as one.
-  std::vector<std::pair<std::string, double>> phaseSeconds() const;
+  std::vector<std::pair<std::string, double>> phaseSeconds() const override;
   /// Estimate of the bytes one step moves between the cores and memory per
   /// solvent particle: every array a pass reads or writes, once per pass
   /// (the model is in Integrator.cpp).
   double bytesMovedPerParticleStep(std::size_t particles) const;
 
   /// The colloid MD, or null when colloids are off.
-  const ColloidDynamics* colloidDynamics() const { return dynamics_.get(); }
+  const ColloidDynamics* colloidDynamics() const override { return dynamics_.get(); }
 
  private:
   Config config_;

@@ -55,13 +55,10 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   std::vector<double> hookSeconds(hooks_.size(), 0.0);
   Progress progress(progressOn, static_cast<std::int64_t>(total - startStep), "step");
   while (state_.step < total) {
-    if (stepper_)
-      stepper_->step(state_);
-    else
-      integrator_.step(state_);
+    stepper().step(state_);
     afterStep(sum, hookSeconds);
     progress.update(static_cast<std::int64_t>(state_.step - startStep));
-    if ((sum.stoppedBySignal = stepper_ ? stepper_->stopSignal() : StopSignal::received())) break;
+    if ((sum.stoppedBySignal = stepper().stopSignal())) break;
     for (const auto& h : hooks_)
       if (sum.settled.empty()) sum.settled = h->stopReason();
     if (!sum.settled.empty()) break;
@@ -154,13 +151,13 @@ void Simulation::writeSummary(const std::string& dir, const RunSummary& sum,
   os << "time per phase of the step (this run" << (stepper_ ? ", MPI rank 0" : "")
      << ", ms per step and share of the wall time):\n";
   const double perStep = 1e3 / static_cast<double>(std::max<std::int64_t>(sum.steps, 1));
-  for (const auto& [name, seconds] : stepper_ ? stepper_->phaseSeconds() : integrator_.phaseSeconds())
+  for (const auto& [name, seconds] : stepper().phaseSeconds())
     os << "  " << name << ": " << seconds * perStep << " ms (" << 100.0 * seconds / std::max(sum.seconds, 1e-9)
        << " %)\n";
   if (!sum.settled.empty())
     os << "stopped at step " << state_.step << " of " << c.run.steps << ": settled (" << sum.settled << ")\n";
   os << driving(c).text();
-  if (const ColloidDynamics* md = stepper_ ? stepper_->colloidDynamics() : integrator_.colloidDynamics())
+  if (const ColloidDynamics* md = stepper().colloidDynamics())
     os << "colloid MD (this run): " << c.colloids.mdSteps << " MD steps per collision, " << md->meanNear()
        << " near solvent per collision, " << md->substeppedParticles() << " sub-cycled particle-steps ("
        << md->substeps() << " substeps, largest k " << md->maxSubstepsUsed() << "), skin margin violations "

@@ -56,6 +56,14 @@ class Simulation {
   /// What steps the state in run() (default: the Integrator, here). An MPI
   /// run's rank 0 sets its share of the decomposed solvent.
   void setStepper(std::unique_ptr<Stepper> stepper) { stepper_ = std::move(stepper); }
+  Stepper& stepper() {
+    if (stepper_) return *stepper_;
+    return integrator_;
+  }
+  const Stepper& stepper() const {
+    if (stepper_) return *stepper_;
+    return integrator_;
+  }
 
   State& state() { return state_; }
   const State& state() const { return state_; }

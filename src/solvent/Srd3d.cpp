@@ -174,7 +174,7 @@ Srd3dSolvent::Rotation Srd3dSolvent::cellRotation(int ix, int iy, int iz, bool t
   if (params_.virtualWallParticles && slot_.wallCut(ix, iz) && t.n > 0.0) {
     WallReference3 ref;
     if (params_.wallFill == WallFill::Mirror) {  // the same column and layer, the rows on either side
-      const int rows = slot_.rows(), w = std::min(params_.wallMirrorRows, (rows - 1) / 2);
+      const int rows = slot_.rows(), w = mirrorRowsUsed(params_.wallMirrorRows, rows);
       double rn = 0, rx = 0, ry = 0, rz = 0;
       for (int d = -w; d <= w; ++d) {
         if (d == 0) continue;

@@ -29,7 +29,7 @@ SrdCollision::SrdCollision(const Channel& channel, const SolventParams& params)
 
 void SrdCollision::computeWallReferences() {
   const int rows = cells_.rows(), ncx = cells_.columns();
-  const int w = std::min(params_.wallMirrorRows, (rows - 1) / 2);  // each row at most once
+  const int w = mirrorRowsUsed(params_.wallMirrorRows, rows);
   for (int wall = 0; wall < 2; ++wall) {
     const int column = cells_.columnOfWall(wall);
     for (int row = 0; row < rows; ++row) {

@@ -38,6 +38,11 @@ struct WallReference {
   double count = 0.0;
 };
 
+/// Rows on each side of a row whose wall cells give its mirror reference:
+/// solvent.wall_mirror_rows, fewer in a box under 2 rows + 1 long (each row
+/// counted at most once).
+inline int mirrorRowsUsed(int wallMirrorRows, int rows) { return std::min(wallMirrorRows, (rows - 1) / 2); }
+
 /// Draws the virtual particles of one wall-cut cell holding n real particles;
 /// with `mirror`, they move as the mirror image of that reference fluid.
 inline VirtualFill fillWallCell(double n, double M, double m, double kT, double uWallY, Rng& rng,
