@@ -37,10 +37,6 @@ find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums (XXH3)
-find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 # MPI (Debian's OpenMPI): runs over several ranks (src/parallel). AUTO: when found.
 set(CLOGSIM_MPI AUTO CACHE STRING "Build with MPI: AUTO, ON or OFF")
 set(CLOGSIM_HAVE_MPI OFF)
@@ -55,7 +51,25 @@ if(NOT CLOGSIM_MPI STREQUAL "OFF")
     find_program(CLOGSIM_MPIEXEC NAMES mpirun mpiexec)
   endif()
 endif()
-message(STATUS "clogsim: MPI ${CLOGSIM_HAVE_MPI}")
+# HDF5 (checkpoints). An MPI build takes the parallel library (Debian:
+# libhdf5-openmpi-dev), whose MPI-IO driver lets every rank write its
+# particles into one checkpoint; the one-process build, the serial one
+# (libhdf5-dev). Both read every checkpoint.
+if(CLOGSIM_HAVE_MPI)
+  set(HDF5_PREFER_PARALLEL TRUE)
+endif()
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(CLOGSIM_HAVE_MPI AND NOT HDF5_IS_PARALLEL)
+  if(CLOGSIM_MPI STREQUAL "ON")
+    message(FATAL_ERROR "CLOGSIM_MPI=ON needs the parallel HDF5 library (Debian: libhdf5-openmpi-dev)")
+  endif()
+  message(STATUS "clogsim: MPI found but not the parallel HDF5 (libhdf5-openmpi-dev): building without MPI")
+  set(CLOGSIM_HAVE_MPI OFF)
+endif()
+message(STATUS "clogsim: MPI ${CLOGSIM_HAVE_MPI}, HDF5 ${HDF5_VERSION} (parallel: ${HDF5_IS_PARALLEL})")
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums (XXH3)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
 # The code revision is stamped into every output file. It is read at build
 # time (not configure time) so it follows new commits without a re-configure.

@@ -11,7 +11,8 @@ packages=(
   libtomlplusplus-dev                    # TOML config files
   librandom123-dev                       # counter-based random numbers (Philox)
   catch2                                 # tests (Catch2 v2)
-  libhdf5-dev                            # checkpoints and trajectories
+  libhdf5-dev                            # checkpoints (the one-process build's serial HDF5)
+  libhdf5-openmpi-dev                    # checkpoints of MPI runs: parallel HDF5, every rank writes its part
   libxxhash-dev                          # checkpoint checksums (XXH3)
   paraview-dev python3-paraview          # VTK 9.2 (ParaView 5.11) and pvpython
   libosmesa6-dev                         # off-screen OpenGL without X

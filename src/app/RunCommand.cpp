@@ -385,11 +385,16 @@ int mpiRun(const RunOptions& o) {
     local.step = whole.step;
     DistributedSolvent share(config, whole);
     whole = State{};
+    // The run loop's schedule of steps and checkpoints (Simulation::run), which
+    // rank 0 follows with the outputs: the checkpoints are written together.
+    CollectiveCheckpointer checkpoints(dir, share);
     while (local.step < static_cast<std::uint64_t>(config.run.steps)) {
       share.step(local);
-      if (share.stopSignal()) return exit_code::signalled(share.stopSignal());
+      if (Simulation::periodicCheckpointDue(config, local.step)) checkpoints.write(local, {});
+      if (share.stopSignal()) break;
     }
-    return exit_code::kOk;
+    checkpoints.write(local, {});
+    return share.stopSignal() ? exit_code::signalled(share.stopSignal()) : exit_code::kOk;
   }
   std::unique_ptr<Simulation> sim;
   if (restart) {
@@ -403,6 +408,7 @@ int mpiRun(const RunOptions& o) {
   const DistributedSolvent& view = *share;
   sim->setStepper(std::move(share));
   addOutputs(*sim, dir, o.catalystScripts);
+  sim->setCheckpointer(std::make_unique<CollectiveCheckpointer>(dir, view));  // in place of addOutputs' one
   const RunSummary s = sim->run(dir, showProgress(o, config));
   if (s.stoppedBySignal) {
     std::fprintf(stderr, "clogsim: stopped by signal %d at step %llu; checkpoint %s; continue with: mpirun ... "

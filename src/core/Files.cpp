@@ -14,7 +14,6 @@
 namespace clogsim {
 namespace fs = std::filesystem;
 
-namespace {
 void fsyncDirectory(const std::string& path) {
   const fs::path parent = fs::path(path).parent_path();
   const int fd = ::open(parent.empty() ? "." : parent.c_str(), O_RDONLY | O_DIRECTORY);
@@ -22,7 +21,6 @@ void fsyncDirectory(const std::string& path) {
   ::fsync(fd);
   ::close(fd);
 }
-}  // namespace
 
 std::string writeError(const std::string& path, int err) {
   std::string what = "cannot write '" + path + "': " + std::strerror(err);

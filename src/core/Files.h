@@ -15,6 +15,9 @@ namespace clogsim {
 /// (used for the .pvd indices, rewritten often, where an fsync costs ~0.1 s).
 void writeFileAtomic(const std::string& path, const std::string& text, bool sync = true);
 
+/// fsync of the folder holding `path` (after a rename into it); errors ignored.
+void fsyncDirectory(const std::string& path);
+
 /// "cannot write '<path>': <strerror(err)>", and on a full disk how much
 /// space is left and that the run continues with --restart once there is more.
 std::string writeError(const std::string& path, int err);

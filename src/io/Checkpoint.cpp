@@ -15,6 +15,12 @@
 
 #include "core/Files.h"
 #include "core/StopSignal.h"
+#include "parallel/MpiWorld.h"
+
+#ifdef CLOGSIM_HAVE_MPI
+#include <mpi.h>
+#include <unistd.h>
+#endif
 
 namespace clogsim {
 namespace fs = std::filesystem;
@@ -33,6 +39,16 @@ class Hid {
   Hid& operator=(const Hid&) = delete;
   operator hid_t() const { return id_; }
   bool ok() const { return id_ >= 0; }
+  /// Hands the id over (to close it by hand and see whether that failed).
+  hid_t release() {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
+  void reset() {
+    if (id_ >= 0) close_(id_);
+    id_ = -1;
+  }
 
  private:
   hid_t id_;
@@ -278,14 +294,26 @@ struct SolventArrays {
   const std::vector<double>* z = nullptr;
   const std::vector<double>* vz = nullptr;
   const Spheres* spheres = nullptr;  ///< 3-D slot: the spheres' z, vz, fz go to /colloids too
+  hsize_t reserve = 0;  ///< > 0: an MPI run's checkpoint of this many particles, which the ranks write
 };
 
-std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedArrays& accumulators,
-                      const std::string& path) {
-  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  if (!fapl.ok() || H5Pset_fapl_core(fapl, 1 << 20, /*backing_store=*/0) < 0) fail(path, "cannot set up HDF5");
-  Hid file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
-  if (!file.ok()) fail(path, "cannot create the HDF5 image in memory");
+// An array of n elements whose storage is reserved and left unwritten: the
+// ranks of an MPI run write their parts into it (no fill, no modification time).
+template <class T>
+void reserveArray(hid_t group, const std::string& name, hsize_t n, const std::string& path) {
+  Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  const Hid dcpl(untimed(H5P_DATASET_CREATE), H5Pclose);
+  if (!dcpl.ok() || H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY) < 0 || H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER) < 0)
+    fail(path, "cannot set up dataset " + name);
+  Hid ds(H5Dcreate2(group, name.c_str(), H5Types<T>::file(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
+  if (!ds.ok()) fail(path, "cannot create dataset " + name);
+}
+
+// Everything a checkpoint holds, into `file`. With solvent.reserve > 0 the
+// solvent arrays are created for that many particles and left for the ranks
+// to fill.
+void writeContent(hid_t file, const State& s, const SolventArrays& solvent, const NamedArrays& accumulators,
+                  const std::string& path) {
   writeStringAttr(file, "format", kFormatName, path);
   writeScalarAttr<int>(file, "format_version", H5T_NATIVE_INT, Checkpoint::kFormatVersion, path);
   writeScalarAttr<std::uint64_t>(file, "step", H5T_NATIVE_UINT64, s.step, path);
@@ -295,10 +323,14 @@ std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedA
   {
     Hid g(makeGroup(file, "solvent"), H5Gclose);
     if (!g.ok()) fail(path, "cannot create group /solvent");
-    writeArray(g, "x", *solvent.x, path);
-    writeArray(g, "y", *solvent.y, path);
-    writeArray(g, "vx", *solvent.vx, path);
-    writeArray(g, "vy", *solvent.vy, path);
+    if (solvent.reserve > 0) {
+      for (const char* name : {"x", "y", "vx", "vy"}) reserveArray<double>(g, name, solvent.reserve, path);
+    } else {
+      writeArray(g, "x", *solvent.x, path);
+      writeArray(g, "y", *solvent.y, path);
+      writeArray(g, "vx", *solvent.vx, path);
+      writeArray(g, "vy", *solvent.vy, path);
+    }
     if (solvent.z) {
       writeArray(g, "z", *solvent.z, path);
       writeArray(g, "vz", *solvent.vz, path);
@@ -316,6 +348,15 @@ std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedA
     if (!g.ok()) fail(path, "cannot create group /accumulators");
     for (const auto& [name, v] : accumulators) writeArray(g, name, v, path);
   }
+}
+
+std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedArrays& accumulators,
+                      const std::string& path) {
+  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.ok() || H5Pset_fapl_core(fapl, 1 << 20, /*backing_store=*/0) < 0) fail(path, "cannot set up HDF5");
+  Hid file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+  if (!file.ok()) fail(path, "cannot create the HDF5 image in memory");
+  writeContent(file, s, solvent, accumulators, path);
   if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) fail(path, "cannot flush the HDF5 image");
   const ssize_t n = H5Fget_file_image(file, nullptr, 0);
   std::string image(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
@@ -359,12 +400,18 @@ std::string_view verifiedImage(const std::string& bytes, const std::string& path
 
 }  // namespace
 
-std::string Checkpoint::header(std::string_view hdf5Image) {
-  char h[kHeaderBytes] = {};
+namespace {
+std::string headerOf(std::uint64_t digest, std::uint64_t length) {
+  char h[Checkpoint::kHeaderBytes] = {};
   std::snprintf(h, sizeof h, "%s\nformat_version %d\nxxh3_64 %016llx\nhdf5_bytes %llu\n", kFormatName,
-                kFormatVersion, static_cast<unsigned long long>(XXH3_64bits(hdf5Image.data(), hdf5Image.size())),
-                static_cast<unsigned long long>(hdf5Image.size()));
-  return std::string(h, kHeaderBytes);
+                Checkpoint::kFormatVersion, static_cast<unsigned long long>(digest),
+                static_cast<unsigned long long>(length));
+  return std::string(h, Checkpoint::kHeaderBytes);
+}
+}  // namespace
+
+std::string Checkpoint::header(std::string_view hdf5Image) {
+  return headerOf(XXH3_64bits(hdf5Image.data(), hdf5Image.size()), hdf5Image.size());
 }
 
 void Checkpoint::write(const std::string& path, const State& s, const NamedArrays& accumulators) {
@@ -401,6 +448,162 @@ void Checkpoint::writeSlot(const std::string& path, const Config& config, std::u
       hdf5Image(s, {&p.x, &p.y, &p.vx, &p.vy, &p.z, &p.vz, spheres.size() ? &spheres : nullptr}, accumulators, path);
   writeFileAtomic(path, header(image) + image, /*sync=*/true);
 }
+
+#if defined(CLOGSIM_HAVE_MPI) && defined(H5_HAVE_PARALLEL)
+namespace {
+// The header of a checkpoint the ranks wrote in place: the checksum of every
+// byte after the header, read back in blocks (rank 0 only).
+std::string headerAfterTheFact(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f || std::fseek(f, static_cast<long>(Checkpoint::kHeaderBytes), SEEK_SET) != 0) {
+    if (f) std::fclose(f);
+    fail(path, std::string("cannot read back: ") + std::strerror(errno));
+  }
+  XXH3_state_t* state = XXH3_createState();
+  XXH3_64bits_reset(state);
+  std::vector<char> block(std::size_t{8} << 20);
+  std::uint64_t length = 0;
+  for (std::size_t got; (got = std::fread(block.data(), 1, block.size(), f)) > 0; length += got)
+    XXH3_64bits_update(state, block.data(), got);
+  const bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  const std::uint64_t digest = XXH3_64bits_digest(state);
+  XXH3_freeState(state);
+  if (bad) fail(path, "cannot read back");
+  return headerOf(digest, length);
+}
+
+// Writes `data` (n elements from `offset` of the whole array) into dataset
+// /solvent/<name>, together with the other ranks (collective MPI-IO).
+// Returns "" or what went wrong: it does not throw, because unwinding would
+// close the file on this rank alone (a collective call the others would not
+// meet); the ranks first agree on the outcome.
+std::string writeShare(hid_t group, const char* name, const double* data, hsize_t n, hsize_t offset,
+                       const std::string& path) {
+  Hid ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+  Hid fileSpace(ds.ok() ? H5Dget_space(ds) : -1, H5Sclose);
+  Hid memSpace(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Hid dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  if (!fileSpace.ok() || !memSpace.ok() || !dxpl.ok() || H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE) < 0)
+    return std::string("checkpoint '") + path + "': cannot open dataset /solvent/" + name;
+  const herr_t selected = n > 0 ? H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, &offset, nullptr, &n, nullptr)
+                                : std::min(H5Sselect_none(fileSpace), H5Sselect_none(memSpace));
+  if (selected >= 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, memSpace, fileSpace, dxpl, data) >= 0) return "";
+  // MPI-IO does not hand errno back: a folder with less room than this part
+  // is taken for a full disk.
+  std::error_code ec;
+  const fs::space_info space = fs::space(fs::path(path).parent_path(), ec);
+  if (!ec && space.available < n * sizeof(double) + (std::uint64_t{1} << 20)) return writeError(path, ENOSPC);
+  return std::string("checkpoint '") + path + "': cannot write this rank's part of /solvent/" + name;
+}
+
+// Whether every rank succeeded; a rank that did not keeps its message.
+bool allSucceeded(const std::string& error) {
+  int ok = error.empty() ? 1 : 0, all = 0;
+  MPI_Allreduce(&ok, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return all == 1;
+}
+
+// The particles of the ids [first, first + count) of the whole run, from
+// every rank (MPI_Alltoallv): rank r receives the r-th block of ids, in id
+// order, whatever the decomposition held where.
+struct IdBlock {
+  std::uint64_t first = 0, count = 0;
+  std::vector<double> x, y, vx, vy;
+};
+
+IdBlock idBlock(const SolventParticles& mine, const std::vector<std::uint32_t>& ids, std::uint64_t total) {
+  const int ranks = mpi::size(), rank = mpi::rank();
+  const std::uint64_t per = (total + static_cast<std::uint64_t>(ranks) - 1) / static_cast<std::uint64_t>(ranks);
+  auto blockOf = [&](std::uint32_t id) { return static_cast<int>(id / std::max<std::uint64_t>(per, 1)); };
+  std::vector<int> sendCounts(static_cast<std::size_t>(ranks), 0), recvCounts(sendCounts.size());
+  for (const std::uint32_t id : ids) sendCounts[static_cast<std::size_t>(blockOf(id))] += 5;
+  std::vector<int> sendOffsets(sendCounts.size(), 0), recvOffsets(sendCounts.size(), 0);
+  for (std::size_t r = 1; r < sendCounts.size(); ++r) sendOffsets[r] = sendOffsets[r - 1] + sendCounts[r - 1];
+  std::vector<double> out(ids.size() * 5);
+  std::vector<int> at = sendOffsets;
+  for (std::size_t j = 0; j < ids.size(); ++j) {
+    double* f = &out[static_cast<std::size_t>(at[static_cast<std::size_t>(blockOf(ids[j]))])];
+    at[static_cast<std::size_t>(blockOf(ids[j]))] += 5;
+    f[0] = mine.x[j], f[1] = mine.y[j], f[2] = mine.vx[j], f[3] = mine.vy[j], f[4] = ids[j];
+  }
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (std::size_t r = 1; r < recvCounts.size(); ++r) recvOffsets[r] = recvOffsets[r - 1] + recvCounts[r - 1];
+  std::vector<double> in(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
+  MPI_Alltoallv(out.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, in.data(), recvCounts.data(),
+                recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  IdBlock b;
+  b.first = std::min(total, per * static_cast<std::uint64_t>(rank));
+  b.count = std::min(total, b.first + per) - b.first;
+  if (in.size() != b.count * 5)
+    throw std::runtime_error("checkpoint: rank " + std::to_string(rank) + " received " + std::to_string(in.size() / 5) +
+                             " particles for its block of " + std::to_string(b.count) + " ids");
+  for (auto* v : {&b.x, &b.y, &b.vx, &b.vy}) v->resize(b.count);
+  for (std::size_t j = 0; j < in.size(); j += 5) {
+    const std::size_t i = static_cast<std::size_t>(in[j + 4]) - b.first;
+    b.x[i] = in[j], b.y[i] = in[j + 1], b.vx[i] = in[j + 2], b.vy[i] = in[j + 3];
+  }
+  return b;
+}
+}  // namespace
+
+void Checkpoint::writeCollective(const std::string& path, const State& s, const SolventParticles& mine,
+                                 const std::vector<std::uint32_t>& ids, const NamedArrays& accumulators) {
+  silenceHdf5();
+  unsigned long long count = mine.size(), total = 0;
+  MPI_Allreduce(&count, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  const IdBlock block = idBlock(mine, ids, total);
+  const std::string tmp = path + ".tmp.mpi";
+  // 1. Rank 0 alone: the file with everything but the solvent's values, its
+  //    solvent arrays reserved (and a user block for our header).
+  if (mpi::rank() == 0) {
+    Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    if (!fcpl.ok() || H5Pset_userblock(fcpl, kHeaderBytes) < 0) fail(tmp, "cannot set up HDF5");
+    Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose);
+    if (!file.ok()) fail(tmp, std::string("cannot create: ") + std::strerror(errno));
+    SolventArrays reserved{nullptr, nullptr, nullptr, nullptr};
+    reserved.reserve = total;
+    writeContent(file, s, reserved, accumulators, tmp);
+    if (H5Fclose(file.release()) < 0) fail(tmp, "cannot write (is the disk full?)");
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  // 2. Every rank: its block of ids, contiguous in the file. After each
+  //    collective call the ranks agree on its outcome, so that they all stop
+  //    (and close the file) together or go on together.
+  {
+    Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    if (!fapl.ok() || H5Pset_fapl_mpio(fapl, MPI_COMM_WORLD, MPI_INFO_NULL) < 0) fail(tmp, "cannot set up MPI-IO");
+    Hid file(H5Fopen(tmp.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
+    Hid g(file.ok() ? H5Gopen2(file, "solvent", H5P_DEFAULT) : -1, H5Gclose);
+    std::string error = g.ok() ? "" : "checkpoint '" + tmp + "': cannot open for the ranks' writes";
+    const std::vector<double>* parts[4] = {&block.x, &block.y, &block.vx, &block.vy};
+    const char* names[4] = {"x", "y", "vx", "vy"};
+    bool ok = allSucceeded(error);
+    for (int k = 0; k < 4 && ok; ++k) {
+      error = writeShare(g, names[k], parts[k]->data(), block.count, block.first, tmp);
+      ok = allSucceeded(error);
+    }
+    g.reset();
+    const herr_t closed = file.ok() ? H5Fclose(file.release()) : 0;
+    if (ok && closed < 0) error = "checkpoint '" + tmp + "': cannot write (is the disk full?)";
+    if (!allSucceeded(error)) {
+      if (error.empty()) error = "checkpoint '" + tmp + "': another rank could not write its part";
+      throw IoError(error);
+    }
+  }
+  // 3. Rank 0: the checksum into the header, then the rename.
+  if (mpi::rank() != 0) return;
+  const std::string head = headerAfterTheFact(tmp);
+  std::FILE* f = std::fopen(tmp.c_str(), "r+b");
+  const bool ok = f && std::fwrite(head.data(), 1, head.size(), f) == head.size() && std::fflush(f) == 0 &&
+                  ::fsync(::fileno(f)) == 0;
+  const int err = errno;
+  if (f) std::fclose(f);
+  if (!ok) throw IoError(writeError(tmp, err));
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw IoError(writeError(path, errno));
+  fsyncDirectory(path);
+}
+#endif
 
 CheckpointData Checkpoint::read(const std::string& path) {
   silenceHdf5();
@@ -472,6 +675,30 @@ std::string HdfCheckpointer::write(const State& s, const NamedArrays& accumulato
   const std::string path = Checkpoint::pathFor(runDir_, s.step);
   Checkpoint::write(path, s, accumulators);
   Checkpoint::prune(runDir_);
+  return path;
+}
+
+CollectiveCheckpointer::CollectiveCheckpointer(std::string runDir, const DistributedSolvent& share)
+    : runDir_(std::move(runDir)), share_(share) {
+  if (mpi::rank() != 0) return;
+  std::error_code ec;
+  fs::create_directories(Checkpoint::folder(runDir_), ec);
+  if (ec) throw IoError("cannot create '" + Checkpoint::folder(runDir_) + "': " + ec.message());
+}
+
+std::string CollectiveCheckpointer::write(const State& s, const NamedArrays& accumulators) {
+  const std::string path = Checkpoint::pathFor(runDir_, s.step);
+#if defined(CLOGSIM_HAVE_MPI) && defined(H5_HAVE_PARALLEL)
+  State meta;
+  meta.config = s.config;
+  meta.step = s.step;
+  meta.colloids = share_.colloids();
+  Checkpoint::writeCollective(path, meta, share_.localSolvent(), share_.localIds(), accumulators);
+  if (mpi::rank() == 0) Checkpoint::prune(runDir_);
+#else
+  (void)accumulators;
+  throw IoError("checkpoint '" + path + "': this clogsim was built without MPI and parallel HDF5");
+#endif
   return path;
 }
 

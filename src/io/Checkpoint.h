@@ -62,6 +62,7 @@
 #include <string_view>
 #include <vector>
 
+#include "parallel/DistributedSolvent.h"
 #include "sim/Checkpointer.h"
 #include "sim/OutputHook.h"
 #include "sim/State.h"
@@ -101,6 +102,18 @@ class Checkpoint {
   /// when colloids are off) with /colloids/z, vz and fz.
   static void writeSlot(const std::string& path, const Config& config, std::uint64_t step,
                         const SolventParticles3& p, const Spheres& spheres, const NamedArrays& accumulators);
+  /// Under MPI, with every rank (collective): one checkpoint of the whole run
+  /// at `path`, in the layout above (the solvent in the order of its global
+  /// ids, as one process stores it), so that a restart may use any number of
+  /// ranks. Rank 0 writes the metadata, config, colloids and its
+  /// `accumulators` (`s.solvent` is not read) with the solvent arrays
+  /// reserved; the ranks swap particles so that rank r holds the r-th block
+  /// of ids (`mine`: its particles, `ids`: their global ids), and each writes
+  /// its block into /solvent through MPI-IO (parallel HDF5); rank 0 then seals
+  /// the file (checksum, header, rename). The same state gives the same bytes
+  /// on any number of ranks. Only in an MPI build.
+  static void writeCollective(const std::string& path, const State& s, const SolventParticles& mine,
+                              const std::vector<std::uint32_t>& ids, const NamedArrays& accumulators);
   /// Reads and checks a checkpoint (length, checksum, layout). Throws IoError naming the file and the problem.
   static CheckpointData read(const std::string& path);
   /// The header of a checkpoint whose HDF5 part is `hdf5Image`.
@@ -128,6 +141,23 @@ class HdfCheckpointer : public Checkpointer {
 
  private:
   std::string runDir_;
+};
+
+/// An MPI run's checkpoints: every rank calls write() at the same steps (rank
+/// 0 through its run loop, the others through theirs), and they write one
+/// file together (Checkpoint::writeCollective) from the ranks' own particles,
+/// without gathering them; rank 0 keeps the newest kKeep.
+class CollectiveCheckpointer : public Checkpointer {
+ public:
+  /// Rank 0 creates the folder (throws IoError if it cannot).
+  CollectiveCheckpointer(std::string runDir, const DistributedSolvent& share);
+  /// `s`: the step and config (its solvent and colloids are not read: they
+  /// come from the share); `accumulators`: rank 0's, empty on the others.
+  std::string write(const State& s, const NamedArrays& accumulators) override;
+
+ private:
+  std::string runDir_;
+  const DistributedSolvent& share_;
 };
 
 }  // namespace clogsim

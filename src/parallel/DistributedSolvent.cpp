@@ -44,7 +44,7 @@ void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
 
 std::int64_t outputGcd(const Config& c) {
   std::int64_t g = 0;
-  for (const std::int64_t every : {c.output.interval, c.output.sampleInterval, c.output.checkpointInterval,
+  for (const std::int64_t every : {c.output.interval, c.output.sampleInterval,
                                    c.output.vtkInterval > 0 ? c.output.vtkInterval : 0,
                                    c.output.vtkInterval > 0 ? c.output.fieldSampleInterval : 0})
     if (every > 0) g = std::gcd(g, every);
@@ -411,8 +411,9 @@ void DistributedSolvent::step(State& s) {
   clock_.lap(kSort);
   stop_ = voteStop();
   clock_.lap(kVote);
+  // (Checkpoints need no gather: the ranks write them together, io/Checkpoint.h.)
   const bool due = s.step % static_cast<std::uint64_t>(gatherEvery_) == 0 ||
-                   s.step >= static_cast<std::uint64_t>(config_.run.steps) || stop_ != 0;
+                   s.step >= static_cast<std::uint64_t>(config_.run.steps);
   if (due) {
     gather(s);
     s.colloids = colloids_;

@@ -32,7 +32,9 @@
 // global ids (their index in the initial state, or in the checkpoint) and
 // rank 0's run loop writes every file as a one-process run does. The gather
 // is O(N) per output step on rank 0: fine for the few ranks of one machine,
-// the first thing to distribute for many.
+// the first thing to distribute for many. Checkpoints are not gathered:
+// every rank writes its own particles and ids into the one file
+// (CollectiveCheckpointer, parallel HDF5).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -83,6 +85,11 @@ class DistributedSolvent : public Stepper {
   /// This rank's wall time per phase of the step, in step order: (name, seconds).
   std::vector<std::pair<std::string, double>> phaseSeconds() const override;
   const ColloidDynamics* colloidDynamics() const override { return md_.get(); }
+  /// This rank's particles (in its storage order) and their global ids, and
+  /// the colloids (the same on every rank): what a collective checkpoint writes.
+  const SolventParticles& localSolvent() const { return p_; }
+  const std::vector<std::uint32_t>& localIds() const { return id_; }
+  const Colloids& colloids() const { return colloids_; }
   /// Steps between gathers (the gcd of the output intervals).
   std::int64_t gatherInterval() const { return gatherEvery_; }
 
@@ -127,7 +134,8 @@ class DistributedSolvent : public Stepper {
 };
 
 /// The steps between outputs that read the solvent: the gcd of the config's
-/// output intervals (time series, profile samples, VTK fields, checkpoints).
+/// output intervals (time series, profile samples, VTK fields; not the
+/// checkpoints, which the ranks write together from their own particles).
 std::int64_t outputGcd(const Config& config);
 
 }  // namespace clogsim

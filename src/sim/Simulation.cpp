@@ -111,9 +111,13 @@ void Simulation::afterStep(RunSummary& sum, std::vector<double>& hookSeconds) {
     sum.hookSeconds += dt;
     sum.outputSeconds += dt;
   }
-  const std::int64_t every = state_.config.output.checkpointInterval;
-  const auto step = static_cast<std::int64_t>(state_.step);
-  if (every > 0 && step % every == 0 && step != state_.config.run.steps) checkpoint(sum);
+  if (periodicCheckpointDue(state_.config, state_.step)) checkpoint(sum);
+}
+
+bool Simulation::periodicCheckpointDue(const Config& config, std::uint64_t step) {
+  const std::int64_t every = config.output.checkpointInterval;
+  const auto s = static_cast<std::int64_t>(step);
+  return every > 0 && s % every == 0 && s != config.run.steps;
 }
 
 void Simulation::checkpoint(RunSummary& sum) {

@@ -53,6 +53,10 @@ class Simulation {
   void addHook(std::unique_ptr<OutputHook> hook);
   /// Where the run puts its checkpoints (none without one: tests, benchmarks).
   void setCheckpointer(std::unique_ptr<Checkpointer> checkpointer);
+  /// Whether the loop writes a periodic checkpoint after `step` (the last
+  /// step's is written after the loop, with those on a stop): the schedule the
+  /// other ranks of an MPI run follow too.
+  static bool periodicCheckpointDue(const Config& config, std::uint64_t step);
   /// What steps the state in run() (default: the Integrator, here). An MPI
   /// run's rank 0 sets its share of the decomposed solvent.
   void setStepper(std::unique_ptr<Stepper> stepper) { stepper_ = std::move(stepper); }

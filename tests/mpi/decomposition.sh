@@ -5,11 +5,14 @@
 #      and no sort; the run folders hold the same bytes (the timing summary
 #      aside); a periodic box likewise; and the sticky colloid system (discs
 #      that deposit on the walls) likewise;
-#   2. a 2-rank run continued on 3 ranks equals the straight run;
+#   2. a 2-rank run continued on 3 ranks equals the straight run (also from a
+#      checkpoint at a step where no output gathers the particles: the ranks
+#      write checkpoints together, parallel HDF5);
 #   3. faults: SIGTERM to mpirun stops every rank with a checkpoint that
 #      continues the run exactly; SIGKILL of one rank leaves the last
 #      checkpoint whole and the run restartable; an error on one rank stops
-#      the job with its message (no hang).
+#      the job with its message (no hang); a full disk under a checkpoint
+#      ends the job with the full-disk message and leaves the last one whole.
 # Usage: tests/mpi/decomposition.sh CLOGSIM MPIRUN WORKDIR
 set -euo pipefail
 clogsim=$1 mpirun=$2 work=$3
@@ -89,6 +92,17 @@ d=$(digest half/run/checkpoints/checkpoint_000000000300.h5)
 echo "2 ranks to step 150, then 3 ranks to 300: $d"
 [ "$d" = "$ref" ] || fail "the continued run ends in $d, the straight run in $ref"
 cmp -s np2/run/timeseries.csv half/run/timeseries.csv || fail "the continued run's time series differs"
+# Checkpoints are written by the ranks together, not from a gather: one at
+# step 75 (no output gathers there: the gcd of the output intervals is 10)
+# continues exactly too, on 3 ranks, and trims the newer checkpoint of step 120.
+mkdir -p q && (cd q && timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set run.steps=120 \
+  --set output.checkpoint_interval=75 -o run)
+(cd q && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart run/checkpoints/checkpoint_000000000075.h5 \
+  --set run.steps=300 --set output.checkpoint_interval=150)
+d=$(digest q/run/checkpoints/checkpoint_000000000300.h5)
+echo "2 ranks to step 120, checkpoint at 75, then 3 ranks from 75 to 300: $d"
+[ "$d" = "$ref" ] || fail "the run continued from step 75 ends in $d, the straight run in $ref"
+cmp -s np2/run/timeseries.csv q/run/timeseries.csv || fail "the run continued from step 75 has another time series"
 mkdir -p chalf && (cd chalf && timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${sticky[@]}" --set run.steps=150 -o run)
 (cd chalf && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart run --set run.steps=300)
 d=$(digest chalf/run/checkpoints/checkpoint_000000000300.h5)
@@ -142,4 +156,22 @@ CLOGSIM_FAIL_AT=1:40 timeout 60 "${mpi[@]}" -x CLOGSIM_FAIL_AT -np 3 "$clogsim" 
 grep -q "clogsim: error (rank 1 of 3): failure injected by CLOGSIM_FAIL_AT=1:40 at step 40" failing.err ||
   { cat failing.err >&2; fail "the error's message is missing"; }
 echo "rank 1 failed at step 40: job ended with exit $rc and the message"
+echo "== 3d. a full disk under the ranks' checkpoint"
+# A 1 MB tmpfs (root only; skipped with a note where it cannot be mounted):
+# the third checkpoint of a 16 x 36 box (370 kB each) does not fit. The job must end with
+# the full-disk message and exit 3, and leave the first checkpoint whole.
+mkdir -p full
+if mount -t tmpfs -o size=1M tmpfs full 2>/dev/null; then
+  trap 'umount "$work/full" 2>/dev/null || true' EXIT
+  rc=0
+  timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set output.checkpoint_interval=50 \
+    --set output.vtk_interval=0 --set solvent.density=20 -o full/run 2> full.err || rc=$?
+  grep -q "No space left on device (the disk is full" full.err && [ "$rc" = 3 ] ||
+    { cat full.err >&2; fail "a full disk: exit $rc without the full-disk message"; }
+  "$clogsim" inspect full/run > full.inspect || { cat full.inspect >&2; fail "the checkpoint before the full disk is damaged"; }
+  echo "full disk: exit 3 with the message; the checkpoint of step $(sed -n 's/^step: //p' full.inspect) is whole"
+  umount full
+else
+  echo "full disk: not checked (tmpfs cannot be mounted here)"
+fi
 echo "decomposition.sh: all checks passed"
