@@ -110,7 +110,7 @@ TEST_CASE("The decomposed solvent on one rank steps bitwise as the integrator wi
   Config sorted = c;
   sorted.solvent.sortInterval = 7;  // the stepper sorts its share (ids along) and gathers in id order
   State whole = makeInitialState(sorted);
-  DistributedSolvent share(sorted, whole);
+  DistributedSolvent share(sorted, &whole);
   CHECK(share.gatherInterval() == 10);
   for (int i = 0; i < 40; ++i) share.step(whole);
   REQUIRE(whole.step == serial.step);
@@ -122,7 +122,7 @@ TEST_CASE("The decomposed solvent on one rank steps bitwise as the integrator wi
 TEST_CASE("The decomposed solvent refuses floating sums", "[mpi][config]") {
   Config c = wallConfig(false);
   const State s = makeInitialState(c);
-  CHECK_THROWS_WITH(DistributedSolvent(c, s), Catch::Contains("solvent.exact_sums"));
+  CHECK_THROWS_WITH(DistributedSolvent(c, &s), Catch::Contains("solvent.exact_sums"));
 }
 
 TEST_CASE("The decomposed solvent with colloids on one rank steps bitwise as the integrator", "[mpi][colloids]") {
@@ -144,7 +144,7 @@ TEST_CASE("The decomposed solvent with colloids on one rank steps bitwise as the
   Config sorted = c;
   sorted.solvent.sortInterval = 7;
   State whole = makeInitialState(sorted);
-  DistributedSolvent share(sorted, whole);
+  DistributedSolvent share(sorted, &whole);
   for (int i = 0; i < 40; ++i) share.step(whole);
   CHECK(digestHex(stateDigest(whole.step, whole.solvent, whole.colloids)) ==
         digestHex(stateDigest(serial.step, serial.solvent, serial.colloids)));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <thread>
 
@@ -93,7 +94,7 @@ Config checkedNewRun(const RunOptions& o, std::string& dir) {
   return config;
 }
 
-void requireMpiSupport(const Config& c, const RunOptions& o);
+void checkMpiRun(const RunOptions& o, Config& config);
 
 // clogsim run --check: the checks of a run (or of a restart), then what it would hold; nothing is written.
 // Under mpirun also the checks of the decomposition, printed once (rank 0).
@@ -109,11 +110,7 @@ int checkOnly(const RunOptions& o) {
     config = r.config;
     dir = r.runDir;
   }
-  if (mpi::active()) {
-    config.solvent.exactSums = true;
-    requireMpiSupport(config, o);
-    DistributedSolvent::checkDecomposition(config, mpi::size());
-  }
+  if (mpi::active()) checkMpiRun(o, config);
   const MemoryEstimate m = estimateMemory(config);
   const std::uint64_t available = availableMemoryBytes();
   std::printf("config ok: %zu solvent particles, %zu discs, about %s of memory (%s available); would write %s\n",
@@ -328,40 +325,46 @@ int exitCodeOf(const std::exception_ptr& e) {
   }
 }
 
-// The checks of an MPI run, on every rank; no rank goes on (and writes)
-// before all passed. A failure is reported by the lowest rank that met it,
-// and every rank exits with its code.
+// How an MPI run starts. No rank goes on (and writes) before all passed
+// its checks; a failure is reported by the lowest rank that met it, and
+// every rank exits with its code. A new run's config is read and checked on
+// every rank. A restart's checkpoint is read by rank 0 alone, which sends
+// the others its config and run folder here, and their particles and the
+// colloids when the decomposition is set up (DistributedSolvent): no other
+// rank reads the checkpoint or holds the whole state.
 struct MpiRunStart {
   std::string dir;
   std::optional<Restart> restart;
   Config config;
 };
 
-void checkMpiRun(const RunOptions& o, MpiRunStart& start) {
-  std::string& dir = start.dir;
-  std::optional<Restart>& restart = start.restart;
-  Config& config = start.config;
-  dir = o.output;
+void readMpiRun(const RunOptions& o, MpiRunStart& start) {
+  start.dir = o.output;
   if (o.restart.empty()) {
-    config = checkedNewRun(o, dir);
-  } else {
-    restart.emplace(openRestart(o.restart, [&](Config& c) { applyOptions(c, o.common); }));
-    dir = restartFolder(dir, *restart);
-    config = restart->config;
-    if (restart->state.step >= static_cast<std::uint64_t>(config.run.steps))
-      throw ConfigError("the checkpoint is at step " + std::to_string(restart->state.step) + " and run.steps = " +
-                        std::to_string(config.run.steps) + ": nothing to continue; raise it with --set run.steps=N");
+    start.config = checkedNewRun(o, start.dir);
+    return;
   }
+  if (mpi::rank() != 0) return;
+  Restart& r = start.restart.emplace(openRestart(o.restart, [&](Config& c) { applyOptions(c, o.common); }));
+  start.dir = restartFolder(start.dir, r);
+  start.config = r.config;
+  if (r.state.step >= static_cast<std::uint64_t>(start.config.run.steps))
+    throw ConfigError("the checkpoint is at step " + std::to_string(r.state.step) + " and run.steps = " +
+                      std::to_string(start.config.run.steps) + ": nothing to continue; raise it with --set run.steps=N");
+}
+
+void checkMpiRun(const RunOptions& o, Config& config) {
   config.solvent.exactSums = true;  // sums independent of the decomposition
   requireMpiSupport(config, o);
   DistributedSolvent::checkDecomposition(config, mpi::size());
 }
 
-int mpiRun(const RunOptions& o) {
-  MpiRunStart start;
+// Runs `check` on every rank. If it failed on any, the lowest such rank
+// rethrows its error (printed once) and the others get its exit code.
+std::optional<int> onEveryRank(const std::function<void()>& check) {
   std::exception_ptr failure;
   try {
-    checkMpiRun(o, start);
+    check();
   } catch (...) {
     failure = std::current_exception();
   }
@@ -371,6 +374,38 @@ int mpiRun(const RunOptions& o) {
     mpi::setReporter(true);
     std::rethrow_exception(failure);
   }
+  return std::nullopt;
+}
+
+// The loop of the ranks other than 0: the run loop's schedule of steps and
+// checkpoints (Simulation::run), which rank 0 follows with the outputs.
+int followRun(const Config& config, const std::string& dir) {
+  DistributedSolvent share(config, nullptr);
+  State local;
+  local.config = config;
+  local.step = share.startStep();
+  CollectiveCheckpointer checkpoints(dir, share);  // the ranks write checkpoints together
+  while (local.step < static_cast<std::uint64_t>(config.run.steps)) {
+    share.step(local);
+    if (Simulation::periodicCheckpointDue(config, local.step)) checkpoints.write(local, {});
+    if (share.stopSignal()) break;
+  }
+  checkpoints.write(local, {});
+  if (share.stopSignal()) return exit_code::signalled(share.stopSignal());
+  mpi::peakMemory();
+  return exit_code::kOk;
+}
+
+int mpiRun(const RunOptions& o) {
+  MpiRunStart start;
+  if (const auto code = onEveryRank([&] { readMpiRun(o, start); })) return *code;
+  if (!o.restart.empty()) {  // the others take the config and folder rank 0 read
+    std::string toml = mpi::rank() == 0 ? toToml(start.config) : "";
+    mpi::broadcastBytes(toml);
+    mpi::broadcastBytes(start.dir);
+    if (mpi::rank() != 0) loadConfigText(start.config, toml, "the checkpoint's config (from rank 0)");
+  }
+  if (const auto code = onEveryRank([&] { checkMpiRun(o, start.config); })) return *code;
   std::string& dir = start.dir;
   std::optional<Restart>& restart = start.restart;
   const Config& config = start.config;
@@ -378,24 +413,7 @@ int mpiRun(const RunOptions& o) {
   const int threads = configureThreads(threadsPerRank(config), false);
   // From here an error on one rank ends them all (main.cpp).
   mpi::setRunning(true);
-  if (mpi::rank() != 0) {
-    State whole = restart ? std::move(restart->state) : makeInitialState(config);
-    State local;
-    local.config = config;
-    local.step = whole.step;
-    DistributedSolvent share(config, whole);
-    whole = State{};
-    // The run loop's schedule of steps and checkpoints (Simulation::run), which
-    // rank 0 follows with the outputs: the checkpoints are written together.
-    CollectiveCheckpointer checkpoints(dir, share);
-    while (local.step < static_cast<std::uint64_t>(config.run.steps)) {
-      share.step(local);
-      if (Simulation::periodicCheckpointDue(config, local.step)) checkpoints.write(local, {});
-      if (share.stopSignal()) break;
-    }
-    checkpoints.write(local, {});
-    return share.stopSignal() ? exit_code::signalled(share.stopSignal()) : exit_code::kOk;
-  }
+  if (mpi::rank() != 0) return followRun(config, dir);
   std::unique_ptr<Simulation> sim;
   if (restart) {
     restart->config = config;
@@ -404,7 +422,7 @@ int mpiRun(const RunOptions& o) {
   } else {
     sim = newRun(config, dir);
   }
-  auto share = std::make_unique<DistributedSolvent>(config, sim->state());
+  auto share = std::make_unique<DistributedSolvent>(config, &sim->state());
   const DistributedSolvent& view = *share;
   sim->setStepper(std::move(share));
   addOutputs(*sim, dir, o.catalystScripts);
@@ -416,9 +434,12 @@ int mpiRun(const RunOptions& o) {
                  static_cast<unsigned long long>(sim->state().step), s.lastCheckpoint.c_str(), dir.c_str());
     return exit_code::signalled(s.stoppedBySignal);
   }
+  const auto [memory0, memoryOthers] = mpi::peakMemory();
   if (!o.quiet) {
     printResult(*sim, s, dir);
     printExchanges(view, threads);
+    std::printf("MPI: peak memory: rank 0 %.0f MB (it holds the whole state for the outputs), the other ranks at most "
+                "%.0f MB\n", static_cast<double>(memory0) / 1e6, static_cast<double>(memoryOthers) / 1e6);
   }
   return exit_code::kOk;
 }

@@ -51,7 +51,7 @@ std::int64_t outputGcd(const Config& c) {
   return g > 0 ? g : 1;
 }
 
-DistributedSolvent::DistributedSolvent(const Config& config, const State& whole)
+DistributedSolvent::DistributedSolvent(const Config& config, const State* whole)
     : config_(config),
       g_(bodyForce(config)),
       channel_(config.box),
@@ -60,28 +60,72 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State& whole)
       slabs_(config.box.ly, mpi::size()),
       rank_(mpi::rank()),
       size_(mpi::size()),
-      total_(whole.solvent.size()),
+      total_(0),
       gatherEvery_(outputGcd(config)) {
   checkDecomposition(config, size_);
   halo_ = size_ > 1 ? haloRows(config) : 0;
-  if (total_ > 0xffffffffULL) throw ConfigError("an MPI run holds at most 2^32 - 1 solvent particles");
-  // This rank keeps the particles whose unshifted row is in its slab: after
-  // the first streaming they are at most one slab away from their owner.
-  const SolventParticles& w = whole.solvent;
-  const int b = slabs_.begin(rank_), e = slabs_.end(rank_);
-  for (std::size_t i = 0; i < total_; ++i) {
-    const int row = std::min(static_cast<int>(w.y[i]), config.box.ly - 1);
-    if (row < b || row >= e) continue;
-    p_.x.push_back(w.x[i]);
-    p_.y.push_back(w.y[i]);
-    p_.vx.push_back(w.vx[i]);
-    p_.vy.push_back(w.vy[i]);
-    id_.push_back(static_cast<std::uint32_t>(i));
-  }
+  if (rank_ == 0 && !whole) throw std::logic_error("DistributedSolvent: rank 0 needs the run's whole state");
+  scatterSolvent(whole ? &whole->solvent : nullptr);
   p_.cell.resize(p_.size());
+  std::string step = whole ? std::to_string(whole->step) : "";
+  mpi::broadcastBytes(step);
+  startStep_ = std::stoull(step);
   if (config.colloids.enabled()) {  // replicated: every rank holds every colloid and runs the same MD
     md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
-    colloids_ = whole.colloids;
+    if (whole) colloids_ = whole->colloids;
+    Colloids& c = colloids_;
+    for (auto* a : {&c.x, &c.y, &c.vx, &c.vy, &c.fx, &c.fy, &c.mass, &c.radius}) mpi::broadcastArray(*a);
+    mpi::broadcastArray(c.state);
+    mpi::broadcastArray(c.id);
+    mpi::broadcastArray(c.attachStep);
+  }
+}
+
+void DistributedSolvent::scatterSolvent(const SolventParticles* whole) {
+  // Rank 0 sends each rank the particles whose unshifted row is in its slab
+  // (after the first streaming they are at most one slab away from their
+  // owner), in id order: no other rank ever holds the whole solvent.
+  std::vector<double> out;
+  std::vector<int> counts(static_cast<std::size_t>(size_), 0), offsets(counts.size(), 0);
+  if (whole) {
+    total_ = whole->size();
+    if (total_ > 0xffffffffULL || (size_ > 1 && total_ * kFields > 0x7fffffffULL))
+      throw ConfigError("an MPI run starts at most " + std::to_string(0x7fffffffULL / kFields) +
+                        " solvent particles (the counts of its scatter from rank 0), this one " + std::to_string(total_));
+    std::vector<std::vector<std::uint32_t>> slab(counts.size());
+    for (std::size_t i = 0; i < total_; ++i)
+      slab[static_cast<std::size_t>(slabs_.ownerOfRow(std::min(static_cast<int>(whole->y[i]), config_.box.ly - 1)))]
+          .push_back(static_cast<std::uint32_t>(i));
+    out.reserve(total_ * kFields);
+    for (std::size_t r = 0; r < slab.size(); ++r) {
+      offsets[r] = static_cast<int>(out.size());
+      for (const std::uint32_t i : slab[r])
+        out.insert(out.end(), {whole->x[i], whole->y[i], whole->vx[i], whole->vy[i], static_cast<double>(i)});
+      counts[r] = static_cast<int>(out.size()) - offsets[r];
+    }
+  }
+  std::vector<double> in;
+  if (size_ == 1) {
+    in.swap(out);
+  } else {
+#ifdef CLOGSIM_HAVE_MPI
+    unsigned long long total = total_;
+    MPI_Bcast(&total, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+    total_ = total;
+    int mine = 0;
+    MPI_Scatter(counts.data(), 1, MPI_INT, &mine, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    in.resize(static_cast<std::size_t>(mine));
+    MPI_Scatterv(out.data(), counts.data(), offsets.data(), MPI_DOUBLE, in.data(), mine, MPI_DOUBLE, 0,
+                 MPI_COMM_WORLD);
+#endif
+  }
+  const std::size_t n = in.size() / kFields;
+  p_.resize(n);
+  id_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double* f = &in[j * kFields];
+    p_.x[j] = f[0], p_.y[j] = f[1], p_.vx[j] = f[2], p_.vy[j] = f[3];
+    id_[j] = static_cast<std::uint32_t>(f[4]);
   }
 }
 

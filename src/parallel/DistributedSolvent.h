@@ -2,7 +2,8 @@
 // One MPI rank's share of a 2-D capillary (walls or not, colloids or not),
 // its solvent decomposed in slabs along y (SlabDecomposition.h); the
 // colloids are replicated: every rank holds all of them and runs the same
-// MD. A step, on every rank:
+// MD. At the start rank 0, which alone holds the run's whole state (built or
+// read from a checkpoint), scatters the slabs' particles. A step, on every rank:
 //   1. stream its particles (bounce-back, body force), as on one process,
 //      and bin those that stay into exact cell sums (SrdCollision) in the
 //      same pass;
@@ -63,10 +64,14 @@ struct ExchangeCounts {
 
 class DistributedSolvent : public Stepper {
  public:
-  /// `whole`: the run's whole state at its start (initial or restored), the
-  /// same on every rank; this rank keeps its slab's particles. Throws
-  /// ConfigError if the decomposition cannot hold (slabs too thin).
-  DistributedSolvent(const Config& config, const State& whole);
+  /// `whole`: the run's whole state at its start (initial or restored), on
+  /// rank 0 only (null on the others): rank 0 scatters the slabs' particles
+  /// and broadcasts the step and the colloids, so that no other rank holds
+  /// (or builds, or reads) the whole solvent. Collective. Throws ConfigError
+  /// if the decomposition cannot hold (slabs too thin).
+  DistributedSolvent(const Config& config, const State* whole);
+  /// The step the run starts from (rank 0's state's).
+  std::uint64_t startStep() const { return startStep_; }
 
   /// One step of this rank's share; on the steps an output needs it, rank 0's
   /// `s.solvent` receives every particle (other ranks' `s` only counts steps).
@@ -98,6 +103,7 @@ class DistributedSolvent : public Stepper {
   std::pair<std::uint32_t, std::uint32_t> ownedCells() const;
   /// Appends particle i (x, y, vx, vy, id) to a message.
   void pack(std::size_t i, std::vector<double>& out) const;
+  void scatterSolvent(const SolventParticles* whole);
   void streamAndBin(const GridShift& shift);
   void colloidMd(std::uint64_t step);
   std::vector<double> allGather(const std::vector<double>& mine) const;
@@ -118,6 +124,7 @@ class DistributedSolvent : public Stepper {
   SolventParticles p_;
   std::vector<std::uint32_t> id_;
   std::size_t total_;
+  std::uint64_t startStep_ = 0;
   std::int64_t gatherEvery_;
   int stop_ = 0;
   ExchangeCounts counts_;  ///< messages, bytes, migrants (the seconds come from clock_)

@@ -1,5 +1,8 @@
 #include "parallel/MpiWorld.h"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <thread>
 
@@ -95,6 +98,35 @@ int firstFailingRank(bool failed) {
   }
 #endif
   return first < size() ? first : -1;
+}
+
+void broadcastBytes(std::string& bytes) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (!started) return;
+  long long n = static_cast<long long>(bytes.size());
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+  bytes.resize(static_cast<std::size_t>(n));
+  constexpr long long kPiece = 1LL << 30;  // MPI counts are ints
+  for (long long at = 0; at < n; at += kPiece)
+    MPI_Bcast(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_BYTE, 0, MPI_COMM_WORLD);
+#else
+  (void)bytes;
+#endif
+}
+
+std::pair<long long, long long> peakMemory() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const long long mine = static_cast<long long>(u.ru_maxrss) * 1024;  // ru_maxrss is in KiB
+  long long first = mine, others = 0;
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) {
+    const long long other = rank() == 0 ? 0 : mine;
+    MPI_Allreduce(&other, &others, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Bcast(&first, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+  }
+#endif
+  return {first, others};
 }
 
 int broadcast(int value, int root) {

@@ -5,7 +5,10 @@
 // started alone it never touches MPI and is the one-process program, even in
 // a build with MPI. A build without MPI (CLOGSIM_MPI=OFF, or no MPI found)
 // always sees one rank.
+#include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace clogsim::mpi {
 
@@ -36,6 +39,19 @@ bool running();
 int firstFailingRank(bool failed);
 /// `value` of rank `root`, on every rank.
 int broadcast(int value, int root);
+/// Rank 0's bytes (a string, or an array of trivially copyable values), on
+/// every rank: what the others need of the state rank 0 read.
+void broadcastBytes(std::string& bytes);
+template <class T>
+void broadcastArray(std::vector<T>& v) {
+  std::string bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  broadcastBytes(bytes);
+  v.resize(bytes.size() / sizeof(T));
+  std::memcpy(v.data(), bytes.data(), bytes.size());
+}
+/// Peak resident memory so far (bytes): rank 0's, and the largest of the
+/// other ranks' (0 on one rank); collective.
+std::pair<long long, long long> peakMemory();
 /// Whether this rank prints the error it met (rank 0, or the rank chosen by
 /// firstFailingRank), so that a job prints each error once.
 void setReporter(bool reporter);

@@ -109,6 +109,19 @@ d=$(digest chalf/run/checkpoints/checkpoint_000000000300.h5)
 echo "colloids, 2 ranks to step 150, then 3 ranks to 300: $d"
 [ "$d" = "$cref" ] || fail "the continued colloid run ends in $d, the straight run in $cref"
 
+echo "== restarts refused: one line from rank 0 (which alone reads the checkpoint), the folder untouched"
+cp -r half/run damaged
+for f in damaged/checkpoints/*.h5; do printf 'XXXX' | dd of="$f" bs=1 seek=4096 conv=notrunc status=none; done
+cp -r damaged damaged.before
+for bad in "--restart damaged --set run.steps=600" "--restart half/run --set run.steps=600 --set box.lx=20"; do
+  rc=0
+  timeout 60 "${mpi[@]}" -np 3 "$clogsim" run -q $bad 2> refused.err || rc=$?
+  lines=$(grep -c "clogsim: error" refused.err || true)
+  echo "$bad: exit $rc, $(grep "clogsim: error" refused.err | head -1)"
+  [ "$rc" != 0 ] && [ "$rc" != 124 ] && [ "$lines" = 1 ] || { cat refused.err >&2; fail "$bad: exit $rc, $lines error lines"; }
+done
+diff -r damaged damaged.before > /dev/null || fail "a refused restart changed its run folder"
+
 echo "== 3a. SIGTERM to mpirun"
 long=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.body_force=0.002
       --set run.steps=100000000 --set output.checkpoint_interval=1000000)
