@@ -64,6 +64,7 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State* whole)
       gatherEvery_(outputGcd(config)) {
   checkDecomposition(config, size_);
   halo_ = size_ > 1 ? haloRows(config) : 0;
+  if (size_ > 1) collision_.keepRows(slabs_.begin(rank_), slabs_.end(rank_), halo_);  // the slab's cells only
   if (rank_ == 0 && !whole) throw std::logic_error("DistributedSolvent: rank 0 needs the run's whole state");
   scatterSolvent(whole ? &whole->solvent : nullptr);
   p_.cell.resize(p_.size());

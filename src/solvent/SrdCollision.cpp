@@ -20,35 +20,42 @@ SrdCollision::SrdCollision(const Channel& channel, const SolventParams& params)
   const double alpha = units::degToRad(params.alphaDeg);
   cosA_ = std::cos(alpha);
   sinA_ = std::sin(alpha);
-  for (auto& s : slots_) s.assign(cells_.cellCount(), Slot{{0, 0, 0, 0}});
   exact_ = params.exactSums;
-  if (exact_)
-    for (auto& s : exactSlots_) s.assign(cells_.cellCount(), ExactSums{{0, 0, 0, 0}});
+  keepRows(0, cells_.rows(), 0);
   wallRef_.assign(static_cast<std::size_t>(2 * cells_.rows()), WallReference{});
 }
 
-void SrdCollision::computeWallReferences() {
+void SrdCollision::keepRows(int rowBegin, int rowEnd, int halo) {
+  const int rows = cells_.rows();
+  keptRows_ = std::min(rows, rowEnd - rowBegin + 2 * halo);
+  firstRow_ = rowBegin - halo;  // each slab has at least halo rows, so the slab's rows do not wrap
+  base_ = static_cast<std::ptrdiff_t>(firstRow_) * cells_.columns();
+  for (auto& s : slots_) s.assign(keptCells(), Slot{{0, 0, 0, 0}});
+  for (auto& s : exactSlots_) s.assign(exact_ ? keptCells() : 0, ExactSums{{0, 0, 0, 0}});
+}
+
+void SrdCollision::computeWallReferences(int rowBegin, int rowEnd) {
   const int rows = cells_.rows(), ncx = cells_.columns();
   const int w = mirrorRowsUsed(params_.wallMirrorRows, rows);
   for (int wall = 0; wall < 2; ++wall) {
     const int column = cells_.columnOfWall(wall);
-    for (int row = 0; row < rows; ++row) {
+    for (int row = rowBegin; row < rowEnd; ++row) {
       double n = 0, px = 0, py = 0;
       for (int d = -w; d <= w; ++d) {
         if (d == 0) continue;  // not the cell itself: no feedback on its own particles
         const int r = ((row + d) % rows + rows) % rows;
         const std::size_t c = static_cast<std::size_t>(r) * ncx + column;
         if (exact_) {
-          const Slot t = cellTotals(c);
+          const Slot t = cellTotals(wrapped(c));
           n += t.w[kN];
           px += t.w[kPx];
           py += t.w[kPy];
           continue;
         }
         for (const auto& chunk : slots_) {
-          n += chunk[c].w[kN];
-          px += chunk[c].w[kPx];
-          py += chunk[c].w[kPy];
+          n += chunk[wrapped(c)].w[kN];
+          px += chunk[wrapped(c)].w[kPx];
+          py += chunk[wrapped(c)].w[kPy];
         }
       }
       wallRef_[2 * row + wall] = n > 0 ? WallReference{px / n, py / n, n} : WallReference{};
@@ -56,8 +63,8 @@ void SrdCollision::computeWallReferences() {
   }
 }
 
-SrdCollision::Slot SrdCollision::cellTotals(std::size_t c) const {
-  const ExactSums t = exactSums(c);
+SrdCollision::Slot SrdCollision::cellTotals(std::size_t s) const {
+  const ExactSums t = storedSums(s);
   return Slot{{static_cast<double>(t.w[kN]), static_cast<double>(t.w[kPx]) / kFixedUnit,
                static_cast<double>(t.w[kPy]) / kFixedUnit, static_cast<double>(t.w[kV2]) / kFixedUnit}};
 }
@@ -85,21 +92,21 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step, int 
 #pragma omp single
     {
       const Clock::time_point t0 = Clock::now();
-      computeWallReferences();  // before any tile zeroes its sums (implicit barrier)
+      computeWallReferences(rowBegin, rowEnd < 0 ? cells_.rows() : rowEnd);  // before any tile zeroes its sums
       virtualSeconds_ += secondsSince(t0);
     }
   }
   const bool timing = omp_get_thread_num() == 0;
 #pragma omp for schedule(static)
   for (std::ptrdiff_t tile = 0; tile < tiles; ++tile) {
-    const std::ptrdiff_t c0 = cellBegin + tile * kTile;
+    const std::ptrdiff_t c0 = cellBegin + tile * kTile, s0 = c0 - base_;  // global cell, and where it is kept
     const int len = static_cast<int>(std::min<std::ptrdiff_t>(kTile, cellBegin + ncell - c0));
     alignas(64) std::uint32_t words[kWords][kTile];
     alignas(64) double n[kTile], px[kTile], py[kTile], v2[kTile];
     alignas(64) double vn[kTile], vpx[kTile], vpy[kTile];  // virtual particles: count, momentum
     for (int j = 0; j < len && exact_; ++j) {  // exact sums: read back, and zeroed for the next step
-      const Slot t = cellTotals(static_cast<std::size_t>(c0 + j));
-      for (auto& chunk : exactSlots_) chunk[static_cast<std::size_t>(c0 + j)] = ExactSums{{0, 0, 0, 0}};
+      const Slot t = cellTotals(static_cast<std::size_t>(s0 + j));
+      for (auto& chunk : exactSlots_) chunk[static_cast<std::size_t>(s0 + j)] = ExactSums{{0, 0, 0, 0}};
       n[j] = t.w[kN];
       px[j] = t.w[kPx];
       py[j] = t.w[kPy];
@@ -107,9 +114,9 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step, int 
       vn[j] = vpx[j] = vpy[j] = 0.0;
     }
     for (int j = 0; j < len && !exact_; ++j) {
-      Slot t = slots_[0][c0 + j];
+      Slot t = slots_[0][s0 + j];
       for (int k = 1; k < kChunks; ++k) {
-        Slot& o = slots_[k][c0 + j];
+        Slot& o = slots_[k][s0 + j];
         for (int w = 0; w < 4; ++w) t.w[w] += o.w[w];
         o = Slot{{0, 0, 0, 0}};  // ready for the next step (chunk 0's slot: endCollision)
       }
@@ -180,7 +187,7 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step, int 
         }
       }
       const double sign = (words[0][j] & 1u) ? 1.0 : -1.0;
-      Slot& r = slots_[0][c0 + j];  // its sums were read above
+      Slot& r = slots_[0][s0 + j];  // its sums were read above
       r.w[kUx] = ux[j];
       r.w[kUy] = uy[j];
       r.w[kCos] = scale[j] * cosA_;
@@ -195,7 +202,7 @@ void SrdCollision::endCollision(int rowBegin, int rowEnd) {
                              : static_cast<std::ptrdiff_t>(rowEnd) * cells_.columns();
   Slot* r = slots_[0].data();
 #pragma omp for schedule(static)
-  for (std::ptrdiff_t c = c0; c < c1; ++c) r[c] = Slot{{0, 0, 0, 0}};
+  for (std::ptrdiff_t c = c0; c < c1; ++c) r[c - base_] = Slot{{0, 0, 0, 0}};
 }
 
 }  // namespace clogsim

@@ -83,10 +83,10 @@ class SrdCollision {
     p.cell[i] = c;
     const double vx = p.vx[i], vy = p.vy[i];
     if (exact_) {
-      addExact(exactSlots_[k][c], vx, vy);
+      addExact(exactSlots_[k][at(c)], vx, vy);
       return;
     }
-    Slot& a = slots_[k][c];
+    Slot& a = slots_[k][at(c)];
     a.w[kN] += 1.0;
     a.w[kPx] += vx;
     a.w[kPy] += vy;
@@ -119,6 +119,7 @@ class SrdCollision {
       // The fixed-point values in sub-blocks, in a loop the compiler
       // vectorises, then the integer sums in particle order.
       ExactSums* exact = exactSlots_[k].data();
+      const std::ptrdiff_t base = base_;
       constexpr std::size_t kSub = 256;
       alignas(64) std::int64_t fx[kSub], fy[kSub], f2[kSub];
       alignas(64) std::uint8_t slow[kSub];
@@ -135,10 +136,10 @@ class SrdCollision {
           const std::size_t i = s0 + j;
           if (skip && skip[i - b]) continue;
           if (slow[j]) {
-            addExact(exact[cell[i]], vxs[i], vys[i]);
+            addExact(exact[cell[i] - base], vxs[i], vys[i]);
             continue;
           }
-          ExactSums& a = exact[cell[i]];
+          ExactSums& a = exact[cell[i] - base];
           a.w[kN] += 1;
           a.w[kPx] += fx[j];
           a.w[kPy] += fy[j];
@@ -148,9 +149,10 @@ class SrdCollision {
       return;
     }
     Slot* sums = slots_[k].data();
+    const std::ptrdiff_t base = base_;
     for (std::size_t i = b; i < e; ++i) {
       if (skip && skip[i - b]) continue;
-      Slot& a = sums[cell[i]];
+      Slot& a = sums[cell[i] - base];
       const double vx = vxs[i], vy = vys[i];
       a.w[kN] += 1.0;
       a.w[kPx] += vx;
@@ -158,6 +160,11 @@ class SrdCollision {
       a.w[kV2] += vx * vx + vy * vy;
     }
   }
+  /// Keeps the cells of the rows [rowBegin - halo, rowEnd + halo) only
+  /// (periodic in y): an MPI rank's slab, which it bins and collides, and
+  /// the halo rows its mirror wall fill reads (setExactSums). Call before
+  /// the first step; the default keeps every row.
+  void keepRows(int rowBegin, int rowEnd, int halo);
   /// Turns the sums into one rotation per cell, kept in chunk 0's slot, and
   /// zeroes the other chunks' sums (call inside a parallel region). Only the
   /// rows [rowBegin, rowEnd) of the shifted grid (an MPI rank's; rowEnd < 0:
@@ -166,7 +173,7 @@ class SrdCollision {
   /// Applies the cell rotation to particle i (between computeRotations()
   /// and endCollision()).
   void rotate(SolventParticles& p, std::size_t i) const {
-    const Slot& r = slots_[0][p.cell[i]];
+    const Slot& r = slots_[0][at(p.cell[i])];
     const double dx = p.vx[i] - r.w[kUx], dy = p.vy[i] - r.w[kUy];
     p.vx[i] = r.w[kUx] + r.w[kCos] * dx - r.w[kSin] * dy;
     p.vy[i] = r.w[kUy] + r.w[kSin] * dx + r.w[kCos] * dy;
@@ -179,16 +186,14 @@ class SrdCollision {
   bool exact() const { return exact_; }
   /// Cell c's exact sums over every chunk (after binning).
   ExactSums exactSums(std::size_t c) const {
-    ExactSums t{{0, 0, 0, 0}};
-    for (const auto& chunk : exactSlots_)
-      for (int w = 0; w < 4; ++w) t.w[w] += chunk[c].w[w];
-    return t;
+    return storedSums(wrapped(c));
   }
   /// Sets cell c's sums (a cell this rank does not collide: another rank's,
   /// read by the mirror wall fill); clear them with setExactSums(c, {}).
   void setExactSums(std::size_t c, const ExactSums& sums) {
-    for (auto& chunk : exactSlots_) chunk[c] = ExactSums{{0, 0, 0, 0}};
-    exactSlots_[0][c] = sums;
+    const std::size_t s = wrapped(c);
+    for (auto& chunk : exactSlots_) chunk[s] = ExactSums{{0, 0, 0, 0}};
+    exactSlots_[0][s] = sums;
   }
 
   /// Wall time spent on the virtual wall particles (the mirror references
@@ -200,7 +205,7 @@ class SrdCollision {
   /// Bytes held per cell.
   static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(Slot); }
   std::size_t bytes() const {
-    return cells_.cellCount() * (bytesPerCell() + (exact_ ? kChunks * sizeof(ExactSums) : 0));
+    return keptCells() * (bytesPerCell() + (exact_ ? kChunks * sizeof(ExactSums) : 0));
   }
 
  private:
@@ -216,6 +221,21 @@ class SrdCollision {
   CellList cells_;  // the shifted grid's side of the cell list
   SolventParams params_;
   double cosA_, sinA_;
+  // The cells kept (keepRows): the rows [firstRow_, firstRow_ + keptRows_)
+  // of the shifted grid, wrapped in y; a kept cell c of a row that does not
+  // wrap is stored at c - base_ (base_ = firstRow_ * columns, 0 by default).
+  int firstRow_ = 0, keptRows_ = 0;
+  std::ptrdiff_t base_ = 0;
+  std::size_t keptCells() const { return static_cast<std::size_t>(keptRows_) * cells_.columns(); }
+  /// Where cell c of a binned particle (a row of the slab) is stored.
+  std::size_t at(std::uint32_t c) const { return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) - base_); }
+  /// Where any kept cell c is stored (rows past the periodic edge too).
+  std::size_t wrapped(std::size_t c) const {
+    const int ncx = cells_.columns(), rows = cells_.rows();
+    const int row = static_cast<int>(c / static_cast<std::size_t>(ncx)), column = static_cast<int>(c % ncx);
+    const int local = ((row - firstRow_) % rows + rows) % rows;
+    return static_cast<std::size_t>(local) * ncx + column;
+  }
   std::vector<Slot> slots_[kChunks];
   bool exact_ = false;
   std::vector<ExactSums> exactSlots_[kChunks];  // exact sums while binning (empty without)
@@ -227,11 +247,19 @@ class SrdCollision {
     a.w[kPy] += fast ? fastFixed(vy) : toFixed(vy);
     a.w[kV2] += fast ? fastFixed(v2) : toFixed(v2);
   }
-  /// Cell c's totals over the chunks, as doubles (count, momentum / m, sum of v^2).
-  Slot cellTotals(std::size_t c) const;
+  /// The exact sums over the chunks of the cell stored at s.
+  ExactSums storedSums(std::size_t s) const {
+    ExactSums t{{0, 0, 0, 0}};
+    for (const auto& chunk : exactSlots_)
+      for (int w = 0; w < 4; ++w) t.w[w] += chunk[s].w[w];
+    return t;
+  }
+  /// The totals over the chunks of the cell stored at s, as doubles (count,
+  /// momentum / m, sum of v^2).
+  Slot cellTotals(std::size_t s) const;
   // Mirror wall fill: reference fluid of the wall cells of each row, index
   // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
-  void computeWallReferences();
+  void computeWallReferences(int rowBegin, int rowEnd);
   std::vector<WallReference> wallRef_;
   double virtualSeconds_ = 0.0;
 };
