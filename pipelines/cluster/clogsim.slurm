@@ -24,7 +24,9 @@ out=${CLOGSIM_OUT:-out/$(basename "$config" .toml)-$SLURM_JOB_ID}
 # --signal above: Slurm sends SIGTERM 5 minutes before the time limit; srun
 # passes it to every rank, which write one checkpoint and stop. Continue with
 #   sbatch pipelines/cluster/clogsim.slurm "$config" --restart "$out"
-# (the restart may use another number of nodes or ranks).
+# (the restart may use another number of nodes or ranks). The run folder
+# must be on a file system every node sees: the ranks write each checkpoint
+# into it together (MPI-IO).
 if [[ " $* " == *" --restart "* ]]; then
   srun --cpu-bind=cores build/clogsim run "$@" &
 else

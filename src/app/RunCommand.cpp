@@ -282,9 +282,6 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
 void requireMpiSupport(const Config& c, const RunOptions& o) {
   if (c.box.threeD())
     throw ConfigError("an MPI run of a 3-D slot (box.lz > 0) is not built yet; run it without mpirun");
-  if (c.run.stopWhenSettled)
-    throw ConfigError("run.stop_when_settled: an MPI run cannot stop when settled yet; set it to false or run without "
-                      "mpirun");
   if (c.output.frameInterval > 0)
     throw ConfigError("output.frame_interval: an MPI run draws no frames yet; set it to 0 and render the run folder "
                       "afterwards");
@@ -385,13 +382,16 @@ int followRun(const Config& config, const std::string& dir) {
   local.config = config;
   local.step = share.startStep();
   CollectiveCheckpointer checkpoints(dir, share);  // the ranks write checkpoints together
+  int signal = 0;
   while (local.step < static_cast<std::uint64_t>(config.run.steps)) {
     share.step(local);
     if (Simulation::periodicCheckpointDue(config, local.step)) checkpoints.write(local, {});
-    if (share.stopSignal()) break;
+    const Stepper::StopVote vote = share.voteStop(false);  // rank 0's outputs decide whether it settled
+    if (vote.signal) signal = vote.signal;
+    if (vote.signal || vote.settled) break;
   }
   checkpoints.write(local, {});
-  if (share.stopSignal()) return exit_code::signalled(share.stopSignal());
+  if (signal) return exit_code::signalled(signal);
   mpi::peakMemory();
   return exit_code::kOk;
 }

@@ -372,12 +372,14 @@ void DistributedSolvent::collide(std::uint64_t step) {
   for (std::size_t c : haloCells_) collision_.setExactSums(c, SrdCollision::ExactSums{{0, 0, 0, 0}});
 }
 
-int DistributedSolvent::voteStop() {
-  int mine = StopSignal::received(), all = mine;
+Stepper::StopVote DistributedSolvent::voteStop(bool settled) {
+  clock_.start();
+  int mine[2] = {StopSignal::received(), settled ? 1 : 0}, all[2] = {mine[0], mine[1]};
 #ifdef CLOGSIM_HAVE_MPI
-  if (size_ > 1) MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (size_ > 1) MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
 #endif
-  return all;
+  clock_.lap(kVote);
+  return {all[0], all[1] != 0};
 }
 
 void DistributedSolvent::gather(State& s) {
@@ -454,8 +456,6 @@ void DistributedSolvent::step(State& s) {
   const int every = config_.solvent.sortInterval;
   if (every > 0 && s.step % static_cast<std::uint64_t>(every) == 0) cells_.sort(p_, &id_);
   clock_.lap(kSort);
-  stop_ = voteStop();
-  clock_.lap(kVote);
   // (Checkpoints need no gather: the ranks write them together, io/Checkpoint.h.)
   const bool due = s.step % static_cast<std::uint64_t>(gatherEvery_) == 0 ||
                    s.step >= static_cast<std::uint64_t>(config_.run.steps);

@@ -23,6 +23,8 @@
 //      same reference velocities as one process would;
 //   5. rotate per cell (random numbers keyed by the global cell) and sort
 //      the particles locally every sort_interval steps.
+// After the step's outputs the ranks vote whether to stop (voteStop: a
+// signal on any rank, or rank 0's outputs settled).
 // Because the sums are exact and every per-particle operation is the same
 // arithmetic wherever the particle is, the state after N steps is bitwise
 // the same on any number of ranks (and threads), and equals a one-process
@@ -76,7 +78,8 @@ class DistributedSolvent : public Stepper {
   /// One step of this rank's share; on the steps an output needs it, rank 0's
   /// `s.solvent` receives every particle (other ranks' `s` only counts steps).
   void step(State& s) override;
-  int stopSignal() override { return stop_; }
+  /// The vote of every rank (MPI_Allreduce): rank 0's outputs may settle.
+  StopVote voteStop(bool settled) override;
 
   /// Throws ConfigError when `config` cannot be decomposed over `ranks`.
   static void checkDecomposition(const Config& config, int ranks);
@@ -111,7 +114,6 @@ class DistributedSolvent : public Stepper {
   void exchangeWallHalo();
   void collide(std::uint64_t step);
   void gather(State& s);
-  int voteStop();
 
   Config config_;
   double g_;
@@ -126,7 +128,6 @@ class DistributedSolvent : public Stepper {
   std::size_t total_;
   std::uint64_t startStep_ = 0;
   std::int64_t gatherEvery_;
-  int stop_ = 0;
   ExchangeCounts counts_;  ///< messages, bytes, migrants (the seconds come from clock_)
   std::vector<std::size_t> haloCells_;  ///< cells set from the neighbours this step
   std::vector<std::uint32_t> leaving_[SrdCollision::kChunks];  ///< this step's leavers, per chunk, ascending

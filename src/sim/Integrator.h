@@ -40,7 +40,7 @@ class Integrator : public Stepper {
   /// Advances the state by one collision interval.
   void step(State& state) override;
   /// One process: the signal it received, if any.
-  int stopSignal() override { return StopSignal::received(); }
+  StopVote voteStop(bool settled) override { return {StopSignal::received(), settled}; }
 
   /// The random grid shift of a given step (zero when switched off).
   GridShift gridShift(std::uint64_t step) const;

@@ -58,10 +58,15 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
     stepper().step(state_);
     afterStep(sum, hookSeconds);
     progress.update(static_cast<std::int64_t>(state_.step - startStep));
-    if ((sum.stoppedBySignal = stepper().stopSignal())) break;
+    std::string settled;
     for (const auto& h : hooks_)
-      if (sum.settled.empty()) sum.settled = h->stopReason();
-    if (!sum.settled.empty()) break;
+      if (settled.empty()) settled = h->stopReason();
+    const Stepper::StopVote vote = stepper().voteStop(!settled.empty());
+    if ((sum.stoppedBySignal = vote.signal)) break;
+    if (vote.settled) {
+      sum.settled = settled;
+      break;
+    }
   }
   checkpoint(sum);  // the last one: a finished run can be extended (--restart, larger run.steps)
   progress.finish();

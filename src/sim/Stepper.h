@@ -17,8 +17,15 @@ class Stepper {
   virtual ~Stepper() = default;
   /// Advances `s` by one step (s.step + 1).
   virtual void step(State& s) = 0;
-  /// The signal on which every process of the run agrees to stop now, else 0.
-  virtual int stopSignal() = 0;
+  /// Whether the run stops after this step, agreed by every process of it
+  /// (called once per step, after the outputs): the signal any process
+  /// received (0: none), and whether the outputs of any settled (`settled`:
+  /// this process's say so; run.stop_when_settled).
+  struct StopVote {
+    int signal = 0;
+    bool settled = false;
+  };
+  virtual StopVote voteStop(bool settled) = 0;
   /// Wall time per phase of the step, in step order: (name, seconds).
   virtual std::vector<std::pair<std::string, double>> phaseSeconds() const = 0;
   /// The colloid MD (its counters for the summary), or null.

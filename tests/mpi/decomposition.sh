@@ -5,6 +5,7 @@
 #      and no sort; the run folders hold the same bytes (the timing summary
 #      aside); a periodic box likewise; and the sticky colloid system (discs
 #      that deposit on the walls) likewise;
+#      a run that stops when settled stops at the same step on 1-3 ranks;
 #   2. a 2-rank run continued on 3 ranks equals the straight run (also from a
 #      checkpoint at a step where no output gathers the particles: the ranks
 #      write checkpoints together, parallel HDF5);
@@ -75,8 +76,23 @@ echo "one process: $cref, $deposited disc(s) deposited at the end"
 [ "${deposited:-0}" -ge 1 ] || fail "no disc deposited: the colloid check would not see the sticky wall"
 on_ranks c "$cref" "timeseries.csv coverage.csv" "${sticky[@]}"
 
+echo "== 1c. run.stop_when_settled: every rank stops at the step one process stops at"
+settle=(-q --set box.lx=8 --set box.ly=24 --set colloids.count=2 --set colloids.wall='"sticky"'
+        --set solvent.body_force=0.002 --set run.steps=20000 --set output.vtk_interval=0 --set output.interval=100
+        --set run.stop_when_settled=true --set run.settle_window=500 --set run.settle_tolerance=0.5)
+mkdir -p ss && (cd ss && "$clogsim" run "${settle[@]}" "${exact[@]}" -o run)
+sstep=$(sed -n 's/^stopped at step \([0-9]*\) of 20000: settled.*/\1/p' ss/run/summary.txt)
+[ -n "$sstep" ] || { cat ss/run/summary.txt >&2; fail "the one-process run did not settle: the check would not see a stop"; }
+for n in 2 3; do
+  mkdir -p ss$n && (cd ss$n && timeout 120 "${mpi[@]}" -np $n "$clogsim" run "${settle[@]}" -o run)
+  grep -q "^stopped at step $sstep of 20000: settled" ss$n/run/summary.txt ||
+    { cat ss$n/run/summary.txt >&2; fail "$n ranks did not settle at step $sstep"; }
+  [ "$(digest ss$n/run)" = "$(digest ss/run)" ] || fail "$n ranks settled in another state than one process"
+done
+echo "settled at step $sstep on 1, 2 and 3 ranks, in state $(digest ss/run)"
+
 echo "== bad input: one line, a non-zero exit, nothing written"
-for bad in "--set colloids.count=4 --set run.stop_when_settled=true" "--set box.ly=6" "--set box.lz=8"; do
+for bad in "--set output.frame_interval=100" "--set box.ly=6" "--set box.lz=8"; do
   rc=0
   timeout 60 "${mpi[@]}" -np 4 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)
