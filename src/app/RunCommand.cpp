@@ -282,9 +282,6 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
 void requireMpiSupport(const Config& c, const RunOptions& o) {
   if (c.box.threeD())
     throw ConfigError("an MPI run of a 3-D slot (box.lz > 0) is not built yet; run it without mpirun");
-  if (c.output.frameInterval > 0)
-    throw ConfigError("output.frame_interval: an MPI run draws no frames yet; set it to 0 and render the run folder "
-                      "afterwards");
   if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take an MPI run yet");
 }
 

@@ -44,9 +44,11 @@ void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
 
 std::int64_t outputGcd(const Config& c) {
   std::int64_t g = 0;
+  const bool fields = c.output.vtkInterval > 0 || c.output.frameInterval > 0;  // the VTK fields or the frames' flow
   for (const std::int64_t every : {c.output.interval, c.output.sampleInterval,
                                    c.output.vtkInterval > 0 ? c.output.vtkInterval : 0,
-                                   c.output.vtkInterval > 0 ? c.output.fieldSampleInterval : 0})
+                                   c.output.frameInterval > 0 ? c.output.frameInterval : 0,
+                                   fields ? c.output.fieldSampleInterval : 0})
     if (every > 0) g = std::gcd(g, every);
   return g > 0 ? g : 1;
 }

@@ -142,8 +142,9 @@ class DistributedSolvent : public Stepper {
 };
 
 /// The steps between outputs that read the solvent: the gcd of the config's
-/// output intervals (time series, profile samples, VTK fields; not the
-/// checkpoints, which the ranks write together from their own particles).
+/// output intervals (time series, profile samples, VTK fields, in-run
+/// frames; not the checkpoints, which the ranks write together from their
+/// own particles).
 std::int64_t outputGcd(const Config& config);
 
 }  // namespace clogsim

@@ -5,7 +5,8 @@
 #      and no sort; the run folders hold the same bytes (the timing summary
 #      aside); a periodic box likewise; and the sticky colloid system (discs
 #      that deposit on the walls) likewise;
-#      a run that stops when settled stops at the same step on 1-3 ranks;
+#      in-run frames are the same images on 1 and 2 ranks; a run that stops
+#      when settled stops at the same step on 1-3 ranks;
 #   2. a 2-rank run continued on 3 ranks equals the straight run (also from a
 #      checkpoint at a step where no output gathers the particles: the ranks
 #      write checkpoints together, parallel HDF5);
@@ -17,6 +18,7 @@
 # Usage: tests/mpi/decomposition.sh CLOGSIM MPIRUN WORKDIR
 set -euo pipefail
 clogsim=$1 mpirun=$2 work=$3
+catalyst_script=$(cd "$(dirname "$0")/../.." && pwd)/pipelines/catalyst/view.py
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 mpi=("$mpirun" --allow-run-as-root --oversubscribe)
 exec < /dev/null  # mpirun forwards its standard input to rank 0: none here
@@ -76,7 +78,14 @@ echo "one process: $cref, $deposited disc(s) deposited at the end"
 [ "${deposited:-0}" -ge 1 ] || fail "no disc deposited: the colloid check would not see the sticky wall"
 on_ranks c "$cref" "timeseries.csv coverage.csv" "${sticky[@]}"
 
-echo "== 1c. run.stop_when_settled: every rank stops at the step one process stops at"
+echo "== 1c. in-run frames: the same images on 1 and 2 ranks"
+mkdir -p f1 f2
+(cd f1 && "${mpi[@]}" -np 1 "$clogsim" run "${base[@]}" --set output.frame_interval=100 -o run)
+(cd f2 && timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set output.frame_interval=100 -o run)
+[ "$(ls f2/run/frames_*/*.png | wc -l)" -ge 3 ] || fail "the 2-rank run drew no frames"
+same_folder f1/run f2/run
+
+echo "== 1d. run.stop_when_settled: every rank stops at the step one process stops at"
 settle=(-q --set box.lx=8 --set box.ly=24 --set colloids.count=2 --set colloids.wall='"sticky"'
         --set solvent.body_force=0.002 --set run.steps=20000 --set output.vtk_interval=0 --set output.interval=100
         --set run.stop_when_settled=true --set run.settle_window=500 --set run.settle_tolerance=0.5)
@@ -92,7 +101,7 @@ done
 echo "settled at step $sstep on 1, 2 and 3 ranks, in state $(digest ss/run)"
 
 echo "== bad input: one line, a non-zero exit, nothing written"
-for bad in "--set output.frame_interval=100" "--set box.ly=6" "--set box.lz=8"; do
+for bad in "--catalyst $catalyst_script" "--set box.ly=6" "--set box.lz=8"; do
   rc=0
   timeout 60 "${mpi[@]}" -np 4 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)
