@@ -121,6 +121,24 @@ if(CLOGSIM_HAVE_CATALYST)
   set_tests_properties(catalyst_extracts_restart PROPERTIES FIXTURES_SETUP catalyst_extracts
                        FIXTURES_REQUIRED catalyst_extracts_half)
   set_tests_properties(catalyst_extracts_match_series PROPERTIES FIXTURES_REQUIRED catalyst_extracts)
+  # The same script in an MPI run of 2 ranks: Catalyst on rank 0, on the
+  # gathered state (MPI_COMM_SELF); the extracts again match the series.
+  if(CLOGSIM_HAVE_MPI AND CLOGSIM_MPIEXEC)
+    set(CLOGSIM_CATALYST_MPI_RUN ${CMAKE_CURRENT_BINARY_DIR}/catalyst-mpi-run)
+    add_test(NAME mpi_catalyst_extracts
+             COMMAND ${CLOGSIM_CATALYST_ENV} ${CLOGSIM_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+                     $<TARGET_FILE:clogsim> run -q --catalyst ${CMAKE_SOURCE_DIR}/pipelines/catalyst/extracts.py
+                     --set box.lx=10 --set box.ly=60 --set colloids.count=16 --set colloids.insert_gap=0.05
+                     --set run.seed=3 --set solvent.body_force=0.001 --set output.vtk_interval=50
+                     --set output.field_sample_interval=10 --set output.catalyst_interval=50
+                     --set run.steps=180 --overwrite -o ${CLOGSIM_CATALYST_MPI_RUN})
+    add_test(NAME mpi_catalyst_extracts_match_series
+             COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
+                     ${CMAKE_SOURCE_DIR}/pipelines/catalyst/check_extracts.py ${CLOGSIM_CATALYST_MPI_RUN}
+                     --steps 100 --absent 50,150 --need-contour)
+    set_tests_properties(mpi_catalyst_extracts PROPERTIES FIXTURES_SETUP catalyst_mpi TIMEOUT 300 RUN_SERIAL TRUE)
+    set_tests_properties(mpi_catalyst_extracts_match_series PROPERTIES FIXTURES_REQUIRED catalyst_mpi)
+  endif()
 else()
   message(STATUS "tests: the Catalyst tests are skipped (this build has no ParaView Catalyst)")
   add_test(NAME catalyst_skipped

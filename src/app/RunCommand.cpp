@@ -94,7 +94,7 @@ Config checkedNewRun(const RunOptions& o, std::string& dir) {
   return config;
 }
 
-void checkMpiRun(const RunOptions& o, Config& config);
+void checkMpiRun(Config& config);
 
 // clogsim run --check: the checks of a run (or of a restart), then what it would hold; nothing is written.
 // Under mpirun also the checks of the decomposition, printed once (rank 0).
@@ -110,7 +110,7 @@ int checkOnly(const RunOptions& o) {
     config = r.config;
     dir = r.runDir;
   }
-  if (mpi::active()) checkMpiRun(o, config);
+  if (mpi::active()) checkMpiRun(config);
   const MemoryEstimate m = estimateMemory(config);
   const std::uint64_t available = availableMemoryBytes();
   std::printf("config ok: %zu solvent particles, %zu discs, about %s of memory (%s available); would write %s\n",
@@ -279,10 +279,9 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
 // What an MPI run takes in this version: the 2-D capillary, with or
 // without walls and colloids, driven or not. The rest is refused before
 // anything is written.
-void requireMpiSupport(const Config& c, const RunOptions& o) {
+void requireMpiSupport(const Config& c) {
   if (c.box.threeD())
     throw ConfigError("an MPI run of a 3-D slot (box.lz > 0) is not built yet; run it without mpirun");
-  if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take an MPI run yet");
 }
 
 // Threads per rank: run.threads, or else the machine's cores shared by the ranks on it.
@@ -347,9 +346,9 @@ void readMpiRun(const RunOptions& o, MpiRunStart& start) {
                       std::to_string(start.config.run.steps) + ": nothing to continue; raise it with --set run.steps=N");
 }
 
-void checkMpiRun(const RunOptions& o, Config& config) {
+void checkMpiRun(Config& config) {
   config.solvent.exactSums = true;  // sums independent of the decomposition
-  requireMpiSupport(config, o);
+  requireMpiSupport(config);
   DistributedSolvent::checkDecomposition(config, mpi::size());
 }
 
@@ -373,8 +372,8 @@ std::optional<int> onEveryRank(const std::function<void()>& check) {
 
 // The loop of the ranks other than 0: the run loop's schedule of steps and
 // checkpoints (Simulation::run), which rank 0 follows with the outputs.
-int followRun(const Config& config, const std::string& dir) {
-  DistributedSolvent share(config, nullptr);
+int followRun(const Config& config, const std::string& dir, bool catalyst) {
+  DistributedSolvent share(config, nullptr, catalyst);
   State local;
   local.config = config;
   local.step = share.startStep();
@@ -402,7 +401,7 @@ int mpiRun(const RunOptions& o) {
     mpi::broadcastBytes(start.dir);
     if (mpi::rank() != 0) loadConfigText(start.config, toml, "the checkpoint's config (from rank 0)");
   }
-  if (const auto code = onEveryRank([&] { checkMpiRun(o, start.config); })) return *code;
+  if (const auto code = onEveryRank([&] { checkMpiRun(start.config); })) return *code;
   std::string& dir = start.dir;
   std::optional<Restart>& restart = start.restart;
   const Config& config = start.config;
@@ -410,7 +409,7 @@ int mpiRun(const RunOptions& o) {
   const int threads = configureThreads(threadsPerRank(config), false);
   // From here an error on one rank ends them all (main.cpp).
   mpi::setRunning(true);
-  if (mpi::rank() != 0) return followRun(config, dir);
+  if (mpi::rank() != 0) return followRun(config, dir, !o.catalystScripts.empty());
   std::unique_ptr<Simulation> sim;
   if (restart) {
     restart->config = config;
@@ -419,7 +418,7 @@ int mpiRun(const RunOptions& o) {
   } else {
     sim = newRun(config, dir);
   }
-  auto share = std::make_unique<DistributedSolvent>(config, &sim->state());
+  auto share = std::make_unique<DistributedSolvent>(config, &sim->state(), !o.catalystScripts.empty());
   const DistributedSolvent& view = *share;
   sim->setStepper(std::move(share));
   addOutputs(*sim, dir, o.catalystScripts);

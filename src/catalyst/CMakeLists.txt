@@ -54,6 +54,12 @@ if(_catalyst_found)
     ParaView::Catalyst ParaView::PythonCatalyst VTK::CommonCore VTK::CommonDataModel VTK::PythonInterpreter
     -Wl,--no-as-needed Python3::Python)
   set_target_properties(clogsim_catalyst_paraview PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  # Under mpirun Catalyst runs on rank 0 alone (the gathered state): it is
+  # given MPI_COMM_SELF, or ParaView would wait for the other ranks.
+  if(CLOGSIM_HAVE_MPI AND TARGET VTK::ParallelMPI)
+    target_link_libraries(clogsim_catalyst_paraview PRIVATE VTK::ParallelMPI MPI::MPI_C)
+    target_compile_definitions(clogsim_catalyst_paraview PRIVATE CLOGSIM_CATALYST_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  endif()
   # clogsim's side: the hook and the channels, without ParaView.
   add_library(clogsim_catalyst STATIC CatalystHook.cpp CatalystChannels.cpp)
   target_compile_definitions(clogsim_catalyst

@@ -16,6 +16,10 @@
 #include <vtkDataObject.h>
 #include <vtkPythonInterpreter.h>
 #include <vtkSmartPointer.h>
+#ifdef CLOGSIM_CATALYST_MPI
+#include <mpi.h>
+#include <vtkMPI.h>
+#endif
 
 #include <chrono>
 #include <exception>
@@ -28,6 +32,22 @@
 
 namespace clogsim::catalyst {
 namespace {
+// Starts a Catalyst processor. Under mpirun only rank 0 runs the outputs (on
+// the state gathered for them), so Catalyst gets MPI_COMM_SELF: with the
+// default, MPI_COMM_WORLD, ParaView would wait for ranks that never come.
+bool initialize(vtkCPProcessor& processor, const std::string& runDir) {
+#ifdef CLOGSIM_CATALYST_MPI
+  int mpiStarted = 0;
+  MPI_Initialized(&mpiStarted);
+  if (mpiStarted) {
+    static MPI_Comm self = MPI_COMM_SELF;
+    vtkMPICommunicatorOpaqueComm comm(&self);
+    return processor.Initialize(comm, runDir.c_str()) != 0;
+  }
+#endif
+  return processor.Initialize(runDir.c_str()) != 0;
+}
+
 
 using Clock = std::chrono::steady_clock;
 
@@ -207,9 +227,7 @@ std::string ParaViewBackend::start(const BackendStart& st) {
     for (Script& sc : scripts_) {
       log_.clear();
       sc.processor = vtkSmartPointer<vtkCPProcessor>::New();
-      // Catalyst runs on every rank: with MPI it would be given the run's
-      // communicator (Initialize(comm, dir)); today ParaView starts its own.
-      if (!sc.processor->Initialize(st.runDir.c_str())) return failure(sc, "", "ParaView Catalyst did not start");
+      if (!initialize(*sc.processor, st.runDir)) return failure(sc, "", "ParaView Catalyst did not start");
     }
   }
   const double paraviewSeconds = since(t0);

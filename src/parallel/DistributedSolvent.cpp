@@ -42,18 +42,20 @@ void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
                       ": use fewer ranks or a longer box");
 }
 
-std::int64_t outputGcd(const Config& c) {
+std::int64_t outputGcd(const Config& c, bool catalyst) {
   std::int64_t g = 0;
-  const bool fields = c.output.vtkInterval > 0 || c.output.frameInterval > 0;  // the VTK fields or the frames' flow
+  // The field averages feed the VTK fields, the frames' flow view and Catalyst's fields channel.
+  const bool fields = c.output.vtkInterval > 0 || c.output.frameInterval > 0 || catalyst;
   for (const std::int64_t every : {c.output.interval, c.output.sampleInterval,
                                    c.output.vtkInterval > 0 ? c.output.vtkInterval : 0,
                                    c.output.frameInterval > 0 ? c.output.frameInterval : 0,
+                                   catalyst ? c.output.catalystInterval : 0,
                                    fields ? c.output.fieldSampleInterval : 0})
     if (every > 0) g = std::gcd(g, every);
   return g > 0 ? g : 1;
 }
 
-DistributedSolvent::DistributedSolvent(const Config& config, const State* whole)
+DistributedSolvent::DistributedSolvent(const Config& config, const State* whole, bool catalyst)
     : config_(config),
       g_(bodyForce(config)),
       channel_(config.box),
@@ -63,7 +65,7 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State* whole)
       rank_(mpi::rank()),
       size_(mpi::size()),
       total_(0),
-      gatherEvery_(outputGcd(config)) {
+      gatherEvery_(outputGcd(config, catalyst)) {
   checkDecomposition(config, size_);
   halo_ = size_ > 1 ? haloRows(config) : 0;
   if (size_ > 1) collision_.keepRows(slabs_.begin(rank_), slabs_.end(rank_), halo_);  // the slab's cells only

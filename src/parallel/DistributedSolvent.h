@@ -71,7 +71,8 @@ class DistributedSolvent : public Stepper {
   /// and broadcasts the step and the colloids, so that no other rank holds
   /// (or builds, or reads) the whole solvent. Collective. Throws ConfigError
   /// if the decomposition cannot hold (slabs too thin).
-  DistributedSolvent(const Config& config, const State* whole);
+  /// `catalyst`: rank 0 runs Catalyst scripts (their steps join the gathers).
+  DistributedSolvent(const Config& config, const State* whole, bool catalyst = false);
   /// The step the run starts from (rank 0's state's).
   std::uint64_t startStep() const { return startStep_; }
 
@@ -143,8 +144,8 @@ class DistributedSolvent : public Stepper {
 
 /// The steps between outputs that read the solvent: the gcd of the config's
 /// output intervals (time series, profile samples, VTK fields, in-run
-/// frames; not the checkpoints, which the ranks write together from their
-/// own particles).
-std::int64_t outputGcd(const Config& config);
+/// frames, Catalyst's when `catalyst`; not the checkpoints, which the ranks
+/// write together from their own particles).
+std::int64_t outputGcd(const Config& config, bool catalyst = false);
 
 }  // namespace clogsim

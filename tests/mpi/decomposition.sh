@@ -18,7 +18,6 @@
 # Usage: tests/mpi/decomposition.sh CLOGSIM MPIRUN WORKDIR
 set -euo pipefail
 clogsim=$1 mpirun=$2 work=$3
-catalyst_script=$(cd "$(dirname "$0")/../.." && pwd)/pipelines/catalyst/view.py
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 mpi=("$mpirun" --allow-run-as-root --oversubscribe)
 exec < /dev/null  # mpirun forwards its standard input to rank 0: none here
@@ -101,7 +100,7 @@ done
 echo "settled at step $sstep on 1, 2 and 3 ranks, in state $(digest ss/run)"
 
 echo "== bad input: one line, a non-zero exit, nothing written"
-for bad in "--catalyst $catalyst_script" "--set box.ly=6" "--set box.lz=8"; do
+for bad in "--set solvent.density=-1" "--set box.ly=6" "--set box.lz=8"; do
   rc=0
   timeout 60 "${mpi[@]}" -np 4 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)
