@@ -44,18 +44,18 @@ void SrdCollision::computeWallReferences(int rowBegin, int rowEnd) {
       for (int d = -w; d <= w; ++d) {
         if (d == 0) continue;  // not the cell itself: no feedback on its own particles
         const int r = ((row + d) % rows + rows) % rows;
-        const std::size_t c = static_cast<std::size_t>(r) * ncx + column;
+        const std::size_t s = storedRow(r) * ncx + column;  // where cell (r, column) is kept
         if (exact_) {
-          const Slot t = cellTotals(wrapped(c));
+          const Slot t = cellTotals(s);
           n += t.w[kN];
           px += t.w[kPx];
           py += t.w[kPy];
           continue;
         }
         for (const auto& chunk : slots_) {
-          n += chunk[wrapped(c)].w[kN];
-          px += chunk[wrapped(c)].w[kPx];
-          py += chunk[wrapped(c)].w[kPy];
+          n += chunk[s].w[kN];
+          px += chunk[s].w[kPx];
+          py += chunk[s].w[kPy];
         }
       }
       wallRef_[2 * row + wall] = n > 0 ? WallReference{px / n, py / n, n} : WallReference{};

@@ -231,10 +231,16 @@ class SrdCollision {
   std::size_t at(std::uint32_t c) const { return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) - base_); }
   /// Where any kept cell c is stored (rows past the periodic edge too).
   std::size_t wrapped(std::size_t c) const {
-    const int ncx = cells_.columns(), rows = cells_.rows();
-    const int row = static_cast<int>(c / static_cast<std::size_t>(ncx)), column = static_cast<int>(c % ncx);
-    const int local = ((row - firstRow_) % rows + rows) % rows;
-    return static_cast<std::size_t>(local) * ncx + column;
+    const auto ncx = static_cast<std::size_t>(cells_.columns());
+    const std::size_t row = c / ncx;
+    return storedRow(static_cast<int>(row)) * ncx + (c - row * ncx);
+  }
+  /// Where row `row` (in [0, rows)) of the kept rows starts, in cells / columns.
+  std::size_t storedRow(int row) const {
+    int local = row - firstRow_;  // firstRow_ lies in (-rows, rows)
+    if (local < 0) local += cells_.rows();
+    if (local >= cells_.rows()) local -= cells_.rows();
+    return static_cast<std::size_t>(local);
   }
   std::vector<Slot> slots_[kChunks];
   bool exact_ = false;
