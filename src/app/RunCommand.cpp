@@ -434,8 +434,9 @@ int mpiRun(const RunOptions& o) {
   if (!o.quiet) {
     printResult(*sim, s, dir);
     printExchanges(view, threads);
-    std::printf("MPI: peak memory: rank 0 %.0f MB (it holds the whole state for the outputs), the other ranks at most "
-                "%.0f MB\n", static_cast<double>(memory0) / 1e6, static_cast<double>(memoryOthers) / 1e6);
+    std::printf("MPI: peak memory: rank 0 %.0f MB (it holds the whole state for the outputs)", static_cast<double>(memory0) / 1e6);
+    if (mpi::size() > 1) std::printf(", the other ranks at most %.0f MB", static_cast<double>(memoryOthers) / 1e6);
+    std::printf("\n");
   }
   return exit_code::kOk;
 }
