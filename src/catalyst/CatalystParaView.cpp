@@ -48,7 +48,6 @@ bool initialize(vtkCPProcessor& processor, const std::string& runDir) {
   return processor.Initialize(runDir.c_str()) != 0;
 }
 
-
 using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }

@@ -15,6 +15,7 @@
 
 #include "core/Files.h"
 #include "core/StopSignal.h"
+#include "parallel/DistributedSolvent.h"
 #include "parallel/MpiWorld.h"
 
 #ifdef CLOGSIM_HAVE_MPI
@@ -58,9 +59,9 @@ class Hid {
 // The library prints its error stack to stderr by default; we report one line instead.
 void silenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw IoError("checkpoint '" + path + "': " + what);
-}
+std::string problem(const std::string& path, const std::string& what) { return "checkpoint '" + path + "': " + what; }
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw IoError(problem(path, what)); }
 
 void writeStringAttr(hid_t obj, const char* name, const std::string& value, const std::string& path) {
   Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -485,7 +486,7 @@ std::string writeShare(hid_t group, const char* name, const double* data, hsize_
   Hid memSpace(H5Screate_simple(1, &n, nullptr), H5Sclose);
   Hid dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
   if (!fileSpace.ok() || !memSpace.ok() || !dxpl.ok() || H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE) < 0)
-    return std::string("checkpoint '") + path + "': cannot open dataset /solvent/" + name;
+    return problem(path, std::string("cannot open dataset /solvent/") + name);
   const herr_t selected = n > 0 ? H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, &offset, nullptr, &n, nullptr)
                                 : std::min(H5Sselect_none(fileSpace), H5Sselect_none(memSpace));
   if (selected >= 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, memSpace, fileSpace, dxpl, data) >= 0) return "";
@@ -494,7 +495,7 @@ std::string writeShare(hid_t group, const char* name, const double* data, hsize_
   std::error_code ec;
   const fs::space_info space = fs::space(fs::path(path).parent_path(), ec);
   if (!ec && space.available < n * sizeof(double) + (std::uint64_t{1} << 20)) return writeError(path, ENOSPC);
-  return std::string("checkpoint '") + path + "': cannot write this rank's part of /solvent/" + name;
+  return problem(path, std::string("cannot write this rank's part of /solvent/") + name);
 }
 
 // Whether every rank succeeded; a rank that did not keeps its message.
@@ -504,55 +505,11 @@ bool allSucceeded(const std::string& error) {
   return all == 1;
 }
 
-// The particles of the ids [first, first + count) of the whole run, from
-// every rank (MPI_Alltoallv): rank r receives the r-th block of ids, in id
-// order, whatever the decomposition held where.
-struct IdBlock {
-  std::uint64_t first = 0, count = 0;
-  std::vector<double> x, y, vx, vy;
-};
-
-IdBlock idBlock(const SolventParticles& mine, const std::vector<std::uint32_t>& ids, std::uint64_t total) {
-  const int ranks = mpi::size(), rank = mpi::rank();
-  const std::uint64_t per = (total + static_cast<std::uint64_t>(ranks) - 1) / static_cast<std::uint64_t>(ranks);
-  auto blockOf = [&](std::uint32_t id) { return static_cast<int>(id / std::max<std::uint64_t>(per, 1)); };
-  std::vector<int> sendCounts(static_cast<std::size_t>(ranks), 0), recvCounts(sendCounts.size());
-  for (const std::uint32_t id : ids) sendCounts[static_cast<std::size_t>(blockOf(id))] += 5;
-  std::vector<int> sendOffsets(sendCounts.size(), 0), recvOffsets(sendCounts.size(), 0);
-  for (std::size_t r = 1; r < sendCounts.size(); ++r) sendOffsets[r] = sendOffsets[r - 1] + sendCounts[r - 1];
-  std::vector<double> out(ids.size() * 5);
-  std::vector<int> at = sendOffsets;
-  for (std::size_t j = 0; j < ids.size(); ++j) {
-    double* f = &out[static_cast<std::size_t>(at[static_cast<std::size_t>(blockOf(ids[j]))])];
-    at[static_cast<std::size_t>(blockOf(ids[j]))] += 5;
-    f[0] = mine.x[j], f[1] = mine.y[j], f[2] = mine.vx[j], f[3] = mine.vy[j], f[4] = ids[j];
-  }
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (std::size_t r = 1; r < recvCounts.size(); ++r) recvOffsets[r] = recvOffsets[r - 1] + recvCounts[r - 1];
-  std::vector<double> in(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
-  MPI_Alltoallv(out.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, in.data(), recvCounts.data(),
-                recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  IdBlock b;
-  b.first = std::min(total, per * static_cast<std::uint64_t>(rank));
-  b.count = std::min(total, b.first + per) - b.first;
-  if (in.size() != b.count * 5)
-    throw std::runtime_error("checkpoint: rank " + std::to_string(rank) + " received " + std::to_string(in.size() / 5) +
-                             " particles for its block of " + std::to_string(b.count) + " ids");
-  for (auto* v : {&b.x, &b.y, &b.vx, &b.vy}) v->resize(b.count);
-  for (std::size_t j = 0; j < in.size(); j += 5) {
-    const std::size_t i = static_cast<std::size_t>(in[j + 4]) - b.first;
-    b.x[i] = in[j], b.y[i] = in[j + 1], b.vx[i] = in[j + 2], b.vy[i] = in[j + 3];
-  }
-  return b;
-}
 }  // namespace
 
-void Checkpoint::writeCollective(const std::string& path, const State& s, const SolventParticles& mine,
-                                 const std::vector<std::uint32_t>& ids, const NamedArrays& accumulators) {
+void Checkpoint::writeCollective(const std::string& path, const State& s, const SolventIdBlock& block,
+                                 const NamedArrays& accumulators) {
   silenceHdf5();
-  unsigned long long count = mine.size(), total = 0;
-  MPI_Allreduce(&count, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-  const IdBlock block = idBlock(mine, ids, total);
   const std::string tmp = path + ".tmp.mpi";
   // 1. Rank 0 alone: the file with everything but the solvent's values, its
   //    solvent arrays reserved (and a user block for our header).
@@ -562,7 +519,7 @@ void Checkpoint::writeCollective(const std::string& path, const State& s, const 
     Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose);
     if (!file.ok()) fail(tmp, std::string("cannot create: ") + std::strerror(errno));
     SolventArrays reserved{nullptr, nullptr, nullptr, nullptr};
-    reserved.reserve = total;
+    reserved.reserve = block.total;
     writeContent(file, s, reserved, accumulators, tmp);
     if (H5Fclose(file.release()) < 0) fail(tmp, "cannot write (is the disk full?)");
   }
@@ -575,7 +532,7 @@ void Checkpoint::writeCollective(const std::string& path, const State& s, const 
     if (!fapl.ok() || H5Pset_fapl_mpio(fapl, MPI_COMM_WORLD, MPI_INFO_NULL) < 0) fail(tmp, "cannot set up MPI-IO");
     Hid file(H5Fopen(tmp.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
     Hid g(file.ok() ? H5Gopen2(file, "solvent", H5P_DEFAULT) : -1, H5Gclose);
-    std::string error = g.ok() ? "" : "checkpoint '" + tmp + "': cannot open for the ranks' writes";
+    std::string error = g.ok() ? "" : problem(tmp, "cannot open for the ranks' writes");
     const std::vector<double>* parts[4] = {&block.x, &block.y, &block.vx, &block.vy};
     const char* names[4] = {"x", "y", "vx", "vy"};
     bool ok = allSucceeded(error);
@@ -585,9 +542,9 @@ void Checkpoint::writeCollective(const std::string& path, const State& s, const 
     }
     g.reset();
     const herr_t closed = file.ok() ? H5Fclose(file.release()) : 0;
-    if (ok && closed < 0) error = "checkpoint '" + tmp + "': cannot write (is the disk full?)";
+    if (ok && closed < 0) error = problem(tmp, "cannot write (is the disk full?)");
     if (!allSucceeded(error)) {
-      if (error.empty()) error = "checkpoint '" + tmp + "': another rank could not write its part";
+      if (error.empty()) error = problem(tmp, "another rank could not write its part");
       throw IoError(error);
     }
   }
@@ -693,11 +650,11 @@ std::string CollectiveCheckpointer::write(const State& s, const NamedArrays& acc
   meta.config = s.config;
   meta.step = s.step;
   meta.colloids = share_.colloids();
-  Checkpoint::writeCollective(path, meta, share_.localSolvent(), share_.localIds(), accumulators);
+  Checkpoint::writeCollective(path, meta, share_.idBlock(), accumulators);
   if (mpi::rank() == 0) Checkpoint::prune(runDir_);
 #else
   (void)accumulators;
-  throw IoError("checkpoint '" + path + "': this clogsim was built without MPI and parallel HDF5");
+  fail(path, "this clogsim was built without MPI and parallel HDF5");
 #endif
   return path;
 }

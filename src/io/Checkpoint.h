@@ -62,7 +62,6 @@
 #include <string_view>
 #include <vector>
 
-#include "parallel/DistributedSolvent.h"
 #include "sim/Checkpointer.h"
 #include "sim/OutputHook.h"
 #include "sim/State.h"
@@ -70,6 +69,9 @@
 #include "solvent/Srd3d.h"
 
 namespace clogsim {
+
+class DistributedSolvent;  // parallel/DistributedSolvent.h
+struct SolventIdBlock;
 
 struct CheckpointData {
   int formatVersion = 0;
@@ -107,13 +109,12 @@ class Checkpoint {
   /// ids, as one process stores it), so that a restart may use any number of
   /// ranks. Rank 0 writes the metadata, config, colloids and its
   /// `accumulators` (`s.solvent` is not read) with the solvent arrays
-  /// reserved; the ranks swap particles so that rank r holds the r-th block
-  /// of ids (`mine`: its particles, `ids`: their global ids), and each writes
-  /// its block into /solvent through MPI-IO (parallel HDF5); rank 0 then seals
+  /// reserved; each rank writes its `block` of ids (DistributedSolvent::
+  /// idBlock) into /solvent through MPI-IO (parallel HDF5); rank 0 then seals
   /// the file (checksum, header, rename). The same state gives the same bytes
   /// on any number of ranks. Only in an MPI build.
-  static void writeCollective(const std::string& path, const State& s, const SolventParticles& mine,
-                              const std::vector<std::uint32_t>& ids, const NamedArrays& accumulators);
+  static void writeCollective(const std::string& path, const State& s, const SolventIdBlock& block,
+                              const NamedArrays& accumulators);
   /// Reads and checks a checkpoint (length, checksum, layout). Throws IoError naming the file and the problem.
   static CheckpointData read(const std::string& path);
   /// The header of a checkpoint whose HDF5 part is `hdf5Image`.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,11 @@
 namespace clogsim {
 namespace {
 constexpr int kFields = 5;  // x, y, vx, vy, id of a migrating particle
-constexpr std::size_t kBlock = 256;
+
+// Appends particle i's record (x, y, vx, vy, id): what every exchange of particles moves.
+void appendRecord(const SolventParticles& p, std::size_t i, std::uint32_t id, std::vector<double>& out) {
+  out.insert(out.end(), {p.x[i], p.y[i], p.vx[i], p.vy[i], static_cast<double>(id)});
+}
 }  // namespace
 
 int DistributedSolvent::haloRows(const Config& c) {
@@ -72,9 +77,9 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State* whole,
   if (rank_ == 0 && !whole) throw std::logic_error("DistributedSolvent: rank 0 needs the run's whole state");
   scatterSolvent(whole ? &whole->solvent : nullptr);
   p_.cell.resize(p_.size());
-  std::string step = whole ? std::to_string(whole->step) : "";
-  mpi::broadcastBytes(step);
-  startStep_ = std::stoull(step);
+  std::vector<std::uint64_t> step{whole ? whole->step : 0};
+  mpi::broadcastArray(step);
+  startStep_ = step[0];
   if (config.colloids.enabled()) {  // replicated: every rank holds every colloid and runs the same MD
     md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
     if (whole) colloids_ = whole->colloids;
@@ -90,40 +95,18 @@ void DistributedSolvent::scatterSolvent(const SolventParticles* whole) {
   // Rank 0 sends each rank the particles whose unshifted row is in its slab
   // (after the first streaming they are at most one slab away from their
   // owner), in id order: no other rank ever holds the whole solvent.
-  std::vector<double> out;
-  std::vector<int> counts(static_cast<std::size_t>(size_), 0), offsets(counts.size(), 0);
-  if (whole) {
-    total_ = whole->size();
-    if (total_ > 0xffffffffULL || (size_ > 1 && total_ * kFields > 0x7fffffffULL))
-      throw ConfigError("an MPI run starts at most " + std::to_string(0x7fffffffULL / kFields) +
-                        " solvent particles (the counts of its scatter from rank 0), this one " + std::to_string(total_));
-    std::vector<std::vector<std::uint32_t>> slab(counts.size());
-    for (std::size_t i = 0; i < total_; ++i)
-      slab[static_cast<std::size_t>(slabs_.ownerOfRow(std::min(static_cast<int>(whole->y[i]), config_.box.ly - 1)))]
-          .push_back(static_cast<std::uint32_t>(i));
-    out.reserve(total_ * kFields);
-    for (std::size_t r = 0; r < slab.size(); ++r) {
-      offsets[r] = static_cast<int>(out.size());
-      for (const std::uint32_t i : slab[r])
-        out.insert(out.end(), {whole->x[i], whole->y[i], whole->vx[i], whole->vy[i], static_cast<double>(i)});
-      counts[r] = static_cast<int>(out.size()) - offsets[r];
-    }
-  }
-  std::vector<double> in;
-  if (size_ == 1) {
-    in.swap(out);
-  } else {
-#ifdef CLOGSIM_HAVE_MPI
-    unsigned long long total = total_;
-    MPI_Bcast(&total, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
-    total_ = total;
-    int mine = 0;
-    MPI_Scatter(counts.data(), 1, MPI_INT, &mine, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    in.resize(static_cast<std::size_t>(mine));
-    MPI_Scatterv(out.data(), counts.data(), offsets.data(), MPI_DOUBLE, in.data(), mine, MPI_DOUBLE, 0,
-                 MPI_COMM_WORLD);
-#endif
-  }
+  if (whole && (whole->size() > 0xffffffffULL || (size_ > 1 && whole->size() * kFields > 0x7fffffffULL)))
+    throw ConfigError("an MPI run starts at most " + std::to_string(0x7fffffffULL / kFields) +
+                      " solvent particles (the counts of its scatter from rank 0), this one " +
+                      std::to_string(whole->size()));
+  std::vector<std::uint64_t> total{whole ? whole->size() : 0};
+  mpi::broadcastArray(total);
+  total_ = total[0];
+  const SolventParticles none;
+  const int ly = config_.box.ly;
+  const std::vector<double> in = sendRecords(whole ? *whole : none, nullptr, [&](std::size_t i) {
+    return slabs_.ownerOfRow(std::min(static_cast<int>(whole->y[i]), ly - 1));
+  });
   const std::size_t n = in.size() / kFields;
   p_.resize(n);
   id_.resize(n);
@@ -134,14 +117,59 @@ void DistributedSolvent::scatterSolvent(const SolventParticles* whole) {
   }
 }
 
+SolventIdBlock DistributedSolvent::idBlock() const {
+  const auto ranks = static_cast<std::uint64_t>(size_);
+  const std::uint64_t per = std::max<std::uint64_t>(1, (total_ + ranks - 1) / ranks);
+  const std::vector<double> in =
+      sendRecords(p_, &id_, [&](std::size_t i) { return static_cast<int>(id_[i] / per); });
+  SolventIdBlock b;
+  b.total = total_;
+  b.first = std::min<std::uint64_t>(total_, per * static_cast<std::uint64_t>(rank_));
+  b.count = std::min<std::uint64_t>(total_, b.first + per) - b.first;
+  if (in.size() != b.count * kFields)
+    throw std::runtime_error("checkpoint: rank " + std::to_string(rank_) + " received " +
+                             std::to_string(in.size() / kFields) + " particles for its block of " +
+                             std::to_string(b.count) + " ids");
+  for (auto* v : {&b.x, &b.y, &b.vx, &b.vy}) v->resize(b.count);
+  for (std::size_t j = 0; j < in.size(); j += kFields) {
+    const std::size_t i = static_cast<std::size_t>(in[j + 4]) - b.first;
+    b.x[i] = in[j], b.y[i] = in[j + 1], b.vx[i] = in[j + 2], b.vy[i] = in[j + 3];
+  }
+  return b;
+}
+
+std::vector<double> DistributedSolvent::sendRecords(const SolventParticles& from,
+                                                    const std::vector<std::uint32_t>* ids,
+                                                    const std::function<int(std::size_t)>& dest) const {
+  std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(size_));
+  for (std::size_t i = 0; i < from.size(); ++i) to[static_cast<std::size_t>(dest(i))].push_back(static_cast<std::uint32_t>(i));
+  std::vector<double> out;
+  out.reserve(from.size() * kFields);
+  std::vector<int> sendCounts(to.size()), sendOffsets(to.size());
+  for (std::size_t r = 0; r < to.size(); ++r) {
+    sendOffsets[r] = static_cast<int>(out.size());
+    for (const std::uint32_t i : to[r]) appendRecord(from, i, ids ? (*ids)[i] : i, out);
+    sendCounts[r] = static_cast<int>(out.size()) - sendOffsets[r];
+  }
+  if (size_ == 1) return out;
+  std::vector<double> in;
+#ifdef CLOGSIM_HAVE_MPI
+  std::vector<int> recvCounts(to.size()), recvOffsets(to.size(), 0);
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (std::size_t r = 1; r < to.size(); ++r) recvOffsets[r] = recvOffsets[r - 1] + recvCounts[r - 1];
+  in.resize(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
+  MPI_Alltoallv(out.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, in.data(), recvCounts.data(),
+                recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+#endif
+  return in;
+}
+
 std::pair<std::uint32_t, std::uint32_t> DistributedSolvent::ownedCells() const {
   const int ncx = cells_.columns();
   return {static_cast<std::uint32_t>(slabs_.begin(rank_) * ncx), static_cast<std::uint32_t>(slabs_.end(rank_) * ncx)};
 }
 
-void DistributedSolvent::pack(std::size_t i, std::vector<double>& out) const {
-  out.insert(out.end(), {p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], static_cast<double>(id_[i])});
-}
+void DistributedSolvent::pack(std::size_t i, std::vector<double>& out) const { appendRecord(p_, i, id_[i], out); }
 
 void DistributedSolvent::streamAndBin(const GridShift& shift) {
   // As the integrator's fused pass, in blocks that stay in the first-level
@@ -162,15 +190,10 @@ void DistributedSolvent::streamAndBin(const GridShift& shift) {
     std::vector<std::uint32_t>& near = near_[k];
     leaving.clear();
     near.clear();
-    std::uint8_t skip[kBlock], isNear[kBlock], scratch[kBlock];
-    for (std::size_t b0 = begin; b0 < end; b0 += kBlock) {
-      const std::size_t e0 = std::min(end, b0 + kBlock), len = e0 - b0;
-      if (md) {
-        md->markNear(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], len, isNear);
-        for (std::size_t j = 0; j < len; ++j)
-          if (isNear[j]) near.push_back(static_cast<std::uint32_t>(b0 + j));
-      }
-      channel_.streamBlock(&p_.x[b0], &p_.y[b0], &p_.vx[b0], &p_.vy[b0], md ? isNear : nullptr, len, dt, g, scratch);
+    std::uint8_t skip[kStreamBlock], isNear[kStreamBlock], scratch[kStreamBlock];
+    for (std::size_t b0 = begin; b0 < end; b0 += kStreamBlock) {
+      const std::size_t e0 = std::min(end, b0 + kStreamBlock), len = e0 - b0;
+      nearTestAndStream(channel_, md, p_, b0, len, dt, g, isNear, scratch, near);
       if (alone && !md) {
         collision_.binRange(k, p_, b0, e0, shift);
         continue;

@@ -39,6 +39,7 @@
 // every rank writes its own particles and ids into the one file
 // (CollectiveCheckpointer, parallel HDF5).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -62,6 +63,13 @@ struct ExchangeCounts {
   std::uint64_t migrated = 0;      ///< particles sent to a neighbour
   double seconds = 0.0;            ///< wall time in the exchanges (migration, halo, stop vote)
   double gatherSeconds = 0.0;      ///< wall time in the gathers for outputs
+};
+
+/// The particles of the global ids [first, first + count) of a run of
+/// `total`, in id order: one rank's share of a checkpoint.
+struct SolventIdBlock {
+  std::uint64_t total = 0, first = 0, count = 0;
+  std::vector<double> x, y, vx, vy;
 };
 
 class DistributedSolvent : public Stepper {
@@ -94,10 +102,10 @@ class DistributedSolvent : public Stepper {
   /// This rank's wall time per phase of the step, in step order: (name, seconds).
   std::vector<std::pair<std::string, double>> phaseSeconds() const override;
   const ColloidDynamics* colloidDynamics() const override { return md_.get(); }
-  /// This rank's particles (in its storage order) and their global ids, and
-  /// the colloids (the same on every rank): what a collective checkpoint writes.
-  const SolventParticles& localSolvent() const { return p_; }
-  const std::vector<std::uint32_t>& localIds() const { return id_; }
+  /// The ranks' particles swapped so that rank r holds the r-th block of
+  /// global ids (collective, MPI_Alltoallv), and the colloids (the same on
+  /// every rank): what a collective checkpoint writes.
+  SolventIdBlock idBlock() const;
   const Colloids& colloids() const { return colloids_; }
   /// Steps between gathers (the gcd of the output intervals).
   std::int64_t gatherInterval() const { return gatherEvery_; }
@@ -108,6 +116,11 @@ class DistributedSolvent : public Stepper {
   /// Appends particle i (x, y, vx, vy, id) to a message.
   void pack(std::size_t i, std::vector<double>& out) const;
   void scatterSolvent(const SolventParticles* whole);
+  /// Every rank sends particle i of `from` (global id (*ids)[i], or i when
+  /// ids is null) to rank dest(i) (MPI_Alltoallv); returns the records
+  /// (x, y, vx, vy, id) this rank receives, by sender rank, each sender's in its order.
+  std::vector<double> sendRecords(const SolventParticles& from, const std::vector<std::uint32_t>* ids,
+                                  const std::function<int(std::size_t)>& dest) const;
   void streamAndBin(const GridShift& shift);
   void colloidMd(std::uint64_t step);
   std::vector<double> allGather(const std::vector<double>& mine) const;

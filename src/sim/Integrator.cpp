@@ -28,6 +28,19 @@ GridShift gridShiftOf(const Config& config, std::uint64_t step) {
 
 GridShift Integrator::gridShift(std::uint64_t step) const { return gridShiftOf(config_, step); }
 
+const std::uint8_t* nearTestAndStream(const Channel& channel, const ColloidDynamics* md, SolventParticles& p,
+                                      std::size_t b0, std::size_t len, double dt, double g, std::uint8_t* isNear,
+                                      std::uint8_t* scratch, std::vector<std::uint32_t>& near) {
+  if (md) {
+    md->markNear(&p.x[b0], &p.y[b0], &p.vx[b0], &p.vy[b0], len, isNear);
+    for (std::size_t j = 0; j < len; ++j)
+      if (isNear[j]) near.push_back(static_cast<std::uint32_t>(b0 + j));
+  }
+  const std::uint8_t* skip = md ? isNear : nullptr;
+  channel.streamBlock(&p.x[b0], &p.y[b0], &p.vx[b0], &p.vy[b0], skip, len, dt, g, scratch);
+  return skip;
+}
+
 void Integrator::step(State& state) {
   SolventParticles& p = state.solvent;
   const StreamParams sp{config_.solvent.dt, g_};
@@ -54,16 +67,10 @@ void Integrator::step(State& state) {
       // colloids), the vectorised streaming, then the cells and sums.
       std::vector<std::uint32_t>& near = near_[k];
       near.clear();
-      std::uint8_t skip[kBlock], scratch[kBlock];
-      for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
-        const std::size_t e0 = std::min(e, b0 + kBlock), len = e0 - b0;
-        if (md) {
-          md->markNear(&p.x[b0], &p.y[b0], &p.vx[b0], &p.vy[b0], len, skip);
-          for (std::size_t j = 0; j < len; ++j)
-            if (skip[j]) near.push_back(static_cast<std::uint32_t>(b0 + j));
-        }
-        const std::uint8_t* s = md ? skip : nullptr;
-        channel_.streamBlock(&p.x[b0], &p.y[b0], &p.vx[b0], &p.vy[b0], s, len, sp.dt, sp.g, scratch);
+      std::uint8_t isNear[kStreamBlock], scratch[kStreamBlock];
+      for (std::size_t b0 = b; b0 < e; b0 += kStreamBlock) {
+        const std::size_t e0 = std::min(e, b0 + kStreamBlock);
+        const std::uint8_t* s = nearTestAndStream(channel_, md, p, b0, e0 - b0, sp.dt, sp.g, isNear, scratch, near);
         collision_.binRange(k, p, b0, e0, shift, s);
       }
     }

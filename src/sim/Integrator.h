@@ -33,6 +33,20 @@ namespace clogsim {
 /// The random grid shift of a step (zero when config.solvent.gridShift is off).
 GridShift gridShiftOf(const Config& config, std::uint64_t step);
 
+/// Particles per block of the fused stream-and-bin pass (they stay in the
+/// first-level cache from the near test to the sums).
+inline constexpr std::size_t kStreamBlock = 256;
+
+/// The first half of the fused pass for the particles [b0, b0 + len), len <=
+/// kStreamBlock: with colloids (md not null) the near test, which marks
+/// isNear[j] and appends the near particles' indices to `near` (the MD moves
+/// them), then the streaming of the others. Returns the mask the binning
+/// skips (isNear, or null without colloids). One process and an MPI rank
+/// both call it, so that every particle moves alike on either.
+const std::uint8_t* nearTestAndStream(const Channel& channel, const ColloidDynamics* md, SolventParticles& p,
+                                      std::size_t b0, std::size_t len, double dt, double g, std::uint8_t* isNear,
+                                      std::uint8_t* scratch, std::vector<std::uint32_t>& near);
+
 class Integrator : public Stepper {
  public:
   explicit Integrator(const Config& config);
@@ -68,7 +82,6 @@ class Integrator : public Stepper {
   std::unique_ptr<ColloidDynamics> dynamics_;
   std::vector<std::uint32_t> near_[SrdCollision::kChunks];  // near solvent of each chunk
   std::vector<std::uint32_t> nearAll_;
-  static constexpr std::size_t kBlock = 256;  ///< particles per block of the streaming pass
   enum StepPhase : std::size_t { kStreamBin, kMd, kBinNear, kCellRotations, kRotate, kSort, kStepPhases };
   PhaseClock clock_{kStepPhases};
 };
