@@ -10,7 +10,10 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLImageDataReader.h>
+#include <vtkXMLPImageDataReader.h>
+#include <vtkXMLReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <algorithm>
@@ -189,12 +192,16 @@ const SeriesEntry* entryAtOrBefore(const std::vector<SeriesEntry>& series, std::
 
 SpeedVolume readSpeedVolume(const std::string& path) {
   if (!fs::exists(path)) throw IoError("'" + path + "': no such file");
-  vtkNew<vtkXMLImageDataReader> reader;
+  // An MPI run's fields are a .pvti naming one piece per rank.
+  const bool pieces = fs::path(path).extension() == ".pvti";
+  vtkSmartPointer<vtkXMLReader> reader;
+  if (pieces) reader = vtkSmartPointer<vtkXMLPImageDataReader>::New();
+  else reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
   ReaderErrors errors;
   reader->SetFileName(path.c_str());
   reader->Update();
   errors.check(path);
-  vtkImageData* img = reader->GetOutput();
+  vtkImageData* img = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (reader->GetErrorCode() != 0 || !img) throw IoError("'" + path + "': not a readable VTK image file");
   vtkDataArray* speed = img->GetCellData()->GetArray("speed");
   if (!speed) throw IoError("'" + path + "' has no cell array 'speed'");

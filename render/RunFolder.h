@@ -1,7 +1,7 @@
 #pragma once
 // Reading a run folder's saved output for the views, after the fact:
 //   config.toml                 -> RunInfo (box, disc diameter, dt, s per t0)
-//   fields.pvd, fields/*.vti    -> SpeedVolume / FlowField of the solvent speed
+//   fields.pvd, fields/*.vti (an MPI run: *.pvti, one piece per rank) -> SpeedVolume / FlowField of the solvent speed
 //   colloids.pvd, colloids/*.vtu -> DiscSet
 //   spheres.pvd, spheres/*.vtu   -> SphereSet (a 3-D slot's colloids)
 //   coverage.csv                -> CoverageHistory
@@ -50,7 +50,7 @@ const SeriesEntry& entryAt(const std::vector<SeriesEntry>& series, std::uint64_t
 /// The latest entry of `series` (sorted by step) at or before `step`; null if none is.
 const SeriesEntry* entryAtOrBefore(const std::vector<SeriesEntry>& series, std::uint64_t step);
 
-/// The 'speed' cells of one fields_<step>.vti (2-D: one layer, nz = 1).
+/// The 'speed' cells of one fields_<step>.vti or .pvti (2-D: one layer, nz = 1).
 SpeedVolume readSpeedVolume(const std::string& vtiPath);
 
 /// The solvent speed of one fields_<step>.vti as a FlowField (axes swapped:

@@ -72,8 +72,8 @@ set_tests_properties(paraview_check_colloid_run PROPERTIES FIXTURES_REQUIRED par
 if(CLOGSIM_HAVE_MPI AND CLOGSIM_MPIEXEC)
   set(CLOGSIM_MPI_WORK ${CMAKE_CURRENT_BINARY_DIR}/mpi-decomposition)
   add_test(NAME mpi_decomposition
-           COMMAND ${CMAKE_SOURCE_DIR}/tests/mpi/decomposition.sh $<TARGET_FILE:clogsim> ${CLOGSIM_MPIEXEC}
-                   ${CLOGSIM_MPI_WORK})
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_SOURCE_DIR}/tests/mpi/decomposition.sh
+                   $<TARGET_FILE:clogsim> ${CLOGSIM_MPIEXEC} ${CLOGSIM_MPI_WORK} ${CLOGSIM_PVPYTHON})
   add_test(NAME mpi_paraview_compare
            COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CLOGSIM_PVPYTHON}
                    ${CMAKE_SOURCE_DIR}/pipelines/paraview/compare_runs.py ${CLOGSIM_MPI_WORK}/np1/run

@@ -11,7 +11,10 @@
 #include "TestSupport.h"
 #include "io/StateDigest.h"
 #include "parallel/DistributedSolvent.h"
+#include "sim/FieldAverager.h"
 #include "sim/Integrator.h"
+#include "sim/Observables.h"
+#include "sim/SolventSums.h"
 
 using namespace clogsim;
 
@@ -111,9 +114,20 @@ TEST_CASE("The decomposed solvent on one rank steps bitwise as the integrator wi
   sorted.solvent.sortInterval = 7;  // the stepper sorts its share (ids along) and gathers in id order
   State whole = makeInitialState(sorted);
   DistributedSolvent share(sorted, &whole);
-  CHECK(share.gatherInterval() == 10);
+  CHECK(share.gatherInterval() == 0);  // no frames, no Catalyst: the outputs read reduced moments
   for (int i = 0; i < 40; ++i) share.step(whole);
   REQUIRE(whole.step == serial.step);
+  // Step 40 has a time-series row: the moments the rank reduced give the serial run's flow, bit for bit.
+  REQUIRE(whole.sample);
+  CHECK(whole.sample->step == 40);
+  CHECK(whole.sample->flowStrips.size() == static_cast<std::size_t>(c.box.lx));
+  CHECK(whole.sample->cells.empty());  // no VTK fields in this run
+  CHECK(whole.solvent.size() == 0);    // rank 0's copy of the start, freed
+  const FlowMoments reduced = measureFlow(whole), direct = measureFlow(serial);
+  CHECK(reduced.meanVy == direct.meanVy);
+  CHECK(reduced.temperature == direct.temperature);
+  CHECK(reduced.kinetic == direct.kinetic);
+  share.gather(whole);
   CHECK(digestHex(stateDigest(whole.step, whole.solvent, whole.colloids)) ==
         digestHex(stateDigest(serial.step, serial.solvent, serial.colloids)));
   CHECK(whole.solvent.vx == serial.solvent.vx);
@@ -146,7 +160,80 @@ TEST_CASE("The decomposed solvent with colloids on one rank steps bitwise as the
   State whole = makeInitialState(sorted);
   DistributedSolvent share(sorted, &whole);
   for (int i = 0; i < 40; ++i) share.step(whole);
+  share.gather(whole);
   CHECK(digestHex(stateDigest(whole.step, whole.solvent, whole.colloids)) ==
         digestHex(stateDigest(serial.step, serial.solvent, serial.colloids)));
   CHECK(whole.colloids.x == serial.colloids.x);
+}
+
+TEST_CASE("Exact output moments: any split of the particles adds up to the same integers, near the floating sums",
+          "[mpi][observables]") {
+  Config c = wallConfig(false);
+  State s = makeInitialState(c);
+  Integrator integrator(c);
+  for (int i = 0; i < 20; ++i) integrator.step(s);  // a flow and a sorted storage order
+  const int lx = c.box.lx, ly = c.box.ly;
+  std::vector<ExactMoments> whole(static_cast<std::size_t>(lx) * ly), split = whole;
+  addCellMoments(s.solvent, lx, ly, 0, whole);
+  // Three parts in a shuffled order, the last one binned into a band of rows that wraps in y.
+  std::vector<std::size_t> order(s.solvent.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::reverse(order.begin(), order.end());
+  const SolventParticles q = permuted(s.solvent, order);
+  SolventParticles low, high;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    SolventParticles& to = q.y[i] < 5.0 || q.y[i] >= ly - 3.0 ? low : high;
+    to.x.push_back(q.x[i]);
+    to.y.push_back(q.y[i]);
+    to.vx.push_back(q.vx[i]);
+    to.vy.push_back(q.vy[i]);
+  }
+  addCellMoments(high, lx, ly, 0, split);
+  std::vector<ExactMoments> band(static_cast<std::size_t>(lx) * 8);  // rows ly - 3 ... 4
+  addCellMoments(low, lx, ly, ly - 3, band);
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < lx; ++i) {
+      ExactMoments& d = split[static_cast<std::size_t>((ly - 3 + j) % ly) * lx + i];
+      const ExactMoments& b = band[static_cast<std::size_t>(j) * lx + i];
+      d.n += b.n, d.vx += b.vx, d.vy += b.vy, d.v2 += b.v2;
+    }
+  bool same = true;
+  for (std::size_t k = 0; k < whole.size(); ++k)
+    same = same && whole[k].n == split[k].n && whole[k].vx == split[k].vx && whole[k].vy == split[k].vy &&
+           whole[k].v2 == split[k].v2;
+  CHECK(same);
+  std::vector<ExactMoments> outside(static_cast<std::size_t>(lx) * 2);
+  CHECK_THROWS_AS(addCellMoments(high, lx, ly, 10, outside), std::logic_error);
+
+  // The exact outputs differ from the floating ones by rounding only (and do differ: the check can fail).
+  State e = s;
+  e.config.solvent.exactSums = true;
+  const FlowMoments fe = measureFlow(e), ff = measureFlow(s);
+  CHECK(fe.meanVy == Approx(ff.meanVy).epsilon(1e-9));
+  CHECK(fe.temperature == Approx(ff.temperature).epsilon(1e-9));
+  FieldAverager ae(e.config), af(s.config);
+  ae.sample(e);
+  af.sample(s);
+  const CellFields xe = ae.average(), xf = af.average();
+  double worst = 0.0;
+  for (std::size_t k = 0; k < xe.vy.size(); ++k) worst = std::max(worst, std::fabs(xe.vy[k] - xf.vy[k]));
+  INFO("largest cell velocity difference, exact - floating: " << worst);
+  CHECK(worst < 1e-8);
+  CHECK(xe.density == xf.density);
+  VelocityProfile pe(c.box, 6), pf(c.box, 6);
+  pe.sample(e);
+  pf.sample(s);
+  for (int b = 0; b < 6; ++b) CHECK(pe.vy(b) == Approx(pf.vy(b)).epsilon(1e-9));
+}
+
+TEST_CASE("An MPI run's rank 0 refuses to read moments its ranks did not reduce", "[mpi][observables]") {
+  Config c = wallConfig(true);
+  State s = makeInitialState(c);
+  auto sample = std::make_shared<SolventSample>();
+  sample->step = s.step;  // flow strips reduced, no cells
+  sample->flowStrips.resize(static_cast<std::size_t>(c.box.lx));
+  s.sample = sample;
+  CHECK_NOTHROW(measureFlow(s));
+  FieldAverager a(c);
+  CHECK_THROWS_WITH(a.sample(s), Catch::Contains("did not reduce"));
 }

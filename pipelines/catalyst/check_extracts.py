@@ -47,6 +47,15 @@ def read(reader_type, path):
     return data
 
 
+
+def read_fields(run, step):
+    """The run's field file of `step`: a .vti, or the .pvti of an MPI run's pieces."""
+    stem = os.path.join(run, "fields", "fields_%012d" % step)
+    if os.path.exists(stem + ".pvti"):
+        return read(vtkXMLPImageDataReader, stem + ".pvti")
+    return read(vtkXMLImageDataReader, stem + ".vti")
+
+
 def close(a, b, rel):
     return abs(a - b) <= rel * max(1.0, abs(a), abs(b))
 
@@ -88,7 +97,7 @@ def check_colloids(run, step):
 
 def check_slice(run, step):
     cut = read(vtkXMLPImageDataReader, os.path.join(run, "catalyst", "extracts", "speed_slice_%012d.pvti" % step))
-    fields = read(vtkXMLImageDataReader, os.path.join(run, "fields", "fields_%012d.vti" % step))
+    fields = read_fields(run, step)
     dims = fields.GetDimensions()
     lx, ly = dims[0] - 1, dims[1] - 1
     row = ly // 2
@@ -138,7 +147,7 @@ def check_contour(run, step):
 
 def check_saved_state(run, step):
     state = read(vtkXMLPImageDataReader, os.path.join(run, "catalyst", "saved_state", "vy_abs_%06d.pvti" % step))
-    fields = read(vtkXMLImageDataReader, os.path.join(run, "fields", "fields_%012d.vti" % step))
+    fields = read_fields(run, step)
     got, velocity = state.GetCellData().GetArray("vy_abs"), fields.GetCellData().GetArray("velocity")
     if got is None or got.GetNumberOfTuples() != velocity.GetNumberOfTuples():
         fail("saved state %d: no vy_abs over the %d cells" % (step, velocity.GetNumberOfTuples()))

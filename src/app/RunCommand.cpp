@@ -167,7 +167,7 @@ void addOutputs(Simulation& sim, const std::string& dir, const std::vector<std::
   sim.addHook(std::make_unique<RunRecord>());
   sim.setCheckpointer(std::make_unique<HdfCheckpointer>(dir));
   if (config.output.vtkInterval > 0) {
-    sim.addHook(std::make_unique<VtkFieldWriter>(config));
+    sim.addHook(std::make_unique<VtkFieldWriter>(config, mpi::size() > 1));  // in pieces over MPI ranks
     if (config.colloids.enabled()) {
       sim.addHook(std::make_unique<VtkColloidWriter>(config));
       sim.addHook(std::make_unique<VtkDepositWriter>(config));
@@ -182,7 +182,7 @@ void addOutputs(Simulation& sim, const std::string& dir, const std::vector<std::
 void printResult(const Simulation& sim, const RunSummary& s, const std::string& dir) {
   const Config& config = sim.state().config;
   std::printf("%s: %lld steps of %zu particles in %.1f s (%.1f M particle-steps/s)\n", dir.c_str(),
-              static_cast<long long>(s.steps), sim.state().solvent.size(), s.seconds, s.particleStepsPerSecond / 1e6);
+              static_cast<long long>(s.steps), solventParticleCount(config), s.seconds, s.particleStepsPerSecond / 1e6);
   if (!s.settled.empty()) std::printf("stopped early at step %llu: settled (%s)\n",
                                       static_cast<unsigned long long>(sim.state().step), s.settled.c_str());
   const ProfileResult& p = s.profile;
@@ -370,23 +370,37 @@ std::optional<int> onEveryRank(const std::function<void()>& check) {
   return std::nullopt;
 }
 
-// The loop of the ranks other than 0: the run loop's schedule of steps and
-// checkpoints (Simulation::run), which rank 0 follows with the outputs.
-int followRun(const Config& config, const std::string& dir, bool catalyst) {
+// The loop of the ranks other than 0: the run loop's schedule of steps,
+// outputs and checkpoints (Simulation::run), which rank 0 follows with every
+// output. These ranks write their pieces of the VTK fields (the one output
+// written by every rank) and their share of each checkpoint.
+int followRun(const Config& config, const std::string& dir, bool catalyst, bool restarted) {
   DistributedSolvent share(config, nullptr, catalyst);
   State local;
   local.config = config;
   local.step = share.startStep();
   CollectiveCheckpointer checkpoints(dir, share);  // the ranks write checkpoints together
+  std::unique_ptr<VtkFieldWriter> fields;
+  if (config.output.vtkInterval > 0) {
+    fields = std::make_unique<VtkFieldWriter>(config, true);
+    if (restarted) fields->restore({});  // its rows of rank 0's checkpoint sums
+    fields->begin(local, dir, restarted);
+  }
+  auto checkpoint = [&] {
+    NamedArrays none;
+    if (fields) fields->save(none);  // to rank 0, which writes the sums
+    checkpoints.write(local, none);
+  };
   int signal = 0;
   while (local.step < static_cast<std::uint64_t>(config.run.steps)) {
     share.step(local);
-    if (Simulation::periodicCheckpointDue(config, local.step)) checkpoints.write(local, {});
+    if (fields) fields->afterStep(local);
+    if (Simulation::periodicCheckpointDue(config, local.step)) checkpoint();
     const Stepper::StopVote vote = share.voteStop(false);  // rank 0's outputs decide whether it settled
     if (vote.signal) signal = vote.signal;
     if (vote.signal || vote.settled) break;
   }
-  checkpoints.write(local, {});
+  checkpoint();
   if (signal) return exit_code::signalled(signal);
   mpi::peakMemory();
   return exit_code::kOk;
@@ -409,7 +423,7 @@ int mpiRun(const RunOptions& o) {
   const int threads = configureThreads(threadsPerRank(config), false);
   // From here an error on one rank ends them all (main.cpp).
   mpi::setRunning(true);
-  if (mpi::rank() != 0) return followRun(config, dir, !o.catalystScripts.empty());
+  if (mpi::rank() != 0) return followRun(config, dir, !o.catalystScripts.empty(), !o.restart.empty());
   std::unique_ptr<Simulation> sim;
   if (restart) {
     restart->config = config;
@@ -434,7 +448,9 @@ int mpiRun(const RunOptions& o) {
   if (!o.quiet) {
     printResult(*sim, s, dir);
     printExchanges(view, threads);
-    std::printf("MPI: peak memory: rank 0 %.0f MB (it holds the whole state for the outputs)", static_cast<double>(memory0) / 1e6);
+    std::printf("MPI: peak memory: rank 0 %.0f MB (%s)", static_cast<double>(memory0) / 1e6,
+                view.gatherInterval() > 0 ? "it holds the whole solvent for the frames and Catalyst"
+                                          : "it built the whole initial state, freed after the first step");
     if (mpi::size() > 1) std::printf(", the other ranks at most %.0f MB", static_cast<double>(memoryOthers) / 1e6);
     std::printf("\n");
   }

@@ -44,7 +44,7 @@ int PvdIndex::rebuildUpTo(std::uint64_t step, double dt, const std::string& stem
   entries_.clear();
   namespace fs = std::filesystem;
   const fs::path folder = fs::path(path_).parent_path() / stem;
-  const std::regex name(stem + "_([0-9]{12})\\." + ext);
+  const std::regex name(stem + "_([0-9]{12})(_p[0-9]+)?\\.(p?)" + ext);
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(folder, ec)) {
     std::smatch m;
@@ -55,6 +55,7 @@ int PvdIndex::rebuildUpTo(std::uint64_t step, double dt, const std::string& stem
       fs::remove(e.path(), ec);  // the abandoned future of the run
       continue;
     }
+    if (m[2].matched) continue;  // a piece: its .p<ext> is the entry
     entries_.push_back({s, static_cast<double>(s) * dt, stem + "/" + file});
   }
   std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) { return a.step < b.step; });

@@ -23,9 +23,12 @@ class PvdIndex {
   /// Nothing is written. No index yet means no entries; an unreadable one throws IoError.
   void loadUpTo(std::uint64_t step);
   /// Restart: the entries are the files <folder>/<stem>/<stem>_<step>.<ext>
-  /// on disk with step <= `step` (time = step * dt), whatever the old index
-  /// says (it may be missing, garbled or list files that are gone); files of
-  /// later steps, written after the checkpoint, are deleted. Returns how many
+  /// on disk with step <= `step` (time = step * dt), or their parallel form
+  /// .p<ext> (an MPI run's, whose pieces <stem>_<step>_p<rank>.<ext> it
+  /// names: a run continued on another number of ranks mixes the two),
+  /// whatever the old index says (it may be missing, garbled or list files
+  /// that are gone); files of later steps, written after the checkpoint,
+  /// pieces included, are deleted. Returns how many
   /// entries differ from what the old index listed (0 when it was right), and
   /// rewrites the index when any do.
   int rebuildUpTo(std::uint64_t step, double dt, const std::string& stem, const std::string& ext);

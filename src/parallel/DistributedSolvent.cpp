@@ -14,6 +14,7 @@
 #include "core/StopSignal.h"
 #include "parallel/MpiWorld.h"
 #include "sim/Integrator.h"
+#include "sim/OutputSchedule.h"
 
 #ifdef CLOGSIM_HAVE_MPI
 #include <mpi.h>
@@ -47,17 +48,15 @@ void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
                       ": use fewer ranks or a longer box");
 }
 
-std::int64_t outputGcd(const Config& c, bool catalyst) {
+std::int64_t particleGatherInterval(const Config& c, bool catalyst) {
   std::int64_t g = 0;
-  // The field averages feed the VTK fields, the frames' flow view and Catalyst's fields channel.
-  const bool fields = c.output.vtkInterval > 0 || c.output.frameInterval > 0 || catalyst;
-  for (const std::int64_t every : {c.output.interval, c.output.sampleInterval,
-                                   c.output.vtkInterval > 0 ? c.output.vtkInterval : 0,
-                                   c.output.frameInterval > 0 ? c.output.frameInterval : 0,
+  // The frames' flow view and Catalyst's fields channel average fields of their own.
+  const bool draws = c.output.frameInterval > 0 || catalyst;
+  for (const std::int64_t every : {c.output.frameInterval > 0 ? c.output.frameInterval : 0,
                                    catalyst ? c.output.catalystInterval : 0,
-                                   fields ? c.output.fieldSampleInterval : 0})
+                                   draws ? c.output.fieldSampleInterval : 0})
     if (every > 0) g = std::gcd(g, every);
-  return g > 0 ? g : 1;
+  return g;
 }
 
 DistributedSolvent::DistributedSolvent(const Config& config, const State* whole, bool catalyst)
@@ -70,7 +69,7 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State* whole,
       rank_(mpi::rank()),
       size_(mpi::size()),
       total_(0),
-      gatherEvery_(outputGcd(config, catalyst)) {
+      gatherEvery_(particleGatherInterval(config, catalyst)) {
   checkDecomposition(config, size_);
   halo_ = size_ > 1 ? haloRows(config) : 0;
   if (size_ > 1) collision_.keepRows(slabs_.begin(rank_), slabs_.end(rank_), halo_);  // the slab's cells only
@@ -483,14 +482,80 @@ void DistributedSolvent::step(State& s) {
   const int every = config_.solvent.sortInterval;
   if (every > 0 && s.step % static_cast<std::uint64_t>(every) == 0) cells_.sort(p_, &id_);
   clock_.lap(kSort);
-  // (Checkpoints need no gather: the ranks write them together, io/Checkpoint.h.)
-  const bool due = s.step % static_cast<std::uint64_t>(gatherEvery_) == 0 ||
-                   s.step >= static_cast<std::uint64_t>(config_.run.steps);
-  if (due) {
-    gather(s);
-    s.colloids = colloids_;
-    clock_.lap(kGather);
+  // (Checkpoints need neither: the ranks write them together, io/Checkpoint.h.)
+  reduceOutputs(s);
+  clock_.lap(kGather);
+}
+
+std::vector<ExactMoments> DistributedSolvent::reduceCells() const {
+  const int lx = config_.box.lx, ly = config_.box.ly;
+  if (size_ == 1) {
+    std::vector<ExactMoments> grid(static_cast<std::size_t>(lx) * static_cast<std::size_t>(ly));
+    addCellMoments(p_, lx, ly, 0, grid);
+    return grid;
   }
+  // A particle lies in the unshifted row of its collision cell or in one next
+  // to it: this rank sums a band of its slab's rows and one row on either
+  // side, and sends those two rows to the neighbours that own them.
+  const int rows = slabs_.rowsOf(rank_);
+  const auto width = static_cast<std::size_t>(lx);
+  std::vector<ExactMoments> band(width * static_cast<std::size_t>(rows + 2)), fromLeft(width), fromRight(width);
+  addCellMoments(p_, lx, ly, slabs_.begin(rank_) - 1, band);
+  mpi::exchangeWithNeighbours(band.data(), band.data() + width * static_cast<std::size_t>(rows + 1), fromLeft.data(),
+                              fromRight.data(), width * sizeof(ExactMoments), slabs_.left(rank_), slabs_.right(rank_));
+  std::vector<ExactMoments> mine(band.begin() + static_cast<std::ptrdiff_t>(width),
+                                 band.end() - static_cast<std::ptrdiff_t>(width));
+  auto addRow = [&](ExactMoments* row, const std::vector<ExactMoments>& from) {  // integers: any order
+    for (std::size_t i = 0; i < width; ++i) {
+      row[i].n += from[i].n;
+      row[i].vx += from[i].vx;
+      row[i].vy += from[i].vy;
+      row[i].v2 += from[i].v2;
+    }
+  };
+  addRow(mine.data(), fromLeft);  // the left neighbour's particles in my first row
+  addRow(mine.data() + width * static_cast<std::size_t>(rows - 1), fromRight);
+  return mine;
+}
+
+void DistributedSolvent::reduceOutputs(State& s) {
+  const bool flow = seriesRowDue(config_, s.step), profile = profileSampleDue(config_, s.step),
+             cells = fieldSampleDue(config_, s.step),
+             particles = gatherEvery_ > 0 && (s.step % static_cast<std::uint64_t>(gatherEvery_) == 0 ||
+                                              s.step >= static_cast<std::uint64_t>(config_.run.steps));
+  if (rank_ == 0 && md_) s.colloids = colloids_;  // the disc and deposit series, coverage: every rank has them
+  if (!flow && !profile && !cells && !particles) return;
+  auto sample = std::make_shared<SolventSample>();
+  sample->step = s.step;
+  // The strip moments of both outputs in one reduction.
+  const int lx = config_.box.lx, bins = config_.output.profileBins > 0 ? config_.output.profileBins : lx;
+  std::vector<ExactMoments> strips(static_cast<std::size_t>((flow ? lx : 0) + (profile ? bins : 0)));
+  std::vector<ExactMoments> flowStrips(flow ? static_cast<std::size_t>(lx) : 0),
+      profileStrips(profile ? static_cast<std::size_t>(bins) : 0);
+  if (flow) addStripMoments(p_, 1.0, flowStrips);
+  if (profile) addStripMoments(p_, static_cast<double>(lx) / bins, profileStrips);
+  std::copy(flowStrips.begin(), flowStrips.end(), strips.begin());
+  std::copy(profileStrips.begin(), profileStrips.end(), strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()));
+#ifdef CLOGSIM_HAVE_MPI
+  if (size_ > 1 && !strips.empty()) {
+    const int words = static_cast<int>(strips.size() * (sizeof(ExactMoments) / sizeof(std::int64_t)));
+    MPI_Reduce(rank_ == 0 ? MPI_IN_PLACE : strips.data(), strips.data(), words, MPI_INT64_T, MPI_SUM, 0,
+               MPI_COMM_WORLD);
+  }
+#endif
+  sample->flowStrips.assign(strips.begin(), strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()));
+  sample->profileStrips.assign(strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()), strips.end());
+  if (cells) {
+    sample->cells = reduceCells();
+    sample->cellRow0 = size_ == 1 ? 0 : slabs_.begin(rank_);
+  }
+  if (particles) gather(s);
+  sample->particlesGathered = particles;
+  s.sample = std::move(sample);  // every rank: the VTK fields are written in pieces, one per rank
+  if (rank_ != 0) return;
+  // Without frames or Catalyst nothing reads rank 0's copy of the particles
+  // after the start (the time series' first row): let it go.
+  if (gatherEvery_ == 0 && s.solvent.size() > 0) s.solvent = SolventParticles();
 }
 
 ExchangeCounts DistributedSolvent::exchanges() const {
@@ -502,7 +567,7 @@ ExchangeCounts DistributedSolvent::exchanges() const {
 
 std::vector<std::pair<std::string, double>> DistributedSolvent::phaseSeconds() const {
   static const char* names[kPhases] = {"stream + cell sums", "colloid MD (near solvent gathered)", "migration", "wall-cell halo", "rotations",
-                                       "sort", "stop vote", "gathers for output"};
+                                       "sort", "stop vote", "output sums and gathers"};
   std::vector<std::pair<std::string, double>> out;
   for (std::size_t k = 0; k < kPhases; ++k) out.emplace_back(names[k], clock_.seconds(k));
   return out;

@@ -30,12 +30,20 @@
 // the same on any number of ranks (and threads), and equals a one-process
 // run with solvent.exact_sums and no sort (whose storage order is the ids').
 //
-// Outputs: on the steps an output reads the state (every gcd of the output
-// intervals), the particles are gathered to rank 0 in the order of their
-// global ids (their index in the initial state, or in the checkpoint) and
-// rank 0's run loop writes every file as a one-process run does. The gather
-// is O(N) per output step on rank 0: fine for the few ranks of one machine,
-// the first thing to distribute for many. Checkpoints are not gathered:
+// Outputs: on the steps the time series, the velocity profile or the VTK
+// fields read the solvent (sim/OutputSchedule.h), every rank sums the exact
+// moments of its own particles (sim/SolventSums.h): per strip across the
+// channel, reduced onto rank 0 (MPI_Reduce), whose run loop writes the time
+// series and the profile as one process does; and per unshifted cell of
+// its slab's rows and of the row on either side that its particles may
+// reach, whose two edge rows go to the neighbours that own them, so that
+// each rank holds the exact moments of its own rows, from which it writes
+// its piece of the VTK fields (vtkio/VtkFieldWriter.h). They reach the
+// outputs as State::sample; no particle moves for these outputs. Only the in-run frames
+// and Catalyst, which draw the particles, gather them to rank 0 (in the
+// order of their global ids: their index in the initial state, or in the
+// checkpoint), on their steps only; a run without them frees rank 0's copy
+// of the whole solvent after the start. Checkpoints are not gathered either:
 // every rank writes its own particles and ids into the one file
 // (CollectiveCheckpointer, parallel HDF5).
 #include <cstdint>
@@ -49,6 +57,7 @@
 #include "core/PhaseClock.h"
 #include "parallel/SlabDecomposition.h"
 #include "sim/Config.h"
+#include "sim/SolventSums.h"
 #include "sim/Stepper.h"
 #include "solvent/CellList.h"
 #include "solvent/SrdCollision.h"
@@ -62,7 +71,7 @@ struct ExchangeCounts {
   std::uint64_t bytes = 0;         ///< bytes sent point to point
   std::uint64_t migrated = 0;      ///< particles sent to a neighbour
   double seconds = 0.0;            ///< wall time in the exchanges (migration, halo, stop vote)
-  double gatherSeconds = 0.0;      ///< wall time in the gathers for outputs
+  double gatherSeconds = 0.0;      ///< wall time in the outputs' reductions and gathers
 };
 
 /// The particles of the global ids [first, first + count) of a run of
@@ -84,8 +93,10 @@ class DistributedSolvent : public Stepper {
   /// The step the run starts from (rank 0's state's).
   std::uint64_t startStep() const { return startStep_; }
 
-  /// One step of this rank's share; on the steps an output needs it, rank 0's
-  /// `s.solvent` receives every particle (other ranks' `s` only counts steps).
+  /// One step of this rank's share; on the steps an output reads the
+  /// solvent, rank 0's `s.sample` receives the moments reduced over the ranks
+  /// and, on the frames' and Catalyst's steps, `s.solvent` every particle
+  /// (other ranks' `s` only counts steps).
   void step(State& s) override;
   /// The vote of every rank (MPI_Allreduce): rank 0's outputs may settle.
   StopVote voteStop(bool settled) override;
@@ -107,8 +118,10 @@ class DistributedSolvent : public Stepper {
   /// every rank): what a collective checkpoint writes.
   SolventIdBlock idBlock() const;
   const Colloids& colloids() const { return colloids_; }
-  /// Steps between gathers (the gcd of the output intervals).
+  /// Steps between gathers of the particles to rank 0 (frames, Catalyst); 0: never.
   std::int64_t gatherInterval() const { return gatherEvery_; }
+  /// Every particle into rank 0's `s.solvent`, in id order (collective).
+  void gather(State& s);
 
  private:
   /// This rank's cells of the shifted grid, [first, last): its rows, whole.
@@ -127,7 +140,12 @@ class DistributedSolvent : public Stepper {
   void migrate(const GridShift& shift);
   void exchangeWallHalo();
   void collide(std::uint64_t step);
-  void gather(State& s);
+  /// The moments the outputs of step s.step read, reduced onto rank 0's s.sample (collective).
+  void reduceOutputs(State& s);
+  /// The exact moments of the unshifted cells of this rank's slab rows: its
+  /// own particles' and those of its neighbours' that lie in its edge rows
+  /// (one row sent each way); the whole grid on one rank.
+  std::vector<ExactMoments> reduceCells() const;
 
   Config config_;
   double g_;
@@ -155,10 +173,9 @@ class DistributedSolvent : public Stepper {
   PhaseClock clock_{kPhases};
 };
 
-/// The steps between outputs that read the solvent: the gcd of the config's
-/// output intervals (time series, profile samples, VTK fields, in-run
-/// frames, Catalyst's when `catalyst`; not the checkpoints, which the ranks
-/// write together from their own particles).
-std::int64_t outputGcd(const Config& config, bool catalyst = false);
+/// The steps between gathers of every particle to rank 0: the gcd of the
+/// intervals of the outputs that draw the particles (in-run frames, and
+/// Catalyst when `catalyst`, with their field samples); 0 when none does.
+std::int64_t particleGatherInterval(const Config& config, bool catalyst = false);
 
 }  // namespace clogsim

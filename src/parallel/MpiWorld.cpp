@@ -114,6 +114,66 @@ void broadcastBytes(std::string& bytes) {
 #endif
 }
 
+bool allOk(bool ok) {
+  int mine = ok ? 1 : 0, all = mine;
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+#endif
+  return all == 1;
+}
+
+void exchangeWithNeighbours(const void* toLeft, const void* toRight, void* fromLeft, void* fromRight,
+                            std::size_t bytes, int left, int right) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) {
+    const int n = static_cast<int>(bytes);
+    enum { kGoingLeft = 71, kGoingRight = 72 };
+    MPI_Sendrecv(toLeft, n, MPI_BYTE, left, kGoingLeft, fromRight, n, MPI_BYTE, right, kGoingLeft, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+    MPI_Sendrecv(toRight, n, MPI_BYTE, right, kGoingRight, fromLeft, n, MPI_BYTE, left, kGoingRight, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+    return;
+  }
+#endif
+  (void)left, (void)right;
+  std::memcpy(fromRight, toLeft, bytes);  // one rank: its own neighbour on both sides
+  std::memcpy(fromLeft, toRight, bytes);
+}
+
+std::vector<double> gatherToRoot(const std::vector<double>& mine) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) {
+    const int n = static_cast<int>(mine.size());
+    std::vector<int> counts(rank() == 0 ? static_cast<std::size_t>(size()) : 0), offsets(counts.size());
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    int all = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) offsets[r] = all, all += counts[r];
+    std::vector<double> out(static_cast<std::size_t>(all));
+    MPI_Gatherv(mine.data(), n, MPI_DOUBLE, out.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
+                MPI_COMM_WORLD);
+    return out;
+  }
+#endif
+  return mine;
+}
+
+std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::vector<int>& counts) {
+  const int me = rank();
+  std::vector<double> mine(static_cast<std::size_t>(counts[static_cast<std::size_t>(me)]));
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) {
+    std::vector<int> offsets(counts.size());
+    int at = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) offsets[r] = at, at += counts[r];
+    MPI_Scatterv(all.data(), counts.data(), offsets.data(), MPI_DOUBLE, mine.data(), counts[static_cast<std::size_t>(me)],
+                 MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    return mine;
+  }
+#endif
+  std::copy(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(mine.size()), mine.begin());
+  return mine;
+}
+
 std::pair<long long, long long> peakMemory() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

@@ -49,6 +49,22 @@ void broadcastArray(std::vector<T>& v) {
   v.resize(bytes.size() / sizeof(T));
   std::memcpy(v.data(), bytes.data(), bytes.size());
 }
+/// Whether `ok` holds on every rank (collective; `ok` itself without MPI):
+/// how the ranks agree after a step that may fail on one of them, so that
+/// they fail together instead of waiting for one another.
+bool allOk(bool ok);
+/// Sends `bytes` bytes from `toLeft` to rank `left` and from `toRight` to
+/// rank `right`, and receives as many from each into `fromLeft` and
+/// `fromRight` (collective over the ring of neighbours; left == right when
+/// there are two ranks).
+void exchangeWithNeighbours(const void* toLeft, const void* toRight, void* fromLeft, void* fromRight,
+                            std::size_t bytes, int left, int right);
+/// Every rank's `mine`, one after the other in rank order, on rank 0 (empty
+/// elsewhere); collective.
+std::vector<double> gatherToRoot(const std::vector<double>& mine);
+/// Rank r's `counts[r]` values of rank 0's `all` (laid out in rank order);
+/// `counts` on every rank, `all` read on rank 0 only; collective.
+std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::vector<int>& counts);
 /// Peak resident memory so far (bytes): rank 0's, and the largest of the
 /// other ranks' (0 on one rank); collective.
 std::pair<long long, long long> peakMemory();

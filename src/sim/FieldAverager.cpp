@@ -8,16 +8,38 @@
 
 namespace clogsim {
 
-FieldAverager::FieldAverager(const Config& config)
-    : nx_(config.box.lx), ny_(config.box.ly), periodicX_(!config.box.walls()), mass_(config.solvent.mass) {
+FieldAverager::FieldAverager(const Config& config, int row0, int rows)
+    : nx_(config.box.lx), ny_(rows > 0 ? rows : config.box.ly), row0_(row0), periodicX_(!config.box.walls()),
+      mass_(config.solvent.mass) {
+  if (row0 < 0 || row0 + ny_ > config.box.ly) throw std::logic_error("FieldAverager: rows outside the box");
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
   for (auto* v : {&n_, &px_, &py_, &thermal_, &dof_}) v->assign(cells, 0.0);
+  if (ny_ < config.box.ly) return;  // a slab's rows: sampled from reduced moments only
   chunks_.resize(SrdCollision::kChunks);
   for (ChunkSums& k : chunks_)
     for (auto* v : {&k.n, &k.vx, &k.vy, &k.v2}) v->assign(cells, 0.0);
 }
 
+void FieldAverager::add(std::size_t c, double n, double vx, double vy, double v2) {
+  n_[c] += n;
+  px_[c] += vx;
+  py_[c] += vy;
+  if (n >= 2.0) {
+    thermal_[c] += v2 - (vx * vx + vy * vy) / n;
+    dof_[c] += n - 1.0;
+  }
+}
+
 void FieldAverager::sample(const State& s) {
+  if (s.config.solvent.exactSums || s.sample) {  // exact moments (every MPI run): the same on any ranks
+    const std::vector<ExactMoments> m = cellMoments(s, row0_, ny_);
+    if (m.size() != n_.size()) throw std::logic_error("FieldAverager: cell moments of another grid");
+    for (std::size_t c = 0; c < m.size(); ++c)
+      add(c, static_cast<double>(m[c].n), m[c].sumVx(), m[c].sumVy(), m[c].sumV2());
+    ++samples_;
+    return;
+  }
+  if (chunks_.empty()) throw std::logic_error("FieldAverager: floating sums of a slab's rows");
   const SolventParticles& p = s.solvent;
   const int nx = nx_, ny = ny_;
 #pragma omp parallel for schedule(static, 1)
@@ -48,21 +70,25 @@ void FieldAverager::sample(const State& s) {
       vy += a.vy[c];
       v2 += a.v2[c];
     }
-    n_[c] += n;
-    px_[c] += vx;
-    py_[c] += vy;
-    if (n >= 2.0) {
-      thermal_[c] += v2 - (vx * vx + vy * vy) / n;
-      dof_[c] += n - 1.0;
-    }
+    add(c, n, vx, vy, v2);
   }
   ++samples_;
 }
 
-CellFields FieldAverager::average() const {
+std::vector<double> FieldAverager::meanVxOfRow(int j) const {
+  std::vector<double> u(static_cast<std::size_t>(nx_), 0.0);
+  for (int i = 0; i < nx_; ++i) {
+    const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
+    if (n_[c] > 0) u[static_cast<std::size_t>(i)] = px_[c] / n_[c];
+  }
+  return u;
+}
+
+CellFields FieldAverager::average(const std::vector<double>* vxBelow, const std::vector<double>* vxAbove) const {
   CellFields f;
   f.nx = nx_;
   f.ny = ny_;
+  f.row0 = row0_;
   f.samples = samples_;
   const std::size_t cells = n_.size();
   for (auto* v : {&f.vx, &f.vy, &f.speed, &f.density, &f.temperature, &f.vorticity}) v->assign(cells, 0.0);
@@ -79,8 +105,17 @@ CellFields FieldAverager::average() const {
   auto at = [&](const std::vector<double>& v, int i, int j) {
     return v[static_cast<std::size_t>(j) * nx_ + i];
   };
+  // u_x of row j, for j from -1 to ny: the rows beyond are the neighbours' (a
+  // slab), or this grid's own across the periodic y (the whole grid).
+  const std::vector<double> below = vxBelow ? *vxBelow : meanVxOfRow(ny_ - 1),
+                            above = vxAbove ? *vxAbove : meanVxOfRow(0);
+  auto vxAt = [&](int i, int j) {
+    if (j < 0) return below[static_cast<std::size_t>(i)];
+    if (j >= ny_) return above[static_cast<std::size_t>(i)];
+    return at(f.vx, i, j);
+  };
   for (int j = 0; j < ny_; ++j) {
-    const int jm = (j + ny_ - 1) % ny_, jp = (j + 1) % ny_;
+    const int jm = j - 1, jp = j + 1;
     for (int i = 0; i < nx_; ++i) {
       int im = i - 1, ip = i + 1;
       double hx = 2.0;
@@ -92,7 +127,7 @@ CellFields FieldAverager::average() const {
         if (ip >= nx_) ip = nx_ - 1, hx = 1.0;
       }
       const double dvydx = (at(f.vy, ip, j) - at(f.vy, im, j)) / hx;
-      const double dvxdy = (at(f.vx, i, jp) - at(f.vx, i, jm)) / 2.0;
+      const double dvxdy = (vxAt(i, jp) - vxAt(i, jm)) / 2.0;
       f.vorticity[static_cast<std::size_t>(j) * nx_ + i] = dvydx - dvxdy;
     }
   }

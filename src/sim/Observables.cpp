@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/SolventSums.h"
 #include "solvent/SrdCollision.h"
 
 namespace clogsim {
@@ -34,9 +35,45 @@ int stripOf(double x, double width, int bins) {
   return std::clamp(static_cast<int>(x / width), 0, bins - 1);
 }
 
+// The flow of N particles from their sums: velocity (sx, sy), v^2, and
+// sum over the B occupied strips of |sum v|^2 / n.
+FlowMoments flowFromSums(double sx, double sy, double v2, double flowKinetic, double N, int occupied, double mass,
+                         int lx) {
+  FlowMoments f;
+  f.px = mass * sx;
+  f.py = mass * sy;
+  f.kinetic = 0.5 * mass * v2;
+  f.meanVx = sx / N;
+  f.meanVy = sy / N;
+  f.flux = f.meanVy * lx;
+  f.temperature = mass * (v2 - flowKinetic) / (2.0 * (N - occupied));
+  return f;
+}
+
+// The same arithmetic as the floating sums below, on exact strip moments.
+FlowMoments flowOf(const std::vector<ExactMoments>& strips, double mass, int lx) {
+  double sx = 0, sy = 0, v2 = 0, flowKinetic = 0, N = 0;
+  int occupied = 0;
+  for (const ExactMoments& m : strips) {
+    const double n = static_cast<double>(m.n), vx = m.sumVx(), vy = m.sumVy();
+    N += n;
+    sx += vx;
+    sy += vy;
+    v2 += m.sumV2();
+    if (m.n > 0) {
+      flowKinetic += (vx * vx + vy * vy) / n;
+      ++occupied;
+    }
+  }
+  return flowFromSums(sx, sy, v2, flowKinetic, N, occupied, mass, lx);
+}
+
 }  // namespace
 
 FlowMoments measureFlow(const State& s) {
+  if (s.config.solvent.exactSums || s.sample)
+    return flowOf(stripMoments(s, s.config.box.lx, 1.0, &SolventSample::flowStrips), s.config.solvent.mass,
+                  s.config.box.lx);
   const SolventParticles& p = s.solvent;
   const int bins = s.config.box.lx;
   const double width = 1.0;
@@ -69,16 +106,7 @@ FlowMoments measureFlow(const State& s) {
     }
   }
   for (const StripSums& a : part) v2 += a.v2;
-  const double N = static_cast<double>(p.size());
-  FlowMoments f;
-  f.px = m * sx;
-  f.py = m * sy;
-  f.kinetic = 0.5 * m * v2;
-  f.meanVx = sx / N;
-  f.meanVy = sy / N;
-  f.flux = f.meanVy * s.config.box.lx;
-  f.temperature = m * (v2 - flowKinetic) / (2.0 * (N - occupied));
-  return f;
+  return flowFromSums(sx, sy, v2, flowKinetic, static_cast<double>(p.size()), occupied, m, s.config.box.lx);
 }
 
 VelocityProfile::VelocityProfile(const Box& box, int bins, std::int64_t samplesPerBlock)
@@ -86,8 +114,19 @@ VelocityProfile::VelocityProfile(const Box& box, int bins, std::int64_t samplesP
       count_(bins, 0.0), samplesPerBlock_(samplesPerBlock), blockVy_(bins, 0.0) {}
 
 void VelocityProfile::sample(const State& s) {
-  const SolventParticles& p = s.solvent;
   const int nb = bins();
+  if (s.config.solvent.exactSums || s.sample) {
+    const std::vector<ExactMoments> m = stripMoments(s, nb, width_, &SolventSample::profileStrips);
+    std::vector<double> n(nb), vy(nb), vx(nb);
+    for (int j = 0; j < nb; ++j) {
+      n[j] = static_cast<double>(m[j].n);
+      vx[j] = m[j].sumVx();
+      vy[j] = m[j].sumVy();
+    }
+    addSample(n, vx, vy);
+    return;
+  }
+  const SolventParticles& p = s.solvent;
   std::vector<StripSums> part(kChunks, StripSums(nb));
   forChunks(p.size(), [&](int k, std::size_t b, std::size_t e) {
     StripSums& a = part[k];
@@ -105,7 +144,14 @@ void VelocityProfile::sample(const State& s) {
       vy[j] += a.vy[j];
       sumVx_[j] += a.vx[j];
     }
+  addSample(n, {}, vy);
+}
+
+void VelocityProfile::addSample(const std::vector<double>& n, const std::vector<double>& vx,
+                                const std::vector<double>& vy) {
+  const int nb = bins();
   for (int j = 0; j < nb; ++j) {
+    if (!vx.empty()) sumVx_[j] += vx[j];
     count_[j] += n[j];
     sumVy_[j] += vy[j];
     blockVy_[j] += n[j] > 0 ? vy[j] / n[j] : 0.0;

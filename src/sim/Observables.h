@@ -10,7 +10,9 @@
 //     least-squares parabola v = c0 + c1 x + c2 x^2 from which the viscosity
 //     nu = -g / (2 c2) and the wall slip follow.
 // Sums are taken over fixed chunks of particles, added in order, so they are
-// the same on any number of threads.
+// the same on any number of threads; with solvent.exact_sums (and in every
+// MPI run) they are exact integer moments (sim/SolventSums.h), the same on
+// any number of MPI ranks too.
 #include <cstdint>
 #include <vector>
 
@@ -67,6 +69,8 @@ class VelocityProfile {
   void restore(const NamedArrays& in, const std::string& prefix);
 
  private:
+  /// Adds one sample's strip sums (count, sum v_x (none: already added), sum v_y).
+  void addSample(const std::vector<double>& n, const std::vector<double>& vx, const std::vector<double>& vy);
   static ParabolaFit fitMeans(const std::vector<double>& x, const std::vector<double>& v, double lx, double g);
   double lx_, width_;
   std::vector<double> sumVy_, sumVx_, count_;

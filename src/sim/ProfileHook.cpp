@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/Files.h"
+#include "sim/OutputSchedule.h"
 #include "core/Units.h"
 #include "geometry/Channel.h"
 #include "solvent/SrdTheory.h"
@@ -58,8 +59,7 @@ void ProfileHook::restore(const NamedArrays& in) {
 }
 
 void ProfileHook::afterStep(const State& s) {
-  const auto step = static_cast<std::int64_t>(s.step);
-  if (step > config_.run.warmup && step % config_.output.sampleInterval == 0) profile_.sample(s);
+  if (profileSampleDue(config_, s.step)) profile_.sample(s);
 }
 
 bool ProfileHook::measuresViscosity() const {

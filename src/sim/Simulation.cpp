@@ -73,7 +73,7 @@ RunSummary Simulation::run(const std::string& outputDir, bool progressOn) {
   sum.steps = static_cast<std::int64_t>(state_.step - startStep);
   sum.seconds = progress.elapsed();
   sum.particleStepsPerSecond = sum.seconds > 0 ? static_cast<double>(sum.steps) *
-                                                     static_cast<double>(state_.solvent.size()) / sum.seconds
+                                                     static_cast<double>(solventParticleCount(c)) / sum.seconds
                                                : 0.0;
   if (sum.stoppedBySignal) return sum;  // profile and summary are written by the run that finishes
   for (const auto& h : hooks_) h->finish(state_);
@@ -148,7 +148,7 @@ void Simulation::writeSummary(const std::string& dir, const RunSummary& sum,
   os << versionString() << "\n"
      << "steps: " << sum.steps << "  wall time: " << sum.seconds << " s  (" << sum.particleStepsPerSecond / 1e6
      << " M particle-steps/s)\n"
-     << "solvent particles: " << state_.solvent.size() << "\n"
+     << "solvent particles: " << solventParticleCount(c) << "\n"
      << "output: " << sum.outputSeconds << " s (" << 100.0 * sum.outputSeconds / std::max(sum.seconds, 1e-9)
      << " % of the wall time; series " << sum.hookSeconds << " s, checkpoints " << sum.checkpointSeconds << " s)\n";
   for (std::size_t k = 0; k < hooks_.size(); ++k) {

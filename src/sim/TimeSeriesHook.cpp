@@ -7,6 +7,7 @@
 
 #include "core/Files.h"
 #include "sim/Observables.h"
+#include "sim/OutputSchedule.h"
 #include "core/Format.h"
 
 namespace clogsim {
@@ -83,9 +84,7 @@ void TimeSeriesHook::begin(const State& s, const std::string& dir, bool restarte
 }
 
 void TimeSeriesHook::afterStep(const State& s) {
-  const bool grid = onGrid(s.step);
-  if (!grid && s.step != static_cast<std::uint64_t>(config_.run.steps)) return;
-  writeRow(s, true);
+  if (seriesRowDue(config_, s.step)) writeRow(s, true);
 }
 
 void TimeSeriesHook::trackDetachments(const Colloids& c, const DepositSummary& d) {

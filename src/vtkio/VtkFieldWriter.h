@@ -19,22 +19,41 @@
 // exact state), in VTK's binary appended format with zlib compression.
 // Each file is written to a temporary name and renamed before the .pvd lists it.
 //
+// An MPI run of two or more ranks writes the series in pieces: every rank
+// averages the cells of its slab's rows (from the exact moments its ranks
+// reduced, State::sample) and writes them as fields_<step>_p<rank>.vti (the
+// image data of its rows' extent, with the same arrays and field data), and
+// rank 0 writes fields_<step>.pvti, which ParaView reads as the whole grid,
+// and lists it in fields.pvd. This hook then runs on every rank, at the same
+// steps; its partial sums go to a checkpoint gathered on rank 0 in the
+// one-process layout (and come back scattered), so that a run may restart on
+// any number of ranks.
+//
 // The colloid (.vtu) and deposit-map series follow the same pattern, with
 // the same field data and writer settings: VtkSeries.h.
+#include <vtkSmartPointer.h>
+
 #include <memory>
+#include <string>
 
 #include "sim/FieldAverager.h"
 #include "sim/OutputHook.h"
 #include "vtkio/VtkSeries.h"
 
+class vtkImageData;
+
 namespace clogsim {
 
 class VtkFieldWriter : public OutputHook {
  public:
-  explicit VtkFieldWriter(const Config& config);
+  /// `pieces`: this process is one of an MPI run's ranks (two or more), and
+  /// writes its slab's piece.
+  explicit VtkFieldWriter(const Config& config, bool pieces = false);
   void begin(const State& s, const std::string& dir, bool restarted) override;
   void afterStep(const State& s) override;
+  /// Collective with pieces: rank 0's `out` receives the whole grid's sums.
   void save(NamedArrays& out) const override;
+  /// Collective with pieces: rank 0's `in` is scattered over the ranks.
   void restore(const NamedArrays& in) override;
   std::uint64_t bytesWritten() const override { return series_.bytesWritten(); }
   std::string name() const override { return "fields"; }
@@ -43,10 +62,17 @@ class VtkFieldWriter : public OutputHook {
   void writeFile(const State& s, const std::string& path) const;
 
  private:
-  std::int64_t interval_, sampleInterval_;
+  vtkSmartPointer<vtkImageData> image(const State& s, const CellFields& f) const;
+  /// Every rank's piece, then rank 0's .pvti (collective).
+  void writePieces(const State& s);
+  Config config_;
+  std::int64_t interval_;
   double secondsPerTime_;
+  bool pieces_;
+  int rank_ = 0, ranks_ = 1;
   FieldAverager averager_;
-  VtkSeries series_{"fields", "vti"};
+  VtkSeries series_;
+  std::string dir_;
 };
 
 }  // namespace clogsim

@@ -107,7 +107,9 @@ void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path) 
 void VtkSeries::begin(const State& s, const std::string& dir, bool restarted) {
   dir_ = dir;
   index_ = std::make_unique<PvdIndex>((fs::path(dir) / (stem_ + ".pvd")).string());
-  if (restarted && index_->rebuildUpTo(s.step, s.config.solvent.dt, stem_, ext_) > 0)
+  // The serial extension: the index takes the parallel form (.pvti) of the files too.
+  const std::string serial = ext_.rfind('p', 0) == 0 ? ext_.substr(1) : ext_;
+  if (restarted && index_->rebuildUpTo(s.step, s.config.solvent.dt, stem_, serial) > 0)
     std::fprintf(stderr, "clogsim: warning: '%s' did not list the %s files on disk; rebuilt from them\n",
                  index_->path().c_str(), stem_.c_str());
   std::error_code ec;
@@ -121,8 +123,8 @@ std::string VtkSeries::relative(const State& s) const {
 
 std::string VtkSeries::pathFor(const State& s) const { return (fs::path(dir_) / relative(s)).string(); }
 
-void VtkSeries::added(const State& s) {
-  bytes_ += fs::file_size(pathFor(s));
+void VtkSeries::added(const State& s, std::uint64_t alsoBytes) {
+  bytes_ += fs::file_size(pathFor(s)) + alsoBytes;
   index_->add(s.step, s.time(), relative(s));
 }
 

@@ -44,14 +44,16 @@ void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path);
 
 class VtkSeries {
  public:
-  /// stem "colloids", ext "vtu": colloids.pvd and colloids/colloids_<step>.vtu.
+  /// stem "colloids", ext "vtu": colloids.pvd and colloids/colloids_<step>.vtu
+  /// (ext "pvti": an MPI run's .pvti of pieces, VtkFieldWriter).
   VtkSeries(std::string stem, std::string ext) : stem_(std::move(stem)), ext_(std::move(ext)) {}
   /// Creates the folder; at a restart loads the index up to s.step (writes nothing).
   void begin(const State& s, const std::string& dir, bool restarted);
   /// The path of the file of step s.step.
   std::string pathFor(const State& s) const;
-  /// Lists the file of s.step (already renamed into place) and counts its bytes.
-  void added(const State& s);
+  /// Lists the file of s.step (already renamed into place) and counts its
+  /// bytes, and `alsoBytes` (the pieces a .pvti file names).
+  void added(const State& s, std::uint64_t alsoBytes = 0);
   std::uint64_t bytesWritten() const { return bytes_; }
   const std::string& stem() const { return stem_; }
 

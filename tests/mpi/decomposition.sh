@@ -3,21 +3,26 @@
 #   1. the same state, bit for bit, on 1, 2, 3 and 4 ranks (and 2 x 2 threads; walls, mirror fill,
 #      thermostat, body force), and the same as one process with exact sums
 #      and no sort; the run folders hold the same bytes (the timing summary
-#      aside); a periodic box likewise; and the sticky colloid system (discs
-#      that deposit on the walls) likewise;
+#      aside), but for the VTK fields, which 2 or more ranks write in pieces
+#      (.pvti): ParaView reads them as the same grids with the same values;
+#      a periodic box likewise; and the sticky colloid system (discs that
+#      deposit on the walls) likewise;
 #      in-run frames are the same images on 1 and 2 ranks; a run that stops
 #      when settled stops at the same step on 1-3 ranks;
-#   2. a 2-rank run continued on 3 ranks equals the straight run (also from a
-#      checkpoint at a step where no output gathers the particles: the ranks
-#      write checkpoints together, parallel HDF5);
+#   2. a 2-rank run continued on 3 ranks equals the straight run, its VTK
+#      fields too (their partial sums cross the restart); also from a
+#      checkpoint at a step with no output (the ranks write checkpoints
+#      together, parallel HDF5);
 #   3. faults: SIGTERM to mpirun stops every rank with a checkpoint that
 #      continues the run exactly; SIGKILL of one rank leaves the last
 #      checkpoint whole and the run restartable; an error on one rank stops
 #      the job with its message (no hang); a full disk under a checkpoint
 #      ends the job with the full-disk message and leaves the last one whole.
-# Usage: tests/mpi/decomposition.sh CLOGSIM MPIRUN WORKDIR
+# Usage: tests/mpi/decomposition.sh CLOGSIM MPIRUN WORKDIR PVPYTHON
 set -euo pipefail
-clogsim=$1 mpirun=$2 work=$3
+[ $# = 4 ] || { echo "usage: $0 CLOGSIM MPIRUN WORKDIR PVPYTHON" >&2; exit 2; }
+clogsim=$1 mpirun=$2 work=$3 pvpython=$4
+compare_runs=$(cd "$(dirname "$0")/../.." && pwd)/pipelines/paraview/compare_runs.py
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 mpi=("$mpirun" --allow-run-as-root --oversubscribe)
 exec < /dev/null  # mpirun forwards its standard input to rank 0: none here
@@ -25,8 +30,14 @@ base=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.bo
       --set run.steps=300 --set run.warmup=100 --set output.vtk_interval=100 --set output.checkpoint_interval=150)
 fail() { echo "FAIL: $*" >&2; exit 1; }
 digest() { "$clogsim" inspect "$1" | sed -n 's/^state digest: //p'; }
-same_folder() {  # every file of two run folders, summary.txt (timings) aside
-  diff -rq -x summary.txt "$1" "$2" >/dev/null || { diff -rq -x summary.txt "$1" "$2" >&2; fail "$1 and $2 differ"; }
+same_fields() {  # the VTK series of two run folders, as ParaView reads them
+  "$pvpython" "$compare_runs" "$1" "$2" > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other data in $2 than in $1"; }
+  tail -1 compare.out
+}
+same_folder() {  # every file of two run folders, summary.txt (timings) aside; the fields as ParaView reads them
+  local skip=(-x summary.txt -x fields -x fields.pvd)
+  diff -rq "${skip[@]}" "$1" "$2" >/dev/null || { diff -rq "${skip[@]}" "$1" "$2" >&2; fail "$1 and $2 differ"; }
+  [ ! -e "$1/fields.pvd" ] || same_fields "$1" "$2"
 }
 
 # on_ranks PREFIX REF FILES ARGS...: runs ARGS on 1-4 ranks into PREFIX<n>/run; each
@@ -43,6 +54,12 @@ on_ranks() {
     for f in $files; do cmp -s ${prefix}s/run/$f $prefix$n/run/$f || fail "$f of $n ranks differs"; done
     [ "$n" = 1 ] || same_folder ${prefix}1/run $prefix$n/run
   done
+  # One rank writes plain .vti files; more write a piece per rank and a .pvti.
+  if [ -e ${prefix}1/run/fields.pvd ]; then
+    grep -q 'fields_000000000100.vti"' ${prefix}1/run/fields.pvd || fail "1 rank: fields.pvd lists no .vti"
+    grep -q 'fields_000000000100.pvti"' ${prefix}3/run/fields.pvd || fail "3 ranks: fields.pvd lists no .pvti"
+    [ "$(ls ${prefix}3/run/fields/fields_000000000100_p*.vti | wc -l)" = 3 ] || fail "3 ranks: not 3 pieces"
+  fi
 }
 exact=(--set solvent.exact_sums=true --set solvent.sort_interval=0)
 
@@ -116,6 +133,7 @@ d=$(digest half/run/checkpoints/checkpoint_000000000300.h5)
 echo "2 ranks to step 150, then 3 ranks to 300: $d"
 [ "$d" = "$ref" ] || fail "the continued run ends in $d, the straight run in $ref"
 cmp -s np2/run/timeseries.csv half/run/timeseries.csv || fail "the continued run's time series differs"
+same_fields np2/run half/run  # the field sums of steps 101-150 were gathered, and scattered over 3 ranks
 # Checkpoints are written by the ranks together, not from a gather: one at
 # step 75 (no output gathers there: the gcd of the output intervals is 10)
 # continues exactly too, on 3 ranks, and trims the newer checkpoint of step 120.
