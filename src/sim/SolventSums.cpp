@@ -1,6 +1,7 @@
 #include "sim/SolventSums.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -12,11 +13,16 @@ namespace {
 
 constexpr int kChunks = SrdCollision::kChunks;
 
+// v in fixed point, rounded to nearest by the FPU (one instruction, no
+// branch on the sign: the velocities' signs are random); valid for |v| <
+// 2^31 a0/t0 and v^2 < 2^31, far beyond any SRD particle.
+std::int64_t fixed(double v) { return std::llrint(v * SrdCollision::kFixedUnit); }
+
 void add(ExactMoments& m, double vx, double vy) {
   m.n += 1;
-  m.vx += SrdCollision::toFixed(vx);
-  m.vy += SrdCollision::toFixed(vy);
-  m.v2 += SrdCollision::toFixed(vx * vx + vy * vy);
+  m.vx += fixed(vx);
+  m.vy += fixed(vy);
+  m.v2 += fixed(vx * vx + vy * vy);
 }
 
 // Sums particle chunks in parallel into per-chunk copies of `out`, then adds

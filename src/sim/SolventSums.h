@@ -5,7 +5,7 @@
 //
 // Each particle adds its count, v_x, v_y and v^2 to its strip across the
 // channel (or its cell) as 64-bit integers, the velocities in the fixed point
-// of the exact cell sums (units of 2^-32 a0/t0, SrdCollision::toFixed). Sums
+// of the exact cell sums (units of 2^-32 a0/t0, rounded to nearest). Sums
 // of integers do not depend on the order of the additions, so the moments of
 // any split of the particles (threads, MPI ranks) add up to the same numbers:
 // an MPI run's ranks each sum their own particles and the moments are reduced
@@ -22,7 +22,8 @@ namespace clogsim {
 struct State;
 
 /// Count, sum v_x, sum v_y and sum v^2 of some particles, the velocity sums
-/// in units of 2^-32 a0/t0 (four int64: reduced over MPI as 4 n integers).
+/// in units of 2^-32 a0/t0, each particle's value rounded to nearest (four
+/// int64: reduced over MPI as 4 n integers).
 struct ExactMoments {
   std::int64_t n = 0, vx = 0, vy = 0, v2 = 0;
   double sumVx() const;  ///< a0/t0
