@@ -16,10 +16,11 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-Simulation::Simulation(const Config& config) : state_(makeInitialState(config)), integrator_(config) {}
+Simulation::Simulation(const Config& config)
+    : state_(makeInitialState(config)), integrator_(std::make_unique<Integrator>(config)) {}
 
 Simulation::Simulation(const Config& config, State restored, NamedArrays accumulators)
-    : state_(std::move(restored)), integrator_(config), restarted_(true),
+    : state_(std::move(restored)), integrator_(std::make_unique<Integrator>(config)), restarted_(true),
       restoredAccumulators_(std::move(accumulators)) {
   if (state_.solvent.size() != solventParticleCount(config))
     throw IoError("checkpoint holds " + std::to_string(state_.solvent.size()) + " solvent particles, its config " +
@@ -28,6 +29,11 @@ Simulation::Simulation(const Config& config, State restored, NamedArrays accumul
     throw IoError("checkpoint holds " + std::to_string(state_.colloids.size()) + " colloids, its config " +
                   std::to_string(colloidCount(config)));
   state_.config = config;
+}
+
+void Simulation::setStepper(std::unique_ptr<Stepper> stepper) {
+  stepper_ = std::move(stepper);
+  integrator_.reset();
 }
 
 void Simulation::addHook(std::unique_ptr<OutputHook> hook) { hooks_.push_back(std::move(hook)); }
@@ -39,7 +45,7 @@ void Simulation::setCheckpointer(std::unique_ptr<Checkpointer> checkpointer) {
 void Simulation::advance(std::int64_t steps) {
   for (std::int64_t i = 0; i < steps; ++i) {
     StopSignal::checkStop("the simulation (nothing of it is kept)");
-    integrator_.step(state_);
+    stepper().step(state_);
   }
 }
 

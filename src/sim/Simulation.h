@@ -58,20 +58,22 @@ class Simulation {
   /// other ranks of an MPI run follow too.
   static bool periodicCheckpointDue(const Config& config, std::uint64_t step);
   /// What steps the state in run() (default: the Integrator, here). An MPI
-  /// run's rank 0 sets its share of the decomposed solvent.
-  void setStepper(std::unique_ptr<Stepper> stepper) { stepper_ = std::move(stepper); }
+  /// run's rank 0 sets its share of the decomposed solvent; the Integrator
+  /// (and its whole grid of cell sums) is then let go.
+  void setStepper(std::unique_ptr<Stepper> stepper);
   Stepper& stepper() {
     if (stepper_) return *stepper_;
-    return integrator_;
+    return *integrator_;
   }
   const Stepper& stepper() const {
     if (stepper_) return *stepper_;
-    return integrator_;
+    return *integrator_;
   }
 
   State& state() { return state_; }
   const State& state() const { return state_; }
-  const Integrator& integrator() const { return integrator_; }
+  /// The one-process integrator (not after setStepper).
+  const Integrator& integrator() const { return *integrator_; }
 
   /// Steps the state without any output (tests, benchmarks).
   void advance(std::int64_t steps);
@@ -89,7 +91,7 @@ class Simulation {
   void writeSummary(const std::string& dir, const RunSummary& sum, const std::vector<double>& hookSeconds) const;
 
   State state_;
-  Integrator integrator_;
+  std::unique_ptr<Integrator> integrator_;
   bool restarted_ = false;
   NamedArrays restoredAccumulators_;
   TimeSeriesHook* series_ = nullptr;
