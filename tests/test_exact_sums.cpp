@@ -237,3 +237,31 @@ TEST_CASE("An MPI run's rank 0 refuses to read moments its ranks did not reduce"
   FieldAverager a(c);
   CHECK_THROWS_WITH(a.sample(s), Catch::Contains("did not reduce"));
 }
+
+TEST_CASE("A new MPI run builds its slabs of the initial state bitwise as makeInitialState", "[mpi][initial]") {
+  Config c = wallConfig(true);
+  c.box.lx = 16;
+  c.box.ly = 40;
+  c.colloids.count = 4;  // the solvent is relocated out of their shells
+  c.flow.initialFlow = InitialFlow::Poiseuille;
+  validate(c);
+  const State whole = makeInitialState(c);
+  REQUIRE(whole.colloids.size() == 4);
+  const Colloids discs = initialColloids(c);
+  CHECK(discs.vy == whole.colloids.vy);  // on the clean-slit profile, like the solvent
+  const InitialSolvent one(c, discs);
+  REQUIRE(one.size() == whole.solvent.size());
+  double x, y, vx, vy;
+  one.particle(123, x, y, vx, vy);
+  CHECK(x == whole.solvent.x[123]);
+  CHECK(vy == whole.solvent.vy[123]);
+  DistributedSolvent share(c, DistributedSolvent::FreshStart{});
+  State rank0;
+  rank0.config = c;
+  share.startOutputs(rank0);
+  REQUIRE(rank0.sample);  // the first time-series row, without the particles
+  CHECK(measureFlow(rank0).meanVy == measureFlow(whole).meanVy);
+  share.gather(rank0);
+  CHECK(digestHex(stateDigest(0, rank0.solvent, share.colloids())) ==
+        digestHex(stateDigest(0, whole.solvent, whole.colloids)));
+}

@@ -137,6 +137,18 @@ std::unique_ptr<Simulation> newRun(const Config& config, const std::string& dir)
   return sim;
 }
 
+// A new MPI run's rank 0: the discs only; every rank builds its slab of the
+// solvent (DistributedSolvent::FreshStart).
+std::unique_ptr<Simulation> newMpiRun(const Config& config, const std::string& dir) {
+  State start;
+  start.config = config;
+  start.colloids = initialColloids(config);  // can still fail: before anything is written
+  auto sim = std::make_unique<Simulation>(config, std::move(start), true);
+  prepareNewRunFolder(dir);
+  writeRunUnits(config, dir);
+  return sim;
+}
+
 // The folder a restart continues in: the run's own; --output may only name it.
 std::string restartFolder(const std::string& output, const Restart& r) {
   if (!output.empty() && fs::weakly_canonical(output) != fs::weakly_canonical(r.runDir))
@@ -321,7 +333,8 @@ int exitCodeOf(const std::exception_ptr& e) {
 // How an MPI run starts. No rank goes on (and writes) before all passed
 // its checks; a failure is reported by the lowest rank that met it, and
 // every rank exits with its code. A new run's config is read and checked on
-// every rank. A restart's checkpoint is read by rank 0 alone, which sends
+// every rank, and every rank builds its own slab of the initial state (rank
+// 0 the discs too, for its outputs). A restart's checkpoint is read by rank 0 alone, which sends
 // the others its config and run folder here, and their particles and the
 // colloids when the decomposition is set up (DistributedSolvent): no other
 // rank reads the checkpoint or holds the whole state.
@@ -375,10 +388,14 @@ std::optional<int> onEveryRank(const std::function<void()>& check) {
 // output. These ranks write their pieces of the VTK fields (the one output
 // written by every rank) and their share of each checkpoint.
 int followRun(const Config& config, const std::string& dir, bool catalyst, bool restarted) {
-  DistributedSolvent share(config, nullptr, catalyst);
+  std::unique_ptr<DistributedSolvent> made =
+      restarted ? std::make_unique<DistributedSolvent>(config, nullptr, catalyst)
+                : std::make_unique<DistributedSolvent>(config, DistributedSolvent::FreshStart{}, catalyst);
+  DistributedSolvent& share = *made;
   State local;
   local.config = config;
   local.step = share.startStep();
+  if (!restarted) share.startOutputs(local);  // rank 0's first time-series row
   CollectiveCheckpointer checkpoints(dir, share);  // the ranks write checkpoints together
   std::unique_ptr<VtkFieldWriter> fields;
   if (config.output.vtkInterval > 0) {
@@ -430,9 +447,12 @@ int mpiRun(const RunOptions& o) {
     sim = continuedRun(o, dir, std::move(*restart));
     configureThreads(threads, false);  // continuedRun set the config's
   } else {
-    sim = newRun(config, dir);
+    sim = newMpiRun(config, dir);
   }
-  auto share = std::make_unique<DistributedSolvent>(config, &sim->state(), !o.catalystScripts.empty());
+  const bool catalyst = !o.catalystScripts.empty();
+  auto share = restart ? std::make_unique<DistributedSolvent>(config, &sim->state(), catalyst)
+                       : std::make_unique<DistributedSolvent>(config, DistributedSolvent::FreshStart{}, catalyst);
+  if (!restart) share->startOutputs(sim->state());
   const DistributedSolvent& view = *share;
   sim->setStepper(std::move(share));
   addOutputs(*sim, dir, o.catalystScripts);
@@ -448,9 +468,10 @@ int mpiRun(const RunOptions& o) {
   if (!o.quiet) {
     printResult(*sim, s, dir);
     printExchanges(view, threads);
-    std::printf("MPI: peak memory: rank 0 %.0f MB (%s)", static_cast<double>(memory0) / 1e6,
-                view.gatherInterval() > 0 ? "it holds the whole solvent for the frames and Catalyst"
-                                          : "it built the whole initial state, freed after the first step");
+    const char* why = view.gatherInterval() > 0 ? " (it holds the whole solvent for the frames and Catalyst)"
+                      : restart                 ? " (it read the whole checkpoint, let go after the start)"
+                                                : "";
+    std::printf("MPI: peak memory: rank 0 %.0f MB%s", static_cast<double>(memory0) / 1e6, why);
     if (mpi::size() > 1) std::printf(", the other ranks at most %.0f MB", static_cast<double>(memoryOthers) / 1e6);
     std::printf("\n");
   }

@@ -116,24 +116,39 @@ Colloids insertColloids(const Box& box, const SolventParams& solvent, const Coll
   return col;
 }
 
+struct SolventRelocation::Grid {
+  DiscGrid discs;
+};
+
+SolventRelocation::SolventRelocation(const Box& box, std::uint64_t seed, const Colloids& colloids, double reach)
+    : box_(box), seed_(seed), colloids_(colloids), reach_(reach), r2_(reach * reach),
+      grid_(std::make_unique<Grid>(Grid{DiscGrid(box, reach, colloids.size())})) {
+  for (std::size_t i = 0; i < colloids.size(); ++i) grid_->discs.add(i, colloids.x[i], colloids.y[i]);
+}
+
+SolventRelocation::~SolventRelocation() = default;
+
+void SolventRelocation::place(std::uint32_t id, double& x, double& y) const {
+  if (grid_->discs.nearest2(colloids_, x, y) >= r2_) return;
+  Rng rng(seed_, RngStream::InitPosition, 1, id);
+  const double lx = box_.lx, ly = box_.ly;
+  int draws = 0;
+  do {
+    if (++draws > kMaxRelocationDraws)
+      throw ConfigError("could not place solvent particle " + std::to_string(id) + " outside the reach " +
+                        std::to_string(reach_) + " a0 of the colloid-solvent repulsion in " +
+                        std::to_string(kMaxRelocationDraws) +
+                        " draws: the discs leave too little room; lower colloids.sigma_cs or the number of discs");
+    x = std::min(rng.uniform() * lx, std::nextafter(lx, 0.0));
+    y = std::min(rng.uniform() * ly, std::nextafter(ly, 0.0));
+  } while (grid_->discs.nearest2(colloids_, x, y) < r2_);
+}
+
 void relocateSolvent(const Box& box, std::uint64_t seed, const Colloids& colloids, double reach, SolventParticles& p) {
-  const double r2 = reach * reach, lx = box.lx, ly = box.ly;
-  DiscGrid grid(box, reach, colloids.size());
-  for (std::size_t i = 0; i < colloids.size(); ++i) grid.add(i, colloids.x[i], colloids.y[i]);
+  const SolventRelocation relocation(box, seed, colloids, reach);
   for (std::size_t j = 0; j < p.size(); ++j) {
     if (j % 65536 == 0) StopSignal::checkStop("solvent relocation out of the colloids");
-    if (grid.nearest2(colloids, p.x[j], p.y[j]) >= r2) continue;
-    Rng rng(seed, RngStream::InitPosition, 1, static_cast<std::uint32_t>(j));
-    int draws = 0;
-    do {
-      if (++draws > kMaxRelocationDraws)
-        throw ConfigError("could not place solvent particle " + std::to_string(j) + " outside the reach " +
-                          std::to_string(reach) + " a0 of the colloid-solvent repulsion in " +
-                          std::to_string(kMaxRelocationDraws) +
-                          " draws: the discs leave too little room; lower colloids.sigma_cs or the number of discs");
-      p.x[j] = std::min(rng.uniform() * lx, std::nextafter(lx, 0.0));
-      p.y[j] = std::min(rng.uniform() * ly, std::nextafter(ly, 0.0));
-    } while (grid.nearest2(colloids, p.x[j], p.y[j]) < r2);
+    relocation.place(static_cast<std::uint32_t>(j), p.x[j], p.y[j]);
   }
 }
 

@@ -9,6 +9,7 @@
 // inside a repulsive shell.
 #include "colloids/Colloids.h"
 #include <cstdint>
+#include <memory>
 
 #include "colloids/ColloidParams.h"
 #include "core/Box.h"
@@ -26,6 +27,26 @@ inline constexpr int kMaxRelocationDraws = 100000;
 /// Re-draws solvent particles that lie within `reach` of a colloid centre;
 /// throws ConfigError when one finds no room in kMaxRelocationDraws draws.
 /// Both loops call StopSignal::checkStop (SIGINT / SIGTERM end them).
+/// Particle j's draws are keyed by j: SolventRelocation::place(j, ...).
 void relocateSolvent(const Box& box, std::uint64_t seed, const Colloids& colloids, double reach, SolventParticles& p);
+
+/// relocateSolvent one particle at a time: what an MPI rank uses to build
+/// its own slab of the initial state, particle by particle.
+class SolventRelocation {
+ public:
+  SolventRelocation(const Box& box, std::uint64_t seed, const Colloids& colloids, double reach);
+  ~SolventRelocation();
+  /// Re-draws (x, y) of the solvent particle `id` while it lies within the
+  /// reach of a colloid; throws ConfigError after kMaxRelocationDraws draws.
+  void place(std::uint32_t id, double& x, double& y) const;
+
+ private:
+  struct Grid;
+  const Box box_;
+  const std::uint64_t seed_;
+  const Colloids& colloids_;
+  const double reach_, r2_;
+  std::unique_ptr<Grid> grid_;
+};
 
 }  // namespace clogsim

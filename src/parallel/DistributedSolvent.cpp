@@ -15,6 +15,7 @@
 #include "parallel/MpiWorld.h"
 #include "sim/Integrator.h"
 #include "sim/OutputSchedule.h"
+#include "sim/State.h"
 
 #ifdef CLOGSIM_HAVE_MPI
 #include <mpi.h>
@@ -59,7 +60,7 @@ std::int64_t particleGatherInterval(const Config& c, bool catalyst) {
   return g;
 }
 
-DistributedSolvent::DistributedSolvent(const Config& config, const State* whole, bool catalyst)
+DistributedSolvent::DistributedSolvent(const Config& config, bool catalyst, int)
     : config_(config),
       g_(bodyForce(config)),
       channel_(config.box),
@@ -73,14 +74,42 @@ DistributedSolvent::DistributedSolvent(const Config& config, const State* whole,
   checkDecomposition(config, size_);
   halo_ = size_ > 1 ? haloRows(config) : 0;
   if (size_ > 1) collision_.keepRows(slabs_.begin(rank_), slabs_.end(rank_), halo_);  // the slab's cells only
+  if (config.colloids.enabled())  // replicated: every rank holds every colloid and runs the same MD
+    md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
+}
+
+DistributedSolvent::DistributedSolvent(const Config& config, FreshStart, bool catalyst)
+    : DistributedSolvent(config, catalyst, 0) {
+  // Every rank makes the same discs and, of the initial solvent, the
+  // particles whose unshifted row is in its slab, in id order: the state
+  // rank 0 would have scattered, without anyone holding the whole.
+  colloids_ = initialColloids(config);
+  const InitialSolvent solvent(config, colloids_);
+  total_ = solvent.size();
+  if (total_ > 0xffffffffULL)
+    throw ConfigError("an MPI run holds at most 2^32 - 1 solvent particles (their ids), this one " +
+                      std::to_string(total_));
+  const int ly = config.box.ly;
+  double x, y, vx, vy;
+  for (std::size_t i = 0; i < total_; ++i) {
+    if (i % (1u << 20) == 0) StopSignal::checkStop("solvent fill");
+    solvent.particle(static_cast<std::uint32_t>(i), x, y, vx, vy);
+    if (slabs_.ownerOfRow(std::min(static_cast<int>(y), ly - 1)) != rank_) continue;
+    p_.x.push_back(x), p_.y.push_back(y), p_.vx.push_back(vx), p_.vy.push_back(vy);
+    id_.push_back(static_cast<std::uint32_t>(i));
+  }
+  p_.cell.resize(p_.size());
+}
+
+DistributedSolvent::DistributedSolvent(const Config& config, const State* whole, bool catalyst)
+    : DistributedSolvent(config, catalyst, 0) {
   if (rank_ == 0 && !whole) throw std::logic_error("DistributedSolvent: rank 0 needs the run's whole state");
   scatterSolvent(whole ? &whole->solvent : nullptr);
   p_.cell.resize(p_.size());
   std::vector<std::uint64_t> step{whole ? whole->step : 0};
   mpi::broadcastArray(step);
   startStep_ = step[0];
-  if (config.colloids.enabled()) {  // replicated: every rank holds every colloid and runs the same MD
-    md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
+  if (md_) {
     if (whole) colloids_ = whole->colloids;
     Colloids& c = colloids_;
     for (auto* a : {&c.x, &c.y, &c.vx, &c.vy, &c.fx, &c.fy, &c.mass, &c.radius}) mpi::broadcastArray(*a);

@@ -2,8 +2,9 @@
 // One MPI rank's share of a 2-D capillary (walls or not, colloids or not),
 // its solvent decomposed in slabs along y (SlabDecomposition.h); the
 // colloids are replicated: every rank holds all of them and runs the same
-// MD. At the start rank 0, which alone holds the run's whole state (built or
-// read from a checkpoint), scatters the slabs' particles. A step, on every rank:
+// MD. A new run starts with every rank building its own slab of the initial
+// state; a restart with rank 0, which alone reads the checkpoint, scattering
+// the slabs' particles. A step, on every rank:
 //   1. stream its particles (bounce-back, body force), as on one process,
 //      and bin those that stay into exact cell sums (SrdCollision) in the
 //      same pass;
@@ -90,6 +91,16 @@ class DistributedSolvent : public Stepper {
   /// if the decomposition cannot hold (slabs too thin).
   /// `catalyst`: rank 0 runs Catalyst scripts (their steps join the gathers).
   DistributedSolvent(const Config& config, const State* whole, bool catalyst = false);
+  /// A new run: every rank builds its own slab of the initial state
+  /// (InitialSolvent: the particles of its rows, the same bits as
+  /// makeInitialState's) and the discs; nobody holds the whole solvent.
+  /// Collective only through what follows (call startOutputs next).
+  struct FreshStart {};
+  DistributedSolvent(const Config& config, FreshStart, bool catalyst = false);
+  /// The moments the outputs read at the start step (the time series' first
+  /// row), into `s.sample`, as after a step; collective. A new run's rank 0
+  /// has no particles to measure them on.
+  void startOutputs(State& s) { reduceOutputs(s); }
   /// The step the run starts from (rank 0's state's).
   std::uint64_t startStep() const { return startStep_; }
 
@@ -140,6 +151,8 @@ class DistributedSolvent : public Stepper {
   void migrate(const GridShift& shift);
   void exchangeWallHalo();
   void collide(std::uint64_t step);
+  /// The members and checks both starts share.
+  DistributedSolvent(const Config& config, bool catalyst, int);
   /// The moments the outputs of step s.step read, reduced onto rank 0's s.sample (collective).
   void reduceOutputs(State& s);
   /// The exact moments of the unshifted cells of this rank's slab rows: its

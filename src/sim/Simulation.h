@@ -48,6 +48,9 @@ class Simulation {
   /// Continues a run from its state at a checkpoint and the partial sums of
   /// its outputs; `config` is the validated config of the continuation.
   Simulation(const Config& config, State restored, NamedArrays accumulators);
+  /// A new run from `initial` (step 0), whose solvent may be elsewhere: a
+  /// new MPI run's rank 0 holds the discs only, its ranks the particles.
+  Simulation(const Config& config, State initial, bool);
 
   /// Adds a periodic output (after the run's own time series and profile).
   void addHook(std::unique_ptr<OutputHook> hook);

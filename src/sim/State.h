@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "colloids/ColloidInsertion.h"
 #include "colloids/Colloids.h"
 #include "sim/Config.h"
 #include "sim/SolventSums.h"
@@ -30,5 +31,33 @@ struct State {
 /// discs are inserted (ColloidInsertion) and solvent particles inside their
 /// repulsive shells drawn again; throws ConfigError if the discs do not fit.
 State makeInitialState(const Config& config);
+
+/// The initial discs of makeInitialState (on the clean-slit profile when
+/// flow.initial_profile says so); empty without colloids.
+Colloids initialColloids(const Config& config);
+
+/// The initial solvent of makeInitialState particle by particle: what an MPI
+/// rank uses to build its own slab of a new run without anyone holding the
+/// whole. Every particle is a function of the config, the discs, its index
+/// and the mean initial velocity (summed over every particle in index
+/// order, as makeInitialState does: the same bits wherever it is computed).
+class InitialSolvent {
+ public:
+  /// `colloids`: initialColloids(config), which must outlive this.
+  InitialSolvent(const Config& config, const Colloids& colloids);
+  ~InitialSolvent();
+  std::size_t size() const { return n_; }
+  /// Particle `id` (< size()) as makeInitialState makes it.
+  void particle(std::uint32_t id, double& x, double& y, double& vx, double& vy) const;
+
+ private:
+  void draw(std::uint32_t id, double& vx, double& vy) const;
+  Config config_;
+  std::size_t n_;
+  double sd_, meanVx_ = 0.0, meanVy_ = 0.0;
+  double profileG_ = 0.0, profileNu_ = 0.0;  ///< the clean-slit start: v_y += g x (Lx - x) / (2 nu)
+  bool profile_ = false;
+  std::unique_ptr<SolventRelocation> relocation_;
+};
 
 }  // namespace clogsim
