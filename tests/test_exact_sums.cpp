@@ -114,7 +114,7 @@ TEST_CASE("The decomposed solvent on one rank steps bitwise as the integrator wi
   sorted.solvent.sortInterval = 7;  // the stepper sorts its share (ids along) and gathers in id order
   State whole = makeInitialState(sorted);
   DistributedSolvent share(sorted, &whole);
-  CHECK(share.gatherInterval() == 0);  // no frames, no Catalyst: the outputs read reduced moments
+  CHECK(share.gridInterval() == 0);  // no frames, no Catalyst: the outputs read reduced moments
   for (int i = 0; i < 40; ++i) share.step(whole);
   REQUIRE(whole.step == serial.step);
   // Step 40 has a time-series row: the moments the rank reduced give the serial run's flow, bit for bit.
@@ -264,4 +264,36 @@ TEST_CASE("A new MPI run builds its slabs of the initial state bitwise as makeIn
   share.gather(rank0);
   CHECK(digestHex(stateDigest(0, rank0.solvent, share.colloids())) ==
         digestHex(stateDigest(0, whole.solvent, whole.colloids)));
+}
+
+TEST_CASE("Frames and Catalyst under MPI average the whole grid's reduced cell sums, not gathered particles",
+          "[mpi][observables]") {
+  Config c = wallConfig(true);
+  c.solvent.sortInterval = 0;
+  c.output.vtkInterval = 0;
+  c.output.frameInterval = 20;  // the frames' flow view averages every field sample
+  c.output.fieldSampleInterval = 10;
+  State serial = makeInitialState(c);
+  Integrator integrator(c);
+  DistributedSolvent share(c, DistributedSolvent::FreshStart{});
+  CHECK(share.gridInterval() == 10);
+  State rank0;
+  rank0.config = c;
+  FieldAverager mine(c), theirs(c);
+  for (int i = 0; i < 20; ++i) {
+    integrator.step(serial);
+    share.step(rank0);
+    if ((i + 1) % 10 == 0) {
+      REQUIRE(rank0.sample);
+      CHECK(rank0.sample->gridCells.size() == static_cast<std::size_t>(c.box.lx * c.box.ly));
+      CHECK(rank0.solvent.size() == 0);  // no particle reached rank 0
+      mine.sample(rank0);
+      theirs.sample(serial);
+    }
+  }
+  const CellFields a = mine.average(), b = theirs.average();
+  CHECK(a.samples == 2);
+  CHECK(a.vy == b.vy);
+  CHECK(a.vorticity == b.vorticity);
+  CHECK(a.temperature == b.temperature);
 }

@@ -308,10 +308,10 @@ void printExchanges(const DistributedSolvent& d, int threads) {
   const ExchangeCounts x = d.exchanges();
   const double steps = static_cast<double>(std::max<std::uint64_t>(x.steps, 1));
   std::printf("MPI: %d ranks x %d threads, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, "
-              "%.1f particles migrated, %.3f ms exchanging; gathers for output every %lld steps: %.1f s\n",
+              "%.1f particles migrated, %.3f ms exchanging; outputs' sums %.1f s (whole grid to rank 0 every %lld steps)\n",
               d.slabs().ranks(), threads, d.slabs().thinnest(), d.slabs().rowsOf(0), static_cast<double>(x.messages) / steps,
               static_cast<double>(x.bytes) / steps, static_cast<double>(x.migrated) / steps, 1e3 * x.seconds / steps,
-              static_cast<long long>(d.gatherInterval()), x.gatherSeconds);
+              x.gatherSeconds, static_cast<long long>(d.gridInterval()));
   std::printf("MPI: rank 0's time per phase, ms per step:");
   for (const auto& [name, seconds] : d.phaseSeconds()) std::printf(" %s %.3f;", name.c_str(), 1e3 * seconds / steps);
   std::printf("\n");
@@ -468,9 +468,7 @@ int mpiRun(const RunOptions& o) {
   if (!o.quiet) {
     printResult(*sim, s, dir);
     printExchanges(view, threads);
-    const char* why = view.gatherInterval() > 0 ? " (it holds the whole solvent for the frames and Catalyst)"
-                      : restart                 ? " (it read the whole checkpoint, let go after the start)"
-                                                : "";
+    const char* why = restart ? " (it read the whole checkpoint, let go after the start)" : "";
     std::printf("MPI: peak memory: rank 0 %.0f MB%s", static_cast<double>(memory0) / 1e6, why);
     if (mpi::size() > 1) std::printf(", the other ranks at most %.0f MB", static_cast<double>(memoryOthers) / 1e6);
     std::printf("\n");

@@ -49,7 +49,7 @@ void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
                       ": use fewer ranks or a longer box");
 }
 
-std::int64_t particleGatherInterval(const Config& c, bool catalyst) {
+std::int64_t gridGatherInterval(const Config& c, bool catalyst) {
   std::int64_t g = 0;
   // The frames' flow view and Catalyst's fields channel average fields of their own.
   const bool draws = c.output.frameInterval > 0 || catalyst;
@@ -70,7 +70,7 @@ DistributedSolvent::DistributedSolvent(const Config& config, bool catalyst, int)
       rank_(mpi::rank()),
       size_(mpi::size()),
       total_(0),
-      gatherEvery_(particleGatherInterval(config, catalyst)) {
+      gridEvery_(gridGatherInterval(config, catalyst)) {
   checkDecomposition(config, size_);
   halo_ = size_ > 1 ? haloRows(config) : 0;
   if (size_ > 1) collision_.keepRows(slabs_.begin(rank_), slabs_.end(rank_), halo_);  // the slab's cells only
@@ -550,10 +550,9 @@ std::vector<ExactMoments> DistributedSolvent::reduceCells() const {
 void DistributedSolvent::reduceOutputs(State& s) {
   const bool flow = seriesRowDue(config_, s.step), profile = profileSampleDue(config_, s.step),
              cells = fieldSampleDue(config_, s.step),
-             particles = gatherEvery_ > 0 && (s.step % static_cast<std::uint64_t>(gatherEvery_) == 0 ||
-                                              s.step >= static_cast<std::uint64_t>(config_.run.steps));
+             grid = gridEvery_ > 0 && s.step % static_cast<std::uint64_t>(gridEvery_) == 0;
   if (rank_ == 0 && md_) s.colloids = colloids_;  // the disc and deposit series, coverage: every rank has them
-  if (!flow && !profile && !cells && !particles) return;
+  if (!flow && !profile && !cells && !grid) return;
   auto sample = std::make_shared<SolventSample>();
   sample->step = s.step;
   // The strip moments of both outputs in one reduction.
@@ -574,17 +573,39 @@ void DistributedSolvent::reduceOutputs(State& s) {
 #endif
   sample->flowStrips.assign(strips.begin(), strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()));
   sample->profileStrips.assign(strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()), strips.end());
-  if (cells) {
-    sample->cells = reduceCells();
-    sample->cellRow0 = size_ == 1 ? 0 : slabs_.begin(rank_);
+  if (cells || grid) {
+    std::vector<ExactMoments> rows = reduceCells();
+    if (grid) sample->gridCells = gridOnRoot(rows);
+    if (cells) {
+      sample->cells = std::move(rows);
+      sample->cellRow0 = size_ == 1 ? 0 : slabs_.begin(rank_);
+    }
   }
-  if (particles) gather(s);
-  sample->particlesGathered = particles;
   s.sample = std::move(sample);  // every rank: the VTK fields are written in pieces, one per rank
-  if (rank_ != 0) return;
-  // Without frames or Catalyst nothing reads rank 0's copy of the particles
-  // after the start (the time series' first row): let it go.
-  if (gatherEvery_ == 0 && s.solvent.size() > 0) s.solvent = SolventParticles();
+  // Nothing reads rank 0's copy of a restart's particles after the start: let it go.
+  if (rank_ == 0 && s.solvent.size() > 0) s.solvent = SolventParticles();
+}
+
+std::vector<ExactMoments> DistributedSolvent::gridOnRoot(const std::vector<ExactMoments>& rows) const {
+  if (size_ == 1) return rows;  // one rank's rows are the grid
+  std::vector<ExactMoments> grid;
+#ifdef CLOGSIM_HAVE_MPI
+  // The slabs' rows in rank order are the grid's rows in order.
+  constexpr int kWords = sizeof(ExactMoments) / sizeof(std::int64_t);
+  std::vector<int> counts, offsets;
+  if (rank_ == 0) {
+    int at = 0;
+    for (int r = 0; r < size_; ++r) {
+      counts.push_back(kWords * config_.box.lx * slabs_.rowsOf(r));
+      offsets.push_back(at);
+      at += counts.back();
+    }
+    grid.resize(static_cast<std::size_t>(at / kWords));
+  }
+  MPI_Gatherv(rows.data(), kWords * static_cast<int>(rows.size()), MPI_INT64_T, grid.data(), counts.data(),
+              offsets.data(), MPI_INT64_T, 0, MPI_COMM_WORLD);
+#endif
+  return grid;
 }
 
 ExchangeCounts DistributedSolvent::exchanges() const {

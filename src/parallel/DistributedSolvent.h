@@ -40,11 +40,10 @@
 // reach, whose two edge rows go to the neighbours that own them, so that
 // each rank holds the exact moments of its own rows, from which it writes
 // its piece of the VTK fields (vtkio/VtkFieldWriter.h). They reach the
-// outputs as State::sample; no particle moves for these outputs. Only the in-run frames
-// and Catalyst, which draw the particles, gather them to rank 0 (in the
-// order of their global ids: their index in the initial state, or in the
-// checkpoint), on their steps only; a run without them frees rank 0's copy
-// of the whole solvent after the start. Checkpoints are not gathered either:
+// outputs as State::sample; no particle moves for these outputs. The in-run
+// frames and Catalyst, which draw the whole grid's fields on rank 0, get
+// the ranks' cell rows gathered there (gridCells), on their steps only.
+// Checkpoints are not gathered either:
 // every rank writes its own particles and ids into the one file
 // (CollectiveCheckpointer, parallel HDF5).
 #include <cstdint>
@@ -89,7 +88,7 @@ class DistributedSolvent : public Stepper {
   /// and broadcasts the step and the colloids, so that no other rank holds
   /// (or builds, or reads) the whole solvent. Collective. Throws ConfigError
   /// if the decomposition cannot hold (slabs too thin).
-  /// `catalyst`: rank 0 runs Catalyst scripts (their steps join the gathers).
+  /// `catalyst`: rank 0 runs Catalyst scripts (their steps join the whole-grid gathers).
   DistributedSolvent(const Config& config, const State* whole, bool catalyst = false);
   /// A new run: every rank builds its own slab of the initial state
   /// (InitialSolvent: the particles of its rows, the same bits as
@@ -129,9 +128,10 @@ class DistributedSolvent : public Stepper {
   /// every rank): what a collective checkpoint writes.
   SolventIdBlock idBlock() const;
   const Colloids& colloids() const { return colloids_; }
-  /// Steps between gathers of the particles to rank 0 (frames, Catalyst); 0: never.
-  std::int64_t gatherInterval() const { return gatherEvery_; }
-  /// Every particle into rank 0's `s.solvent`, in id order (collective).
+  /// Steps between gathers of the whole grid's cell sums to rank 0 (frames, Catalyst); 0: never.
+  std::int64_t gridInterval() const { return gridEvery_; }
+  /// Every particle into rank 0's `s.solvent`, in id order (collective): for
+  /// tests and tools, never in a run.
   void gather(State& s);
 
  private:
@@ -159,6 +159,8 @@ class DistributedSolvent : public Stepper {
   /// own particles' and those of its neighbours' that lie in its edge rows
   /// (one row sent each way); the whole grid on one rank.
   std::vector<ExactMoments> reduceCells() const;
+  /// Every rank's rows (reduceCells) as the whole grid, on rank 0 (collective).
+  std::vector<ExactMoments> gridOnRoot(const std::vector<ExactMoments>& rows) const;
 
   Config config_;
   double g_;
@@ -172,7 +174,7 @@ class DistributedSolvent : public Stepper {
   std::vector<std::uint32_t> id_;
   std::size_t total_;
   std::uint64_t startStep_ = 0;
-  std::int64_t gatherEvery_;
+  std::int64_t gridEvery_;
   ExchangeCounts counts_;  ///< messages, bytes, migrants (the seconds come from clock_)
   std::vector<std::size_t> haloCells_;  ///< cells set from the neighbours this step
   std::vector<std::uint32_t> leaving_[SrdCollision::kChunks];  ///< this step's leavers, per chunk, ascending
@@ -186,9 +188,10 @@ class DistributedSolvent : public Stepper {
   PhaseClock clock_{kPhases};
 };
 
-/// The steps between gathers of every particle to rank 0: the gcd of the
-/// intervals of the outputs that draw the particles (in-run frames, and
-/// Catalyst when `catalyst`, with their field samples); 0 when none does.
-std::int64_t particleGatherInterval(const Config& config, bool catalyst = false);
+/// The steps between gathers of the whole grid's cell sums to rank 0: the
+/// gcd of the intervals of the outputs that average the whole grid's fields
+/// there (in-run frames, and Catalyst when `catalyst`, with their field
+/// samples); 0 when none does.
+std::int64_t gridGatherInterval(const Config& config, bool catalyst = false);
 
 }  // namespace clogsim

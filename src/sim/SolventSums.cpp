@@ -90,7 +90,7 @@ std::vector<ExactMoments> stripMoments(const State& s, int bins, double width,
                              " strips, the output reads " + std::to_string(bins));
     return r->*fromSample;
   }
-  if (s.sample && !(sampleAt(s) && sampleAt(s)->particlesGathered)) notReduced(s, "strip sums");
+  if (s.sample) notReduced(s, "strip sums");
   std::vector<ExactMoments> strips(static_cast<std::size_t>(bins));
   addStripMoments(s.solvent, width, strips);
   return strips;
@@ -101,7 +101,8 @@ std::vector<ExactMoments> cellMoments(const State& s, int row0, int rows) {
   if (const SolventSample* r = sampleAt(s);
       r && r->cellRow0 == row0 && r->cells.size() == static_cast<std::size_t>(lx) * static_cast<std::size_t>(rows))
     return r->cells;
-  if (s.sample && !(sampleAt(s) && sampleAt(s)->particlesGathered)) notReduced(s, "cell sums");
+  if (const SolventSample* r = sampleAt(s); r && row0 == 0 && rows == ly && !r->gridCells.empty()) return r->gridCells;
+  if (s.sample) notReduced(s, "cell sums");
   if (row0 != 0 || rows != ly) throw std::logic_error("cellMoments: a slab's rows are reduced, never summed here");
   std::vector<ExactMoments> cells(static_cast<std::size_t>(lx) * static_cast<std::size_t>(ly));
   addCellMoments(s.solvent, lx, ly, 0, cells);

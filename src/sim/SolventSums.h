@@ -51,7 +51,7 @@ struct SolventSample {
   std::vector<ExactMoments> profileStrips;  ///< output.profile_bins strips (VelocityProfile)
   std::vector<ExactMoments> cells;          ///< unshifted cells of rows from cellRow0 (FieldAverager): a rank's slab
   int cellRow0 = 0;
-  bool particlesGathered = false;           ///< State::solvent holds every particle at this step too
+  std::vector<ExactMoments> gridCells;      ///< every cell, on rank 0 (the frames' and Catalyst's fields)
 };
 
 /// The moments of the state's solvent in `bins` strips of `width`: the
@@ -62,7 +62,7 @@ std::vector<ExactMoments> stripMoments(const State& s, int bins, double width,
                                        std::vector<ExactMoments> SolventSample::*fromSample);
 /// The moments of the unit cells of rows [row0, row0 + rows) (index
 /// i + lx (j - row0)), likewise: the reduced ones when `s.sample` holds
-/// these rows, else (the whole grid only) summed over `s.solvent`.
+/// these rows (or the whole grid), else (the whole grid only) summed over `s.solvent`.
 std::vector<ExactMoments> cellMoments(const State& s, int row0, int rows);
 
 }  // namespace clogsim

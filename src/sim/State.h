@@ -16,11 +16,10 @@ struct State {
   SolventParticles solvent;  ///< SRD particles
   Colloids colloids;         ///< MD discs (empty when colloids are off)
   std::uint64_t step = 0;    ///< collision steps done
-  /// An MPI run's rank 0 only (null elsewhere, and not part of a
-  /// checkpoint): the solvent's moments at this step, reduced over the
-  /// ranks, which the outputs read; `solvent` then holds every particle
-  /// only on the steps the in-run frames and Catalyst read them
-  /// (SolventSample::particlesGathered).
+  /// An MPI run only (null on one process, and not part of a checkpoint):
+  /// the solvent's moments at this step, reduced over the ranks, which the
+  /// outputs read in place of `solvent` (which an MPI rank's state does not
+  /// hold).
   std::shared_ptr<const SolventSample> sample;
   double time() const { return static_cast<double>(step) * config.solvent.dt; }  ///< t0
 };

@@ -135,8 +135,9 @@ echo "2 ranks to step 150, then 3 ranks to 300: $d"
 cmp -s np2/run/timeseries.csv half/run/timeseries.csv || fail "the continued run's time series differs"
 same_fields np2/run half/run  # the field sums of steps 101-150 were gathered, and scattered over 3 ranks
 # Checkpoints are written by the ranks together, not from a gather: one at
-# step 75 (no output gathers there: the gcd of the output intervals is 10)
-# continues exactly too, on 3 ranks, and trims the newer checkpoint of step 120.
+# step 75 (no output reads the solvent there: the output intervals are
+# multiples of 10) continues exactly too, on 3 ranks, and trims the newer
+# checkpoint of step 120.
 mkdir -p q && (cd q && timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set run.steps=120 \
   --set output.checkpoint_interval=75 -o run)
 (cd q && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart run/checkpoints/checkpoint_000000000075.h5 \
