@@ -10,8 +10,8 @@
 # particle-steps/s, the ratio of 2 ranks to 1 rank x 2 threads, and of 2
 # ranks to LAMMPS on 2 ranks. clogsim's figure is `clogsim run`'s own (all
 # steps, outputs at their default intervals but the profile samples and the
-# time series every 1000 steps, no VTK), so it includes the gathers an MPI
-# run makes for its outputs.
+# time series every 1000 steps, no VTK), so it includes the sums an MPI
+# run reduces for its outputs.
 #
 # Then the default colloid system's MD steps/s, 1 rank x 2 threads and 2
 # ranks x 1 thread (LAMMPS: pipelines/bench/compare_lammps_colloids.sh).
