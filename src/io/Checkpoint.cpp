@@ -543,10 +543,7 @@ void Checkpoint::writeCollective(const std::string& path, const State& s, const 
     g.reset();
     const herr_t closed = file.ok() ? H5Fclose(file.release()) : 0;
     if (ok && closed < 0) error = problem(tmp, "cannot write (is the disk full?)");
-    if (!allSucceeded(error)) {
-      if (error.empty()) error = problem(tmp, "another rank could not write its part");
-      throw IoError(error);
-    }
+    mpi::failTogether(error, problem(tmp, "another rank could not write its part"));
   }
   // 3. Rank 0: the checksum into the header, then the rename.
   if (mpi::rank() != 0) return;

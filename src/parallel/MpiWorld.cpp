@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include "core/Errors.h"
+
 #ifdef CLOGSIM_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -114,12 +116,14 @@ void broadcastBytes(std::string& bytes) {
 #endif
 }
 
-bool allOk(bool ok) {
-  int mine = ok ? 1 : 0, all = mine;
+void failTogether(const std::string& error, const std::string& elsewhere) {
+  const int first = firstFailingRank(!error.empty());
+  if (first < 0) return;
+  if (rank() == first) throw IoError(error);
 #ifdef CLOGSIM_HAVE_MPI
-  if (started) MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (started && running()) MPI_Barrier(MPI_COMM_WORLD);  // never met: the failing rank ends the job (main.cpp)
 #endif
-  return all == 1;
+  throw IoError(elsewhere);
 }
 
 void exchangeWithNeighbours(const void* toLeft, const void* toRight, void* fromLeft, void* fromRight,

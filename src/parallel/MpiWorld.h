@@ -49,10 +49,12 @@ void broadcastArray(std::vector<T>& v) {
   v.resize(bytes.size() / sizeof(T));
   std::memcpy(v.data(), bytes.data(), bytes.size());
 }
-/// Whether `ok` holds on every rank (collective; `ok` itself without MPI):
-/// how the ranks agree after a step that may fail on one of them, so that
-/// they fail together instead of waiting for one another.
-bool allOk(bool ok);
+/// After a collective step that may have failed on some ranks (`error`
+/// non-empty there): returns when it failed nowhere; else the lowest failing
+/// rank throws IoError(error) and, in a run (running()), the others wait for
+/// that error to end the job, so that the job prints one line; outside a
+/// run they throw IoError(elsewhere).
+void failTogether(const std::string& error, const std::string& elsewhere);
 /// Sends `bytes` bytes from `toLeft` to rank `left` and from `toRight` to
 /// rank `right`, and receives as many from each into `fromLeft` and
 /// `fromRight` (collective over the ring of neighbours; left == right when

@@ -134,10 +134,9 @@ void VtkFieldWriter::writePieces(const State& s) {
   } catch (const IoError& e) {
     error = e.what();
   }
-  if (!mpi::allOk(error.empty()))  // every rank fails together: no .pvti lists a missing piece
-    throw IoError(error.empty() ? "another rank could not write its piece of " +
-                                      (folder / PvdIndex::fileName("fields", s.step, "pvti")).string()
-                                : error);
+  // Every rank fails together (no .pvti lists a missing piece), with one message.
+  mpi::failTogether(error, "another rank could not write its piece of " +
+                               (folder / PvdIndex::fileName("fields", s.step, "pvti")).string());
   if (rank_ != 0) return;
   const std::string summary = series_.pathFor(s);
   writeFileAtomic(summary, pvti(s.config, ranks_, s.step));

@@ -17,7 +17,8 @@
 #      continues the run exactly; SIGKILL of one rank leaves the last
 #      checkpoint whole and the run restartable; an error on one rank stops
 #      the job with its message (no hang); a full disk under a checkpoint
-#      ends the job with the full-disk message and leaves the last one whole.
+#      ends the job with the full-disk message and leaves the last one whole,
+#      and under the ranks' VTK pieces with one full-disk line.
 # Usage: tests/mpi/decomposition.sh CLOGSIM MPIRUN WORKDIR PVPYTHON
 set -euo pipefail
 [ $# = 4 ] || { echo "usage: $0 CLOGSIM MPIRUN WORKDIR PVPYTHON" >&2; exit 2; }
@@ -224,8 +225,19 @@ if mount -t tmpfs -o size=1M tmpfs full 2>/dev/null; then
     --set output.vtk_interval=0 --set solvent.density=20 -o full/run 2> full.err || rc=$?
   grep -q "No space left on device (the disk is full" full.err && [ "$rc" = 3 ] ||
     { cat full.err >&2; fail "a full disk: exit $rc without the full-disk message"; }
+  [ "$(grep -c 'clogsim: error' full.err)" = 1 ] || { cat full.err >&2; fail "a full disk: not one error line"; }
   "$clogsim" inspect full/run > full.inspect || { cat full.inspect >&2; fail "the checkpoint before the full disk is damaged"; }
   echo "full disk: exit 3 with the message; the checkpoint of step $(sed -n 's/^step: //p' full.inspect) is whole"
+  umount full
+  # The VTK pieces on a disk that fills up: every rank stops, one line says why.
+  mount -t tmpfs -o size=48k tmpfs full
+  rc=0
+  timeout 60 "${mpi[@]}" -np 3 "$clogsim" run "${base[@]}" --set output.vtk_interval=10 \
+    --set output.field_sample_interval=10 --set output.checkpoint_interval=0 -o full/run 2> full.err || rc=$?
+  grep -q "_p[0-9].vti': No space left on device (the disk is full" full.err && [ "$rc" = 3 ] &&
+    [ "$(grep -c 'clogsim: error' full.err)" = 1 ] ||
+    { cat full.err >&2; fail "a full disk under the VTK pieces: exit $rc, not one full-disk line"; }
+  echo "full disk under the VTK pieces: exit 3, $(grep 'clogsim: error' full.err | cut -c1-90)..."
   umount full
 else
   echo "full disk: not checked (tmpfs cannot be mounted here)"
