@@ -143,7 +143,7 @@ std::unique_ptr<Simulation> newMpiRun(const Config& config, const std::string& d
   State start;
   start.config = config;
   start.colloids = initialColloids(config);  // can still fail: before anything is written
-  auto sim = std::make_unique<Simulation>(config, std::move(start), true);
+  auto sim = std::make_unique<Simulation>(config, std::move(start), Simulation::NewRunFrom{});
   prepareNewRunFolder(dir);
   writeRunUnits(config, dir);
   return sim;

@@ -60,7 +60,7 @@ std::int64_t gridGatherInterval(const Config& c, bool catalyst) {
   return g;
 }
 
-DistributedSolvent::DistributedSolvent(const Config& config, bool catalyst, int)
+DistributedSolvent::DistributedSolvent(const Config& config, bool catalyst, Shared)
     : config_(config),
       g_(bodyForce(config)),
       channel_(config.box),
@@ -79,7 +79,7 @@ DistributedSolvent::DistributedSolvent(const Config& config, bool catalyst, int)
 }
 
 DistributedSolvent::DistributedSolvent(const Config& config, FreshStart, bool catalyst)
-    : DistributedSolvent(config, catalyst, 0) {
+    : DistributedSolvent(config, catalyst, Shared{}) {
   // Every rank makes the same discs and, of the initial solvent, the
   // particles whose unshifted row is in its slab, in id order: the state
   // rank 0 would have scattered, without anyone holding the whole.
@@ -102,7 +102,7 @@ DistributedSolvent::DistributedSolvent(const Config& config, FreshStart, bool ca
 }
 
 DistributedSolvent::DistributedSolvent(const Config& config, const State* whole, bool catalyst)
-    : DistributedSolvent(config, catalyst, 0) {
+    : DistributedSolvent(config, catalyst, Shared{}) {
   if (rank_ == 0 && !whole) throw std::logic_error("DistributedSolvent: rank 0 needs the run's whole state");
   scatterSolvent(whole ? &whole->solvent : nullptr);
   p_.cell.resize(p_.size());

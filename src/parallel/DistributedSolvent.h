@@ -152,7 +152,8 @@ class DistributedSolvent : public Stepper {
   void exchangeWallHalo();
   void collide(std::uint64_t step);
   /// The members and checks both starts share.
-  DistributedSolvent(const Config& config, bool catalyst, int);
+  struct Shared {};
+  DistributedSolvent(const Config& config, bool catalyst, Shared);
   /// The moments the outputs of step s.step read, reduced onto rank 0's s.sample (collective).
   void reduceOutputs(State& s);
   /// The exact moments of the unshifted cells of this rank's slab rows: its

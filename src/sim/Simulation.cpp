@@ -16,9 +16,9 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-Simulation::Simulation(const Config& config) : Simulation(config, makeInitialState(config), true) {}
+Simulation::Simulation(const Config& config) : Simulation(config, makeInitialState(config), NewRunFrom{}) {}
 
-Simulation::Simulation(const Config& config, State initial, bool)
+Simulation::Simulation(const Config& config, State initial, NewRunFrom)
     : state_(std::move(initial)), integrator_(std::make_unique<Integrator>(config)) {}
 
 Simulation::Simulation(const Config& config, State restored, NamedArrays accumulators)

@@ -50,7 +50,8 @@ class Simulation {
   Simulation(const Config& config, State restored, NamedArrays accumulators);
   /// A new run from `initial` (step 0), whose solvent may be elsewhere: a
   /// new MPI run's rank 0 holds the discs only, its ranks the particles.
-  Simulation(const Config& config, State initial, bool);
+  struct NewRunFrom {};
+  Simulation(const Config& config, State initial, NewRunFrom);
 
   /// Adds a periodic output (after the run's own time series and profile).
   void addHook(std::unique_ptr<OutputHook> hook);
