@@ -307,11 +307,14 @@ int threadsPerRank(const Config& c) {
 void printExchanges(const DistributedSolvent& d, int threads) {
   const ExchangeCounts x = d.exchanges();
   const double steps = static_cast<double>(std::max<std::uint64_t>(x.steps, 1));
+  const std::string grid = d.gridInterval() > 0 ? "; the whole grid's sums to rank 0 every " +
+                                                      std::to_string(d.gridInterval()) + " steps (frames, Catalyst)"
+                                                : "";
   std::printf("MPI: %d ranks x %d threads, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, "
-              "%.1f particles migrated, %.3f ms exchanging; outputs' sums %.1f s (whole grid to rank 0 every %lld steps)\n",
+              "%.1f particles migrated, %.3f ms exchanging; outputs' sums %.1f s%s\n",
               d.slabs().ranks(), threads, d.slabs().thinnest(), d.slabs().rowsOf(0), static_cast<double>(x.messages) / steps,
               static_cast<double>(x.bytes) / steps, static_cast<double>(x.migrated) / steps, 1e3 * x.seconds / steps,
-              x.gatherSeconds, static_cast<long long>(d.gridInterval()));
+              x.gatherSeconds, grid.c_str());
   std::printf("MPI: rank 0's time per phase, ms per step:");
   for (const auto& [name, seconds] : d.phaseSeconds()) std::printf(" %s %.3f;", name.c_str(), 1e3 * seconds / steps);
   std::printf("\n");
