@@ -195,7 +195,7 @@ TEST_CASE("Exact output moments: any split of the particles adds up to the same 
     for (int i = 0; i < lx; ++i) {
       ExactMoments& d = split[static_cast<std::size_t>((ly - 3 + j) % ly) * lx + i];
       const ExactMoments& b = band[static_cast<std::size_t>(j) * lx + i];
-      d.n += b.n, d.vx += b.vx, d.vy += b.vy, d.v2 += b.v2;
+      d += b;
     }
   bool same = true;
   for (std::size_t k = 0; k < whole.size(); ++k)

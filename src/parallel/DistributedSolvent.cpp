@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <functional>
 #include <numeric>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -535,12 +536,7 @@ std::vector<ExactMoments> DistributedSolvent::reduceCells() const {
   std::vector<ExactMoments> mine(band.begin() + static_cast<std::ptrdiff_t>(width),
                                  band.end() - static_cast<std::ptrdiff_t>(width));
   auto addRow = [&](ExactMoments* row, const std::vector<ExactMoments>& from) {  // integers: any order
-    for (std::size_t i = 0; i < width; ++i) {
-      row[i].n += from[i].n;
-      row[i].vx += from[i].vx;
-      row[i].vy += from[i].vy;
-      row[i].v2 += from[i].v2;
-    }
+    for (std::size_t i = 0; i < width; ++i) row[i] += from[i];
   };
   addRow(mine.data(), fromLeft);  // the left neighbour's particles in my first row
   addRow(mine.data() + width * static_cast<std::size_t>(rows - 1), fromRight);
@@ -551,19 +547,17 @@ void DistributedSolvent::reduceOutputs(State& s) {
   const bool flow = seriesRowDue(config_, s.step), profile = profileSampleDue(config_, s.step),
              cells = fieldSampleDue(config_, s.step),
              grid = gridEvery_ > 0 && s.step % static_cast<std::uint64_t>(gridEvery_) == 0;
-  if (rank_ == 0 && md_) s.colloids = colloids_;  // the disc and deposit series, coverage: every rank has them
   if (!flow && !profile && !cells && !grid) return;
+  if (rank_ == 0 && md_) s.colloids = colloids_;  // the disc and deposit series, coverage: every rank has them
   auto sample = std::make_shared<SolventSample>();
   sample->step = s.step;
-  // The strip moments of both outputs in one reduction.
+  // The strip moments of both outputs in one reduction: the flow's, then the profile's.
   const int lx = config_.box.lx, bins = config_.output.profileBins > 0 ? config_.output.profileBins : lx;
-  std::vector<ExactMoments> strips(static_cast<std::size_t>((flow ? lx : 0) + (profile ? bins : 0)));
-  std::vector<ExactMoments> flowStrips(flow ? static_cast<std::size_t>(lx) : 0),
-      profileStrips(profile ? static_cast<std::size_t>(bins) : 0);
-  if (flow) addStripMoments(p_, 1.0, flowStrips);
-  if (profile) addStripMoments(p_, static_cast<double>(lx) / bins, profileStrips);
-  std::copy(flowStrips.begin(), flowStrips.end(), strips.begin());
-  std::copy(profileStrips.begin(), profileStrips.end(), strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()));
+  const std::size_t nFlow = flow ? static_cast<std::size_t>(lx) : 0;
+  std::vector<ExactMoments> strips(nFlow + (profile ? static_cast<std::size_t>(bins) : 0));
+  const std::span<ExactMoments> all(strips);
+  if (flow) addStripMoments(p_, 1.0, all.first(nFlow));
+  if (profile) addStripMoments(p_, static_cast<double>(lx) / bins, all.subspan(nFlow));
 #ifdef CLOGSIM_HAVE_MPI
   if (size_ > 1 && !strips.empty()) {
     const int words = static_cast<int>(strips.size() * (sizeof(ExactMoments) / sizeof(std::int64_t)));
@@ -571,11 +565,11 @@ void DistributedSolvent::reduceOutputs(State& s) {
                MPI_COMM_WORLD);
   }
 #endif
-  sample->flowStrips.assign(strips.begin(), strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()));
-  sample->profileStrips.assign(strips.begin() + static_cast<std::ptrdiff_t>(flowStrips.size()), strips.end());
+  sample->flowStrips.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(nFlow));
+  sample->profileStrips.assign(all.begin() + static_cast<std::ptrdiff_t>(nFlow), all.end());
   if (cells || grid) {
     std::vector<ExactMoments> rows = reduceCells();
-    if (grid) sample->gridCells = gridOnRoot(rows);
+    if (grid) sample->gridCells = mpi::gatherToRoot(rows);  // the slabs' rows in rank order: the grid's
     if (cells) {
       sample->cells = std::move(rows);
       sample->cellRow0 = size_ == 1 ? 0 : slabs_.begin(rank_);
@@ -584,28 +578,6 @@ void DistributedSolvent::reduceOutputs(State& s) {
   s.sample = std::move(sample);  // every rank: the VTK fields are written in pieces, one per rank
   // Nothing reads rank 0's copy of a restart's particles after the start: let it go.
   if (rank_ == 0 && s.solvent.size() > 0) s.solvent = SolventParticles();
-}
-
-std::vector<ExactMoments> DistributedSolvent::gridOnRoot(const std::vector<ExactMoments>& rows) const {
-  if (size_ == 1) return rows;  // one rank's rows are the grid
-  std::vector<ExactMoments> grid;
-#ifdef CLOGSIM_HAVE_MPI
-  // The slabs' rows in rank order are the grid's rows in order.
-  constexpr int kWords = sizeof(ExactMoments) / sizeof(std::int64_t);
-  std::vector<int> counts, offsets;
-  if (rank_ == 0) {
-    int at = 0;
-    for (int r = 0; r < size_; ++r) {
-      counts.push_back(kWords * config_.box.lx * slabs_.rowsOf(r));
-      offsets.push_back(at);
-      at += counts.back();
-    }
-    grid.resize(static_cast<std::size_t>(at / kWords));
-  }
-  MPI_Gatherv(rows.data(), kWords * static_cast<int>(rows.size()), MPI_INT64_T, grid.data(), counts.data(),
-              offsets.data(), MPI_INT64_T, 0, MPI_COMM_WORLD);
-#endif
-  return grid;
 }
 
 ExchangeCounts DistributedSolvent::exchanges() const {

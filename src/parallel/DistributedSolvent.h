@@ -160,8 +160,6 @@ class DistributedSolvent : public Stepper {
   /// own particles' and those of its neighbours' that lie in its edge rows
   /// (one row sent each way); the whole grid on one rank.
   std::vector<ExactMoments> reduceCells() const;
-  /// Every rank's rows (reduceCells) as the whole grid, on rank 0 (collective).
-  std::vector<ExactMoments> gridOnRoot(const std::vector<ExactMoments>& rows) const;
 
   Config config_;
   double g_;

@@ -144,21 +144,25 @@ void exchangeWithNeighbours(const void* toLeft, const void* toRight, void* fromL
   std::memcpy(fromLeft, toRight, bytes);
 }
 
-std::vector<double> gatherToRoot(const std::vector<double>& mine) {
+void gatherBytesToRoot(const void* mine, std::size_t count, std::size_t size, std::string& out) {
 #ifdef CLOGSIM_HAVE_MPI
   if (started) {
-    const int n = static_cast<int>(mine.size());
-    std::vector<int> counts(rank() == 0 ? static_cast<std::size_t>(size()) : 0), offsets(counts.size());
+    // Counted in values of `size` bytes (a contiguous type), not in bytes: MPI's counts are ints.
+    MPI_Datatype value;
+    MPI_Type_contiguous(static_cast<int>(size), MPI_BYTE, &value);
+    MPI_Type_commit(&value);
+    const int n = static_cast<int>(count);
+    std::vector<int> counts(rank() == 0 ? static_cast<std::size_t>(mpi::size()) : 0), offsets(counts.size());
     MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
     int all = 0;
     for (std::size_t r = 0; r < counts.size(); ++r) offsets[r] = all, all += counts[r];
-    std::vector<double> out(static_cast<std::size_t>(all));
-    MPI_Gatherv(mine.data(), n, MPI_DOUBLE, out.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
-                MPI_COMM_WORLD);
-    return out;
+    out.assign(static_cast<std::size_t>(all) * size, '\0');
+    MPI_Gatherv(mine, n, value, out.data(), counts.data(), offsets.data(), value, 0, MPI_COMM_WORLD);
+    MPI_Type_free(&value);
+    return;
   }
 #endif
-  return mine;
+  out.assign(static_cast<const char*>(mine), count * size);
 }
 
 std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::vector<int>& counts) {

@@ -61,9 +61,19 @@ void failTogether(const std::string& error, const std::string& elsewhere);
 /// there are two ranks).
 void exchangeWithNeighbours(const void* toLeft, const void* toRight, void* fromLeft, void* fromRight,
                             std::size_t bytes, int left, int right);
+/// `count` values of `size` bytes from every rank, one rank's after the
+/// other in rank order, into rank 0's `out` (resized there); collective.
+void gatherBytesToRoot(const void* mine, std::size_t count, std::size_t size, std::string& out);
 /// Every rank's `mine`, one after the other in rank order, on rank 0 (empty
-/// elsewhere); collective.
-std::vector<double> gatherToRoot(const std::vector<double>& mine);
+/// elsewhere; `mine` itself without MPI); collective.
+template <class T>
+std::vector<T> gatherToRoot(const std::vector<T>& mine) {
+  std::string bytes;
+  gatherBytesToRoot(mine.data(), mine.size(), sizeof(T), bytes);
+  std::vector<T> out(bytes.size() / sizeof(T));
+  std::memcpy(out.data(), bytes.data(), bytes.size());
+  return out;
+}
 /// Rank r's `counts[r]` values of rank 0's `all` (laid out in rank order);
 /// `counts` on every rank, `all` read on rank 0 only; collective.
 std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::vector<int>& counts);

@@ -32,8 +32,7 @@ void FieldAverager::add(std::size_t c, double n, double vx, double vy, double v2
 
 void FieldAverager::sample(const State& s) {
   if (s.config.solvent.exactSums || s.sample) {  // exact moments (every MPI run): the same on any ranks
-    const std::vector<ExactMoments> m = cellMoments(s, row0_, ny_);
-    if (m.size() != n_.size()) throw std::logic_error("FieldAverager: cell moments of another grid");
+    const std::vector<ExactMoments> m = cellMoments(s, row0_, ny_);  // exactly this grid's cells
     for (std::size_t c = 0; c < m.size(); ++c)
       add(c, static_cast<double>(m[c].n), m[c].sumVx(), m[c].sumVy(), m[c].sumV2());
     ++samples_;

@@ -28,7 +28,7 @@ void add(ExactMoments& m, double vx, double vy) {
 // Sums particle chunks in parallel into per-chunk copies of `out`, then adds
 // the copies (integers: any order gives the same moments).
 template <class Bin>
-void sumChunks(const SolventParticles& p, std::vector<ExactMoments>& out, Bin&& bin) {
+void sumChunks(const SolventParticles& p, std::span<ExactMoments> out, Bin&& bin) {
   std::vector<std::vector<ExactMoments>> part(kChunks, std::vector<ExactMoments>(out.size()));
 #pragma omp parallel for schedule(static, 1)
   for (int k = 0; k < kChunks; ++k) {
@@ -37,12 +37,7 @@ void sumChunks(const SolventParticles& p, std::vector<ExactMoments>& out, Bin&& 
     for (std::size_t i = b; i < e; ++i) add(part[static_cast<std::size_t>(k)][bin(i)], p.vx[i], p.vy[i]);
   }
   for (const std::vector<ExactMoments>& q : part)
-    for (std::size_t c = 0; c < out.size(); ++c) {
-      out[c].n += q[c].n;
-      out[c].vx += q[c].vx;
-      out[c].vy += q[c].vy;
-      out[c].v2 += q[c].v2;
-    }
+    for (std::size_t c = 0; c < out.size(); ++c) out[c] += q[c];
 }
 
 const SolventSample* sampleAt(const State& s) {
@@ -60,7 +55,7 @@ double ExactMoments::sumVx() const { return static_cast<double>(vx) / SrdCollisi
 double ExactMoments::sumVy() const { return static_cast<double>(vy) / SrdCollision::kFixedUnit; }
 double ExactMoments::sumV2() const { return static_cast<double>(v2) / SrdCollision::kFixedUnit; }
 
-void addStripMoments(const SolventParticles& p, double width, std::vector<ExactMoments>& strips) {
+void addStripMoments(const SolventParticles& p, double width, std::span<ExactMoments> strips) {
   const int bins = static_cast<int>(strips.size());
   sumChunks(p, strips, [&](std::size_t i) {
     return static_cast<std::size_t>(std::clamp(static_cast<int>(p.x[i] / width), 0, bins - 1));
@@ -69,16 +64,14 @@ void addStripMoments(const SolventParticles& p, double width, std::vector<ExactM
 
 void addCellMoments(const SolventParticles& p, int lx, int ly, int row0, std::vector<ExactMoments>& cells) {
   const int rows = static_cast<int>(cells.size() / static_cast<std::size_t>(lx));
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const int j = ((std::min(static_cast<int>(p.y[i]), ly - 1) - row0) % ly + ly) % ly;
-    if (j >= rows)
+  auto rowOf = [&](std::size_t i) { return ((std::min(static_cast<int>(p.y[i]), ly - 1) - row0) % ly + ly) % ly; };
+  for (std::size_t i = 0; i < p.size(); ++i)  // first, outside the threads: a clear error
+    if (rowOf(i) >= rows)
       throw std::logic_error("addCellMoments: a particle at y = " + std::to_string(p.y[i]) + " outside rows " +
                              std::to_string(row0) + " + " + std::to_string(rows));
-  }
   sumChunks(p, cells, [&](std::size_t i) {
     const int ix = std::min(static_cast<int>(p.x[i]), lx - 1);
-    const int j = ((std::min(static_cast<int>(p.y[i]), ly - 1) - row0) % ly + ly) % ly;
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(lx) + static_cast<std::size_t>(ix);
+    return static_cast<std::size_t>(rowOf(i)) * static_cast<std::size_t>(lx) + static_cast<std::size_t>(ix);
   });
 }
 

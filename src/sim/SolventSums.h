@@ -13,6 +13,7 @@
 // writes, and no rank sends its particles for these outputs.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "solvent/SolventParticles.h"
@@ -29,11 +30,15 @@ struct ExactMoments {
   double sumVx() const;  ///< a0/t0
   double sumVy() const;  ///< a0/t0
   double sumV2() const;  ///< a0^2/t0^2
+  ExactMoments& operator+=(const ExactMoments& o) {
+    n += o.n, vx += o.vx, vy += o.vy, v2 += o.v2;
+    return *this;
+  }
 };
 
 /// Adds every particle of `p` to the strip of `strips.size()` strips of `width`
 /// across x that holds it (x clamped into the strips).
-void addStripMoments(const SolventParticles& p, double width, std::vector<ExactMoments>& strips);
+void addStripMoments(const SolventParticles& p, double width, std::span<ExactMoments> strips);
 
 /// Adds every particle of `p` to its unit cell (i, j) of an lx-wide grid of
 /// cells.size() / lx rows that starts at row `row0` of a periodic ly rows

@@ -31,16 +31,13 @@ const char* const kUnits =
 const std::pair<const char*, int> kArrays[] = {
     {"velocity", 3}, {"speed", 1}, {"density", 1}, {"temperature", 1}, {"vorticity", 1}};
 
-int rowsOfRank(const Config& c, int ranks, int r) { return SlabDecomposition(c.box.ly, ranks).rowsOf(r); }
-int firstRowOfRank(const Config& c, int ranks, int r) { return SlabDecomposition(c.box.ly, ranks).begin(r); }
-
 std::string pieceName(std::uint64_t step, int rank) {
   std::string name = PvdIndex::fileName("fields", step, "vti");
   return name.insert(name.size() - 4, "_p" + std::to_string(rank));
 }
 
 // The .pvti of an lx x ly grid in slabs of rows, one piece per rank.
-std::string pvti(const Config& c, int ranks, std::uint64_t step) {
+std::string pvti(const Config& c, const SlabDecomposition& slabs, std::uint64_t step) {
   std::ostringstream os;
   const int lx = c.box.lx, ly = c.box.ly;
   os << "<?xml version=\"1.0\"?>\n"
@@ -51,9 +48,9 @@ std::string pvti(const Config& c, int ranks, std::uint64_t step) {
   for (const auto& [name, comps] : kArrays)
     os << "      <PDataArray type=\"Float32\" Name=\"" << name << "\" NumberOfComponents=\"" << comps << "\"/>\n";
   os << "    </PCellData>\n";
-  for (int r = 0; r < ranks; ++r) {
-    const int j0 = firstRowOfRank(c, ranks, r), j1 = j0 + rowsOfRank(c, ranks, r);
-    os << "    <Piece Extent=\"0 " << lx << " " << j0 << " " << j1 << " 0 0\" Source=\"" << pieceName(step, r)
+  for (int r = 0; r < slabs.ranks(); ++r) {
+    os << "    <Piece Extent=\"0 " << lx << " " << slabs.begin(r) << " " << slabs.end(r) << " 0 0\" Source=\""
+       << pieceName(step, r)
        << "\"/>\n";
   }
   os << "  </PImageData>\n</VTKFile>\n";
@@ -64,13 +61,10 @@ std::string pvti(const Config& c, int ranks, std::uint64_t step) {
 
 VtkFieldWriter::VtkFieldWriter(const Config& config, bool pieces)
     : config_(config),
-      interval_(config.output.vtkInterval),
-      secondsPerTime_(config.output.secondsPerTime),
       pieces_(pieces),
       rank_(pieces ? mpi::rank() : 0),
-      ranks_(pieces ? mpi::size() : 1),
-      averager_(config, pieces ? firstRowOfRank(config, ranks_, rank_) : 0,
-                pieces ? rowsOfRank(config, ranks_, rank_) : 0),
+      slabs_(config.box.ly, pieces ? mpi::size() : 1),
+      averager_(config, slabs_.begin(rank_), pieces ? slabs_.rowsOf(rank_) : 0),
       series_("fields", pieces ? "pvti" : "vti") {}
 
 void VtkFieldWriter::begin(const State& s, const std::string& dir, bool restarted) {
@@ -80,7 +74,7 @@ void VtkFieldWriter::begin(const State& s, const std::string& dir, bool restarte
 
 void VtkFieldWriter::afterStep(const State& s) {
   if (fieldSampleDue(s.config, s.step)) averager_.sample(s);
-  if (static_cast<std::int64_t>(s.step) % interval_ != 0) return;
+  if (static_cast<std::int64_t>(s.step) % config_.output.vtkInterval != 0) return;
   if (pieces_) {
     writePieces(s);
   } else {
@@ -104,7 +98,7 @@ vtkSmartPointer<vtkImageData> VtkFieldWriter::image(const State& s, const CellFi
   img->GetCellData()->SetActiveScalars("speed");
 
   vtkFieldData* fd = img->GetFieldData();
-  vtkseries::addTimeFieldData(fd, s, secondsPerTime_);
+  vtkseries::addTimeFieldData(fd, s, config_.output.secondsPerTime);
   vtkNew<vtkIntArray> samples;
   samples->SetName("Samples");
   samples->InsertNextValue(static_cast<int>(f.samples));
@@ -123,9 +117,8 @@ void VtkFieldWriter::writePieces(const State& s) {
   // neighbours' edge rows: my first row goes left, my last row right.
   const std::vector<double> first = averager_.meanVxOfRow(0), last = averager_.meanVxOfRow(averager_.rows() - 1);
   std::vector<double> below(first.size()), above(first.size());
-  const SlabDecomposition slabs(s.config.box.ly, ranks_);
   mpi::exchangeWithNeighbours(first.data(), last.data(), below.data(), above.data(), first.size() * sizeof(double),
-                              slabs.left(rank_), slabs.right(rank_));
+                              slabs_.left(rank_), slabs_.right(rank_));
   const fs::path folder = fs::path(dir_) / "fields";
   std::string error;
   try {
@@ -139,9 +132,9 @@ void VtkFieldWriter::writePieces(const State& s) {
                                (folder / PvdIndex::fileName("fields", s.step, "pvti")).string());
   if (rank_ != 0) return;
   const std::string summary = series_.pathFor(s);
-  writeFileAtomic(summary, pvti(s.config, ranks_, s.step));
+  writeFileAtomic(summary, pvti(s.config, slabs_, s.step));
   std::uint64_t pieceBytes = 0;
-  for (int r = 0; r < ranks_; ++r) pieceBytes += fs::file_size(folder / pieceName(s.step, r));
+  for (int r = 0; r < slabs_.ranks(); ++r) pieceBytes += fs::file_size(folder / pieceName(s.step, r));
   series_.added(s, pieceBytes);
 }
 
@@ -183,7 +176,7 @@ void VtkFieldWriter::restore(const NamedArrays& in) {
     mpi::broadcastBytes(refused);
     if (!refused.empty()) throw std::runtime_error(refused);
     std::vector<int> counts;
-    for (int r = 0; r < ranks_; ++r) counts.push_back(c.box.lx * rowsOfRank(c, ranks_, r));
+    for (int r = 0; r < slabs_.ranks(); ++r) counts.push_back(c.box.lx * slabs_.rowsOf(r));
     static const std::vector<double> kNone;
     for (auto& [name, values] : mine) {
       const std::vector<double>& whole = rank_ == 0 ? in.at(name) : kNone;

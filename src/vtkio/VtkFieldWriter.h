@@ -36,6 +36,7 @@
 #include <memory>
 #include <string>
 
+#include "parallel/SlabDecomposition.h"
 #include "sim/FieldAverager.h"
 #include "sim/OutputHook.h"
 #include "vtkio/VtkSeries.h"
@@ -66,10 +67,9 @@ class VtkFieldWriter : public OutputHook {
   /// Every rank's piece, then rank 0's .pvti (collective).
   void writePieces(const State& s);
   Config config_;
-  std::int64_t interval_;
-  double secondsPerTime_;
   bool pieces_;
-  int rank_ = 0, ranks_ = 1;
+  int rank_ = 0;
+  SlabDecomposition slabs_;  ///< the MPI ranks' rows (one slab of every row on one process)
   FieldAverager averager_;
   VtkSeries series_;
   std::string dir_;
