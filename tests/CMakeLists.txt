@@ -84,6 +84,11 @@ if(CLOGSIM_HAVE_MPI AND CLOGSIM_MPIEXEC)
                    ${CMAKE_SOURCE_DIR}/pipelines/paraview/compare_runs.py ${CLOGSIM_MPI_WORK}/c1/run
                    ${CLOGSIM_MPI_WORK}/c2/run)
   set_tests_properties(mpi_paraview_compare mpi_paraview_compare_colloids PROPERTIES FIXTURES_REQUIRED mpi_runs)
+  # tests/mpi/slot3d.sh: the 3-D slot's solvent likewise (1-4 ranks, restart, SIGTERM, bad input).
+  add_test(NAME mpi_slot3d
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_SOURCE_DIR}/tests/mpi/slot3d.sh
+                   $<TARGET_FILE:clogsim> ${CLOGSIM_MPIEXEC} ${CMAKE_CURRENT_BINARY_DIR}/mpi-slot3d ${CLOGSIM_PVPYTHON})
+  set_tests_properties(mpi_slot3d PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 else()
   add_test(NAME mpi_skipped COMMAND ${CMAKE_COMMAND} -E echo "built without MPI (CLOGSIM_MPI=OFF or no MPI found)")
   set_tests_properties(mpi_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "built without MPI")

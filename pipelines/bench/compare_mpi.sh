@@ -15,15 +15,21 @@
 #
 # Then the default colloid system's MD steps/s, 1 rank x 2 threads and 2
 # ranks x 1 thread (LAMMPS: pipelines/bench/compare_lammps_colloids.sh).
+#
+# With --3d: the 3-D fluid of in.pure3d (30 x 180 x 32 cells, 10 per cell:
+# 1,728,000 particles), periodic without thermostat as in.pure3d and with
+# walls in x and z and the MBS thermostat (the slot), the same layouts and
+# LAMMPS on in.pure3d; no colloids (the spheres do not run over MPI yet).
 set -euo pipefail
 shopt -s inherit_errexit
 
 usage() {
   cat <<'USAGE'
-Usage: pipelines/bench/compare_mpi.sh [--steps N] [--repeat R]
+Usage: pipelines/bench/compare_mpi.sh [--steps N] [--repeat R] [--3d]
 
   --steps N    steps per run (env NSTEPS, default 1000)
   --repeat R   keep the fastest of R runs of each case (env REPEAT, default 1)
+  --3d         the 3-D fluid of in.pure3d instead of the 2-D system
   -h, --help   this text
 Environment: CLOGSIM, CLOGSIM_LAMMPS_REF, LMP, MPIRUN, MPIRUN_FLAGS (as compare_lammps.sh).
 USAGE
@@ -34,21 +40,27 @@ repo_root="$(cd "${script_dir}/../.." && pwd)"
 script_name=compare_mpi.sh
 # shellcheck source=bench_lib.sh
 source "${script_dir}/bench_lib.sh"
-nsteps="${NSTEPS:-1000}" repeat="${REPEAT:-1}"
+nsteps="${NSTEPS:-1000}" repeat="${REPEAT:-1}" input=in.pure
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --steps) [[ $# -ge 2 ]] || die "--steps needs a value"; nsteps="$2"; shift 2 ;;
     --repeat) [[ $# -ge 2 ]] || die "--repeat needs a value"; repeat="$2"; shift 2 ;;
+    --3d) input=in.pure3d; shift ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument: $1" ;;
   esac
 done
 [[ "$nsteps" =~ ^[1-9][0-9]*$ ]] || die "--steps must be a positive integer (got '$nsteps')"
 [[ "$repeat" =~ ^[1-9][0-9]*$ ]] || die "--repeat must be a positive integer (got '$repeat')"
-bench_setup "$repo_root" in.pure
+bench_setup "$repo_root" "$input"
 
 bulk=(--set box.x_boundary='"periodic"' --set solvent.thermostat='"none"')
-quiet=(--set colloids.count=0 --set run.steps="$nsteps" --set run.warmup=0 --set output.vtk_interval=0
+box=()
+if [[ "$input" == in.pure3d ]]; then
+  box=(--set box.lx=30 --set box.ly=180 --set box.lz=32 --set solvent.density=10)
+  bulk+=(--set box.z_boundary='"periodic"')
+fi
+quiet=("${box[@]}" --set colloids.count=0 --set run.steps="$nsteps" --set run.warmup=0 --set output.vtk_interval=0
        --set output.interval=1000 --set output.sample_interval=1000 --set output.checkpoint_interval=0)
 
 # clogsim_once LAYOUT MODE -> "<M particle-steps/s>"; LAYOUT 1x2, 1x2exact or 2x1; MODE bulk or walls.
@@ -62,13 +74,14 @@ clogsim_once() {
     2x1) cmd=("$mpirun" "${mpi_flags[@]}" -np 2 "${cmd[@]}" --set run.threads=1) ;;
   esac
   (cd "$work" && "${cmd[@]}") >"$out" 2>&1 </dev/null || { echo "command: ${cmd[*]}" >&2; fail_run "clogsim $layout $mode" "$out"; }
-  sed -n 's/.*(\([0-9.]*\) M particle-steps\/s).*/\1/p' "$out" | head -1 | grep . ||
+  # The 2-D run prints it; a 3-D run's summary.txt says it.
+  cat "$out" "$work/run.$1.$2/summary.txt" 2>/dev/null | sed -n 's/.*(\([0-9.]*\) M particle-steps\/s).*/\1/p' | head -1 | grep . ||
     fail_run "clogsim $layout $mode" "$out" "no particle-steps/s in its output"
 }
 
 lammps_once() {
   local out="$work/lammps.txt"
-  (cd "$work" && OMP_NUM_THREADS=1 "$mpirun" "${mpi_flags[@]}" -np 2 "$lmp" -in "$ref_dir/in.pure" -var SORTF 1000 \
+  (cd "$work" && OMP_NUM_THREADS=1 "$mpirun" "${mpi_flags[@]}" -np 2 "$lmp" -in "$ref_dir/$input" -var SORTF 1000 \
     -var NSTEPS "$nsteps" -log none) >"$out" 2>&1 </dev/null || fail_run "LAMMPS (2 ranks)" "$out"
   local rate
   rate="$(lammps_loop_rate 2 "$nsteps" "$out")" || exit 1
@@ -84,17 +97,23 @@ best() {  # best KIND ARGS... : the largest of $repeat figures
   echo "$b"
 }
 
-echo "MPI speed, default 2-D system (168,750 solvent particles), $nsteps steps per run, best of $repeat ($ncores cores)"
+if [[ "$input" == in.pure3d ]]; then
+  echo "MPI speed, the 3-D fluid of in.pure3d (30 x 180 x 32, 1,728,000 particles), $nsteps steps per run, best of $repeat ($ncores cores)"
+else
+  echo "MPI speed, default 2-D system (168,750 solvent particles), $nsteps steps per run, best of $repeat ($ncores cores)"
+fi
 lmp2="$(best lammps_once)"
-printf '  %-62s %8s M particle-steps/s\n' "LAMMPS fix srd, 2 MPI ranks (in.pure)" "$lmp2"
+printf '  %-62s %8s M particle-steps/s\n' "LAMMPS fix srd, 2 MPI ranks ($input)" "$lmp2"
 for mode in bulk walls; do
   label=$([[ "$mode" == bulk ]] && echo "periodic, no thermostat" || echo "walls + MBS thermostat")
+  [[ "$input" == in.pure3d && "$mode" == walls ]] && label="walls in x and z + MBS thermostat"
   a="$(best clogsim_once 1x2 "$mode")"; b="$(best clogsim_once 1x2exact "$mode")"; c="$(best clogsim_once 2x1 "$mode")"
   printf '  %-62s %8s M particle-steps/s\n' "clogsim 1 rank x 2 threads, $label" "$a" \
     "clogsim 1 rank x 2 threads, exact sums, $label" "$b" "clogsim 2 ranks x 1 thread, $label" "$c"
   echo "  $label: 2 ranks / (1 rank x 2 threads) = $(ratio "$c" "$a")  (target >= 0.87); 2 ranks / exact-sum 1 rank = $(ratio "$c" "$b")"
   [[ "$mode" == bulk ]] && echo "  periodic, no thermostat: clogsim 2 ranks / LAMMPS 2 ranks = $(ratio "$c" "$lmp2")  (target >= 4)"
 done
+[[ "$input" == in.pure3d ]] && exit 0
 # The default colloid system (clogsim bench colloids'): area fraction 0.04, sticky walls, 10 MD steps per collision.
 colloid_once() {  # LAYOUT -> "<MD steps/s>"
   local layout="$1" out="$work/colloids.$1.txt" cmd

@@ -24,6 +24,7 @@
 #include "io/PvdIndex.h"
 #include "io/Restart.h"
 #include "io/RunRecord.h"
+#include "parallel/DistributedSlot.h"
 #include "parallel/DistributedSolvent.h"
 #include "parallel/MpiWorld.h"
 #include "sim/MemoryEstimate.h"
@@ -209,42 +210,101 @@ void printResult(const Simulation& sim, const RunSummary& s, const std::string& 
               vtk && colloids ? ",colloids.pvd,colloids/,deposits.pvd,deposits/" : "");
 }
 
+// Rank 0's wall time per phase of an MPI run's step.
+void printPhases(const std::vector<std::pair<std::string, double>>& phases, double steps) {
+  std::printf("MPI: rank 0's time per phase, ms per step:");
+  for (const auto& [name, seconds] : phases) std::printf(" %s %.3f;", name.c_str(), 1e3 * seconds / steps);
+  std::printf("\n");
+}
+
+// A 3-D restart's state as the slot's run loop takes it (moved out of `r`).
+SlotResume slotResumeOf(Restart& r) {
+  SlotResume resume;
+  resume.step = r.state.step;
+  SolventParticles& s = r.state.solvent;
+  resume.particles.x = std::move(s.x);
+  resume.particles.y = std::move(s.y);
+  resume.particles.vx = std::move(s.vx);
+  resume.particles.vy = std::move(s.vy);
+  resume.particles.z = std::move(r.z);
+  resume.particles.vz = std::move(r.vz);
+  if (r.state.colloids.size() > 0) resume.spheres = spheresOf(r.state.colloids, r.colloidZ, r.colloidVz, r.colloidFz);
+  resume.accumulators = std::move(r.accumulators);
+  return resume;
+}
+
+// The slot's run on every MPI rank (parallel/DistributedSlot.h): rank 0's
+// `resume` (a continued run) is scattered, then let go. Rank 0 prints the
+// ranks' exchanges and memory.
+SlotRunResult runSlotOnRanks(const RunOptions& o, const Config& config, const std::string& dir,
+                             const SlotFieldOutput& out, SlotResume& resume, double g) {
+  const bool writer = mpi::rank() == 0, continued = !o.restart.empty();
+  std::vector<std::uint64_t> step{resume.step};
+  mpi::broadcastArray(step);  // the others know the step rank 0 read
+  std::unique_ptr<DistributedSlot> share =
+      continued ? std::make_unique<DistributedSlot>(config, g, writer ? &resume.particles : nullptr, step[0])
+                : std::make_unique<DistributedSlot>(config, g);
+  resume.particles = {};  // scattered: rank 0 lets the whole solvent go
+  const SlotRunResult r = runSlotLoop(config, dir, out, showProgress(o, config) && writer, *share,
+                                      writer && continued ? &resume : nullptr, continued);
+  const auto [memory0, memoryOthers] = mpi::peakMemory();
+  if (o.quiet || !writer || r.steps == 0) return r;
+  const double steps = static_cast<double>(r.steps);
+  std::printf("MPI: %d ranks, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, %.1f "
+              "particles migrated; peak memory rank 0 %.0f MB, the others at most %.0f MB\n",
+              mpi::size(), share->slabs().thinnest(), share->slabs().rowsOf(0),
+              static_cast<double>(share->messagesSent()) / steps, static_cast<double>(share->bytesSent()) / steps,
+              static_cast<double>(share->migrated()) / steps, static_cast<double>(memory0) / 1e6,
+              static_cast<double>(memoryOthers) / 1e6);
+  printPhases(share->phaseSeconds(), steps);
+  return r;
+}
+
+void printSlotResult(const SlotRunResult& r, const Config& config, const std::string& dir) {
+  const bool ranks = mpi::active(), spheres = config.colloids.enabled(), vtk = config.output.vtkInterval > 0;
+  std::printf("%s: %lld steps of the 3-D slot in %.1f s%s\n", dir.c_str(), static_cast<long long>(r.steps), r.seconds,
+              ranks ? (" on " + std::to_string(mpi::size()) + " MPI ranks").c_str() : "");
+  std::printf("mean velocity %.5g a0/t0 (%lld rows of the second half), clean slot (series solution) %.5g "
+              "(%+.2f %%)\n", r.meanVelocity, static_cast<long long>(r.averagedRows), r.cleanMeanVelocity,
+              r.cleanMeanVelocity != 0.0 ? 100.0 * (r.meanVelocity / r.cleanMeanVelocity - 1.0) : 0.0);
+  if (spheres)
+    std::printf("spheres: %zu, %d on a wall and %d deposited at the end, %s\n", r.spheres, r.deposits.onWall,
+                r.deposits.deposited, r.deposits.blocked ? "blocked" : "not blocked");
+  std::printf("output: %s/{config.toml,timeseries.csv,summary.txt,checkpoints/%s%s}\n", dir.c_str(),
+              vtk ? ",fields.pvd,fields/" : "", vtk && spheres ? ",spheres.pvd,spheres/" : "");
+}
+
 // A 3-D slot (box.lz > 0): its run (sim/SlotRun.h) with the 3-D field
 // series, the spheres' series when colloids are on, and checkpoints, new or
 // continued; frames and Catalyst are not built for it yet, and are refused
-// before anything is written.
+// before anything is written. Under mpirun every rank comes here: the
+// solvent is decomposed (parallel/DistributedSlot.h), rank 0 alone
+// prepares the folder and writes the files (`restart` is rank 0's).
 // `config`: checked by checkedNewRun, or the restart's.
 int slotRun(const RunOptions& o, const std::string& dir, const Config& config, Restart* restart) {
   if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take a 3-D slot (box.lz > 0) yet");
   if (config.output.frameInterval > 0)
     throw ConfigError("output.frame_interval: frames of a 3-D slot (box.lz > 0) are not built yet; set it to 0");
-  slotBodyForce(config);  // its errors before the folder is touched
+  const double g = slotBodyForce(config);  // its errors before the folder is touched
+  const bool ranks = mpi::active(), writer = mpi::rank() == 0;
   PvdIndex index((fs::path(dir) / "fields.pvd").string());
   const bool spheres = config.colloids.enabled();
   PvdIndex sphereIndex((fs::path(dir) / "spheres.pvd").string());
   SlotResume resume;
   if (restart) {
-    resume.step = restart->state.step;
-    SolventParticles& s = restart->state.solvent;
-    resume.particles.x = std::move(s.x);
-    resume.particles.y = std::move(s.y);
-    resume.particles.vx = std::move(s.vx);
-    resume.particles.vy = std::move(s.vy);
-    resume.particles.z = std::move(restart->z);
-    resume.particles.vz = std::move(restart->vz);
-    if (restart->state.colloids.size() > 0)
-      resume.spheres = spheresOf(restart->state.colloids, restart->colloidZ, restart->colloidVz, restart->colloidFz);
-    resume.accumulators = std::move(restart->accumulators);
+    resume = slotResumeOf(*restart);
     index.rebuildUpTo(resume.step, config.solvent.dt, "fields", "vti");
     if (spheres) sphereIndex.rebuildUpTo(resume.step, config.solvent.dt, "spheres", "vtu");
     tidyRunFolder(*restart);
-  } else {
+  } else if (writer) {
     prepareNewRunFolder(dir);
     writeFileAtomic((fs::path(dir) / "config.toml").string(), provenanceComment() + "\n" + toToml(config));
   }
-  fs::create_directories(fs::path(dir) / "fields");
-  if (spheres) fs::create_directories(fs::path(dir) / "spheres");
-  fs::create_directories(Checkpoint::folder(dir));
+  if (writer) {
+    fs::create_directories(fs::path(dir) / "fields");
+    if (spheres) fs::create_directories(fs::path(dir) / "spheres");
+    fs::create_directories(Checkpoint::folder(dir));
+  }
   auto relative = [](std::uint64_t step) { return "fields/" + PvdIndex::fileName("fields", step, "vti"); };
   SlotFieldOutput out;
   out.path = [&](std::uint64_t step) { return (fs::path(dir) / relative(step)).string(); };
@@ -259,30 +319,27 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
     writeSphereFile(s, d, config, step, (fs::path(dir) / name).string());
     sphereIndex.add(step, static_cast<double>(step) * config.solvent.dt, name);
   };
-  out.checkpoint = [&](const SlotSystem& sys, const NamedArrays& acc) {
-    const std::string path = Checkpoint::pathFor(dir, sys.stepsDone());
-    Checkpoint::writeSlot(path, config, sys.stepsDone(), sys.solvent().particles(), sys.spheres(), acc);
+  out.checkpoint = [&](std::uint64_t step, const SolventParticles3& p, const Spheres& s, const NamedArrays& acc) {
+    const std::string path = Checkpoint::pathFor(dir, step);
+    Checkpoint::writeSlot(path, config, step, p, s, acc);
     Checkpoint::prune(dir);
     return path;
   };
-  const SlotRunResult r = runSlot(config, dir, out, showProgress(o, config), restart ? &resume : nullptr);
+  out.collectiveCheckpoint = [&](std::uint64_t step, const SolventIdBlock& block, const NamedArrays& acc) {
+    State meta;
+    meta.config = config;
+    meta.step = step;
+    return Checkpoint::writeCollectiveIn(dir, meta, block, acc);
+  };
+  const SlotRunResult r = ranks ? runSlotOnRanks(o, config, dir, out, resume, g)
+                                : runSlot(config, dir, out, showProgress(o, config), restart ? &resume : nullptr);
   if (r.stoppedBySignal) {
-    std::fprintf(stderr, "clogsim: stopped by signal %d; checkpoint %s; continue with: clogsim run --restart %s\n",
-                 r.stoppedBySignal, r.lastCheckpoint.c_str(), dir.c_str());
+    if (writer)
+      std::fprintf(stderr, "clogsim: stopped by signal %d; checkpoint %s; continue with: %sclogsim run --restart %s\n",
+                   r.stoppedBySignal, r.lastCheckpoint.c_str(), ranks ? "mpirun ... " : "", dir.c_str());
     return exit_code::signalled(r.stoppedBySignal);
   }
-  if (!o.quiet) {
-    std::printf("%s: %lld steps of the 3-D slot in %.1f s\n", dir.c_str(), static_cast<long long>(r.steps), r.seconds);
-    std::printf("mean velocity %.5g a0/t0 (%lld rows of the second half), clean slot (series solution) %.5g "
-                "(%+.2f %%)\n", r.meanVelocity, static_cast<long long>(r.averagedRows), r.cleanMeanVelocity,
-                r.cleanMeanVelocity != 0.0 ? 100.0 * (r.meanVelocity / r.cleanMeanVelocity - 1.0) : 0.0);
-    const bool vtk = config.output.vtkInterval > 0;
-    if (spheres)
-      std::printf("spheres: %zu, %d on a wall and %d deposited at the end, %s\n", r.spheres, r.deposits.onWall,
-                  r.deposits.deposited, r.deposits.blocked ? "blocked" : "not blocked");
-    std::printf("output: %s/{config.toml,timeseries.csv,summary.txt,checkpoints/%s%s}\n", dir.c_str(),
-                vtk ? ",fields.pvd,fields/" : "", vtk && spheres ? ",spheres.pvd,spheres/" : "");
-  }
+  if (!o.quiet && writer) printSlotResult(r, config, dir);
   return exit_code::kOk;
 }
 
@@ -291,10 +348,6 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
 // What an MPI run takes in this version: the 2-D capillary, with or
 // without walls and colloids, driven or not. The rest is refused before
 // anything is written.
-void requireMpiSupport(const Config& c) {
-  if (c.box.threeD())
-    throw ConfigError("an MPI run of a 3-D slot (box.lz > 0) is not built yet; run it without mpirun");
-}
 
 // Threads per rank: run.threads, or else the machine's cores shared by the ranks on it.
 int threadsPerRank(const Config& c) {
@@ -315,9 +368,7 @@ void printExchanges(const DistributedSolvent& d, int threads) {
               d.slabs().ranks(), threads, d.slabs().thinnest(), d.slabs().rowsOf(0), static_cast<double>(x.messages) / steps,
               static_cast<double>(x.bytes) / steps, static_cast<double>(x.migrated) / steps, 1e3 * x.seconds / steps,
               x.gatherSeconds, grid.c_str());
-  std::printf("MPI: rank 0's time per phase, ms per step:");
-  for (const auto& [name, seconds] : d.phaseSeconds()) std::printf(" %s %.3f;", name.c_str(), 1e3 * seconds / steps);
-  std::printf("\n");
+  printPhases(d.phaseSeconds(), steps);
 }
 
 // The exit code main() gives an error (ExitCodes.h).
@@ -364,8 +415,10 @@ void readMpiRun(const RunOptions& o, MpiRunStart& start) {
 
 void checkMpiRun(Config& config) {
   config.solvent.exactSums = true;  // sums independent of the decomposition
-  requireMpiSupport(config);
-  DistributedSolvent::checkDecomposition(config, mpi::size());
+  if (config.box.threeD())
+    DistributedSlot::checkDecomposition(config, mpi::size());
+  else
+    DistributedSolvent::checkDecomposition(config, mpi::size());
 }
 
 // Runs `check` on every rank. If it failed on any, the lowest such rank
@@ -443,6 +496,7 @@ int mpiRun(const RunOptions& o) {
   const int threads = configureThreads(threadsPerRank(config), false);
   // From here an error on one rank ends them all (main.cpp).
   mpi::setRunning(true);
+  if (config.box.threeD()) return slotRun(o, dir, config, restart ? &*restart : nullptr);
   if (mpi::rank() != 0) return followRun(config, dir, !o.catalystScripts.empty(), !o.restart.empty());
   std::unique_ptr<Simulation> sim;
   if (restart) {

@@ -116,11 +116,16 @@ class Slot {
     return static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(box_.ly) * static_cast<std::size_t>(ncz_);
   }
   std::uint32_t cellOf(double x, double y, double z, const GridShift3& s) const {
-    int ix = static_cast<int>(x + s.sx), iy = static_cast<int>(y + s.sy), iz = static_cast<int>(z + s.sz);
+    int ix, iy, iz;
+    shiftedCell(x, y, z, s, ix, iy, iz);
+    return static_cast<std::uint32_t>((static_cast<std::size_t>(iz) * box_.ly + iy) * ncx_ + ix);
+  }
+  /// (ix, iy, iz) of the shifted-grid cell that holds (x, y, z).
+  void shiftedCell(double x, double y, double z, const GridShift3& s, int& ix, int& iy, int& iz) const {
+    ix = static_cast<int>(x + s.sx), iy = static_cast<int>(y + s.sy), iz = static_cast<int>(z + s.sz);
     if (!box_.wallsX && ix >= box_.lx) ix -= box_.lx;
     if (iy >= box_.ly) iy -= box_.ly;
     if (!box_.wallsZ && iz >= box_.lz) iz -= box_.lz;
-    return static_cast<std::uint32_t>((static_cast<std::size_t>(iz) * box_.ly + iy) * ncx_ + ix);
   }
   /// (ix, iy, iz) of a cell index.
   void cellCoordinates(std::size_t c, int& ix, int& iy, int& iz) const {

@@ -326,6 +326,8 @@ void writeContent(hid_t file, const State& s, const SolventArrays& solvent, cons
     if (!g.ok()) fail(path, "cannot create group /solvent");
     if (solvent.reserve > 0) {
       for (const char* name : {"x", "y", "vx", "vy"}) reserveArray<double>(g, name, solvent.reserve, path);
+      if (s.config.box.threeD())  // the 3-D slot's depth, after the plane's arrays as writeSlot writes them
+        for (const char* name : {"z", "vz"}) reserveArray<double>(g, name, solvent.reserve, path);
     } else {
       writeArray(g, "x", *solvent.x, path);
       writeArray(g, "y", *solvent.y, path);
@@ -533,10 +535,11 @@ void Checkpoint::writeCollective(const std::string& path, const State& s, const 
     Hid file(H5Fopen(tmp.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
     Hid g(file.ok() ? H5Gopen2(file, "solvent", H5P_DEFAULT) : -1, H5Gclose);
     std::string error = g.ok() ? "" : problem(tmp, "cannot open for the ranks' writes");
-    const std::vector<double>* parts[4] = {&block.x, &block.y, &block.vx, &block.vy};
-    const char* names[4] = {"x", "y", "vx", "vy"};
+    const std::vector<double>* parts[6] = {&block.x, &block.y, &block.vx, &block.vy, &block.z, &block.vz};
+    const char* names[6] = {"x", "y", "vx", "vy", "z", "vz"};
+    const int arrays = s.config.box.threeD() ? 6 : 4;
     bool ok = allSucceeded(error);
-    for (int k = 0; k < 4 && ok; ++k) {
+    for (int k = 0; k < arrays && ok; ++k) {
       error = writeShare(g, names[k], parts[k]->data(), block.count, block.first, tmp);
       ok = allSucceeded(error);
     }
@@ -641,16 +644,21 @@ CollectiveCheckpointer::CollectiveCheckpointer(std::string runDir, const Distrib
 }
 
 std::string CollectiveCheckpointer::write(const State& s, const NamedArrays& accumulators) {
-  const std::string path = Checkpoint::pathFor(runDir_, s.step);
-#if defined(CLOGSIM_HAVE_MPI) && defined(H5_HAVE_PARALLEL)
   State meta;
   meta.config = s.config;
   meta.step = s.step;
   meta.colloids = share_.colloids();
-  Checkpoint::writeCollective(path, meta, share_.idBlock(), accumulators);
-  if (mpi::rank() == 0) Checkpoint::prune(runDir_);
+  return Checkpoint::writeCollectiveIn(runDir_, meta, share_.idBlock(), accumulators);
+}
+
+std::string Checkpoint::writeCollectiveIn(const std::string& runDir, const State& meta, const SolventIdBlock& block,
+                                          const NamedArrays& accumulators) {
+  const std::string path = pathFor(runDir, meta.step);
+#if defined(CLOGSIM_HAVE_MPI) && defined(H5_HAVE_PARALLEL)
+  writeCollective(path, meta, block, accumulators);
+  if (mpi::rank() == 0) prune(runDir);
 #else
-  (void)accumulators;
+  (void)block, (void)accumulators;
   fail(path, "this clogsim was built without MPI and parallel HDF5");
 #endif
   return path;

@@ -71,7 +71,6 @@
 namespace clogsim {
 
 class DistributedSolvent;  // parallel/DistributedSolvent.h
-struct SolventIdBlock;
 
 struct CheckpointData {
   int formatVersion = 0;
@@ -115,6 +114,11 @@ class Checkpoint {
   /// on any number of ranks. Only in an MPI build.
   static void writeCollective(const std::string& path, const State& s, const SolventIdBlock& block,
                               const NamedArrays& accumulators);
+  /// writeCollective into the run folder's checkpoint of meta.step (the
+  /// config, the step and the colloids of `meta`), then rank 0 prunes the
+  /// older ones; returns its path. Collective.
+  static std::string writeCollectiveIn(const std::string& runDir, const State& meta, const SolventIdBlock& block,
+                                       const NamedArrays& accumulators);
   /// Reads and checks a checkpoint (length, checksum, layout). Throws IoError naming the file and the problem.
   static CheckpointData read(const std::string& path);
   /// The header of a checkpoint whose HDF5 part is `hdf5Image`.

@@ -1,7 +1,7 @@
 # MPI: the world of a run and the decomposed solvent. Built with Debian's
 # OpenMPI when CMake finds MPI (CLOGSIM_MPI=AUTO, the default; ON insists,
 # OFF builds the one-process program only).
-add_library(clogsim_parallel STATIC MpiWorld.cpp DistributedSolvent.cpp)
+add_library(clogsim_parallel STATIC MpiWorld.cpp DistributedSolvent.cpp DistributedSlot.cpp)
 clogsim_layer(clogsim_parallel parallel)
 target_link_libraries(clogsim_parallel PUBLIC clogsim_sim PRIVATE OpenMP::OpenMP_CXX)
 if(CLOGSIM_HAVE_MPI)
@@ -9,3 +9,5 @@ if(CLOGSIM_HAVE_MPI)
   # The C API only: OpenMPI's header would pull in its deprecated C++ bindings.
   target_compile_definitions(clogsim_parallel PUBLIC CLOGSIM_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 endif()
+# As solvent/Srd3d.cpp (see solvent/CMakeLists.txt): the slot's collision with the same bits as one process.
+set_source_files_properties(DistributedSlot.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

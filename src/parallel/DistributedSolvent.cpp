@@ -147,18 +147,11 @@ void DistributedSolvent::scatterSolvent(const SolventParticles* whole) {
 }
 
 SolventIdBlock DistributedSolvent::idBlock() const {
-  const auto ranks = static_cast<std::uint64_t>(size_);
-  const std::uint64_t per = std::max<std::uint64_t>(1, (total_ + ranks - 1) / ranks);
+  const std::uint64_t per = SolventIdBlock::perRank(total_, size_);
   const std::vector<double> in =
       sendRecords(p_, &id_, [&](std::size_t i) { return static_cast<int>(id_[i] / per); });
-  SolventIdBlock b;
-  b.total = total_;
-  b.first = std::min<std::uint64_t>(total_, per * static_cast<std::uint64_t>(rank_));
-  b.count = std::min<std::uint64_t>(total_, b.first + per) - b.first;
-  if (in.size() != b.count * kFields)
-    throw std::runtime_error("checkpoint: rank " + std::to_string(rank_) + " received " +
-                             std::to_string(in.size() / kFields) + " particles for its block of " +
-                             std::to_string(b.count) + " ids");
+  SolventIdBlock b = SolventIdBlock::of(total_, rank_, size_);
+  b.expect(in.size() / kFields, rank_);
   for (auto* v : {&b.x, &b.y, &b.vx, &b.vy}) v->resize(b.count);
   for (std::size_t j = 0; j < in.size(); j += kFields) {
     const std::size_t i = static_cast<std::size_t>(in[j + 4]) - b.first;
@@ -174,23 +167,13 @@ std::vector<double> DistributedSolvent::sendRecords(const SolventParticles& from
   for (std::size_t i = 0; i < from.size(); ++i) to[static_cast<std::size_t>(dest(i))].push_back(static_cast<std::uint32_t>(i));
   std::vector<double> out;
   out.reserve(from.size() * kFields);
-  std::vector<int> sendCounts(to.size()), sendOffsets(to.size());
+  std::vector<int> sendCounts(to.size());
   for (std::size_t r = 0; r < to.size(); ++r) {
-    sendOffsets[r] = static_cast<int>(out.size());
+    const std::size_t before = out.size();
     for (const std::uint32_t i : to[r]) appendRecord(from, i, ids ? (*ids)[i] : i, out);
-    sendCounts[r] = static_cast<int>(out.size()) - sendOffsets[r];
+    sendCounts[r] = static_cast<int>(out.size() - before);
   }
-  if (size_ == 1) return out;
-  std::vector<double> in;
-#ifdef CLOGSIM_HAVE_MPI
-  std::vector<int> recvCounts(to.size()), recvOffsets(to.size(), 0);
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (std::size_t r = 1; r < to.size(); ++r) recvOffsets[r] = recvOffsets[r - 1] + recvCounts[r - 1];
-  in.resize(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
-  MPI_Alltoallv(out.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, in.data(), recvCounts.data(),
-                recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-#endif
-  return in;
+  return mpi::allToAll(out, sendCounts);
 }
 
 std::pair<std::uint32_t, std::uint32_t> DistributedSolvent::ownedCells() const {
@@ -275,13 +258,8 @@ void DistributedSolvent::colloidMd(std::uint64_t step) {
 namespace {
 // Sends `out` to `to` and receives from `from` (counts first, then data); returns what arrived.
 template <class T>
-std::vector<T> swap(const std::vector<T>& out, int to, int from, int tag, MPI_Datatype type, ExchangeCounts& c) {
-  long long sendCount = static_cast<long long>(out.size()), recvCount = 0;
-  MPI_Sendrecv(&sendCount, 1, MPI_LONG_LONG, to, tag, &recvCount, 1, MPI_LONG_LONG, from, tag, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
-  std::vector<T> in(static_cast<std::size_t>(recvCount));
-  MPI_Sendrecv(out.data(), static_cast<int>(out.size()), type, to, tag + 1, in.data(), static_cast<int>(in.size()),
-               type, from, tag + 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+std::vector<T> swap(const std::vector<T>& out, int to, int from, int tag, ExchangeCounts& c) {
+  std::vector<T> in = mpi::sendReceive(out, to, from, tag);
   c.messages += 2;
   c.bytes += sizeof(long long) + out.size() * sizeof(T);
   return in;
@@ -316,13 +294,7 @@ void DistributedSolvent::migrate(const GridShift& shift) {
   const int ncx = cells_.columns();
   for (const std::uint32_t i : leaving) {
     const int owner = slabs_.ownerOfRow(static_cast<int>(p_.cell[i]) / ncx);  // the cell streamAndBin gave it
-    std::vector<double>* out = owner == left ? &toLeft : (owner == right ? &toRight : nullptr);
-    if (!out)
-      throw std::runtime_error("solvent particle " + std::to_string(id_[i]) + " at y = " + std::to_string(p_.y[i]) +
-                               " moved past the neighbouring slabs of rank " + std::to_string(rank_) +
-                               " in one step (is the flow far too fast for the slabs of " +
-                               std::to_string(slabs_.thinnest()) + " rows?)");
-    pack(i, *out);
+    pack(i, slabs_.towards(rank_, owner, toLeft, toRight, id_[i], p_.y[i]));
   }
 #endif
   // The places of the leavers and of the near solvent (the MD's copy
@@ -346,8 +318,8 @@ void DistributedSolvent::migrate(const GridShift& shift) {
   std::vector<double> fromRight, fromLeft;
 #ifdef CLOGSIM_HAVE_MPI
   if (size_ > 1) {
-    fromRight = swap(toLeft, left, right, 10, MPI_DOUBLE, counts_);
-    fromLeft = swap(toRight, right, left, 20, MPI_DOUBLE, counts_);
+    fromRight = swap(toLeft, left, right, 10, counts_);
+    fromLeft = swap(toRight, right, left, 20, counts_);
   }
 #endif
   const auto [c0, c1] = ownedCells();
@@ -408,8 +380,8 @@ void DistributedSolvent::exchangeWallHalo() {
   };
   const int b = slabs_.begin(rank_), e = slabs_.end(rank_);
   const int left = slabs_.left(rank_), right = slabs_.right(rank_);
-  const auto fromRight = swap(pack(b), left, right, 30, MPI_INT64_T, counts_);
-  const auto fromLeft = swap(pack(e - halo_), right, left, 40, MPI_INT64_T, counts_);
+  const auto fromRight = swap(pack(b), left, right, 30, counts_);
+  const auto fromLeft = swap(pack(e - halo_), right, left, 40, counts_);
   unpack(fromRight, e);
   unpack(fromLeft, b - halo_);
 #endif

@@ -74,13 +74,6 @@ struct ExchangeCounts {
   double gatherSeconds = 0.0;      ///< wall time in the outputs' reductions and gathers
 };
 
-/// The particles of the global ids [first, first + count) of a run of
-/// `total`, in id order: one rank's share of a checkpoint.
-struct SolventIdBlock {
-  std::uint64_t total = 0, first = 0, count = 0;
-  std::vector<double> x, y, vx, vy;
-};
-
 class DistributedSolvent : public Stepper {
  public:
   /// `whole`: the run's whole state at its start (initial or restored), on

@@ -165,6 +165,81 @@ void gatherBytesToRoot(const void* mine, std::size_t count, std::size_t size, st
   out.assign(static_cast<const char*>(mine), count * size);
 }
 
+std::string sendReceiveBytes(const void* out, std::size_t bytes, int to, int from, int tag) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) {
+    long long sendCount = static_cast<long long>(bytes), recvCount = 0;
+    MPI_Sendrecv(&sendCount, 1, MPI_LONG_LONG, to, tag, &recvCount, 1, MPI_LONG_LONG, from, tag, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+    std::string in(static_cast<std::size_t>(recvCount), '\0');
+    MPI_Sendrecv(out, static_cast<int>(bytes), MPI_BYTE, to, tag + 1, in.data(), static_cast<int>(in.size()), MPI_BYTE,
+                 from, tag + 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    return in;
+  }
+#endif
+  (void)to, (void)from, (void)tag;
+  return std::string(static_cast<const char*>(out), bytes);
+}
+
+std::vector<double> allToAll(const std::vector<double>& out, const std::vector<int>& sendCounts) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (started && size() > 1) {
+    const std::size_t ranks = sendCounts.size();
+    std::vector<int> sendOffsets(ranks, 0), recvCounts(ranks), recvOffsets(ranks, 0);
+    for (std::size_t r = 1; r < ranks; ++r) sendOffsets[r] = sendOffsets[r - 1] + sendCounts[r - 1];
+    MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (std::size_t r = 1; r < ranks; ++r) recvOffsets[r] = recvOffsets[r - 1] + recvCounts[r - 1];
+    std::vector<double> in(static_cast<std::size_t>(recvOffsets.back() + recvCounts.back()));
+    MPI_Alltoallv(out.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, in.data(), recvCounts.data(),
+                  recvOffsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+    return in;
+  }
+#endif
+  (void)sendCounts;
+  return out;
+}
+
+namespace {
+#ifdef CLOGSIM_HAVE_MPI
+template <class T>
+void sumOntoRoot(std::vector<T>& values, MPI_Datatype type) {
+  if (!started) return;
+  const int n = static_cast<int>(values.size());
+  if (rank() == 0)
+    MPI_Reduce(MPI_IN_PLACE, values.data(), n, type, MPI_SUM, 0, MPI_COMM_WORLD);
+  else
+    MPI_Reduce(values.data(), nullptr, n, type, MPI_SUM, 0, MPI_COMM_WORLD);
+}
+#endif
+}  // namespace
+
+void sumToRoot(std::vector<double>& values) {
+#ifdef CLOGSIM_HAVE_MPI
+  sumOntoRoot(values, MPI_DOUBLE);
+#else
+  (void)values;
+#endif
+}
+
+void sumToRoot(std::vector<std::int64_t>& values) {
+#ifdef CLOGSIM_HAVE_MPI
+  sumOntoRoot(values, MPI_INT64_T);
+#else
+  (void)values;
+#endif
+}
+
+int maxOverRanks(int value) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) {
+    int out = value;
+    MPI_Allreduce(&value, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    return out;
+  }
+#endif
+  return value;
+}
+
 std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::vector<int>& counts) {
   const int me = rank();
   std::vector<double> mine(static_cast<std::size_t>(counts[static_cast<std::size_t>(me)]));

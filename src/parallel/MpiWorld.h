@@ -5,6 +5,7 @@
 // started alone it never touches MPI and is the one-process program, even in
 // a build with MPI. A build without MPI (CLOGSIM_MPI=OFF, or no MPI found)
 // always sees one rank.
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -74,6 +75,28 @@ std::vector<T> gatherToRoot(const std::vector<T>& mine) {
   std::memcpy(out.data(), bytes.data(), bytes.size());
   return out;
 }
+/// Sends `bytes` bytes at `out` to rank `to` and receives what rank `from`
+/// sends this way (its size first, then its bytes), with message tags `tag`
+/// and `tag + 1`; returns the bytes received. Without MPI, `out` itself.
+std::string sendReceiveBytes(const void* out, std::size_t bytes, int to, int from, int tag);
+template <class T>
+std::vector<T> sendReceive(const std::vector<T>& out, int to, int from, int tag) {
+  const std::string in = sendReceiveBytes(out.data(), out.size() * sizeof(T), to, from, tag);
+  std::vector<T> values(in.size() / sizeof(T));
+  std::memcpy(values.data(), in.data(), in.size());
+  return values;
+}
+/// Every rank sends `sendCounts[r]` of its `out` (laid out by destination
+/// rank, in rank order) to rank r (MPI_Alltoallv); returns what it receives,
+/// by sender rank. Without MPI, `out` itself.
+std::vector<double> allToAll(const std::vector<double>& out, const std::vector<int>& sendCounts);
+/// Rank 0's `values` become the element-wise sums over every rank's (the
+/// others' are left as they were); collective. Sums of doubles that are
+/// multiples of 2^-32 below 2^21 are exact, so their order does not matter.
+void sumToRoot(std::vector<double>& values);
+void sumToRoot(std::vector<std::int64_t>& values);
+/// The largest of every rank's `value`, on every rank.
+int maxOverRanks(int value);
 /// Rank r's `counts[r]` values of rank 0's `all` (laid out in rank order);
 /// `counts` on every rank, `all` read on rank 0 only; collective.
 std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::vector<int>& counts);

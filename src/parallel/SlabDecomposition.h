@@ -5,6 +5,8 @@
 // collision cell is in, so every collision cell lies on one rank and is
 // summed there whole; the shift moves the ownership with the grid, and the
 // particles with it (DistributedSolvent.h).
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,18 @@ class SlabDecomposition {
   int ownerOfRow(int row) const { return owner_[static_cast<std::size_t>(row)]; }
   int left(int r) const { return (r + ranks_ - 1) % ranks_; }   ///< the slab below in y (periodic)
   int right(int r) const { return (r + 1) % ranks_; }           ///< the slab above in y (periodic)
+  /// Of the two messages `toLeft` and `toRight` of rank r, the one to rank
+  /// `owner`; throws std::runtime_error, naming particle `id` at y, when
+  /// owner is no neighbour of r (it moved past them in one step).
+  std::vector<double>& towards(int r, int owner, std::vector<double>& toLeft, std::vector<double>& toRight,
+                               std::uint32_t id, double y) const {
+    if (owner == left(r)) return toLeft;
+    if (owner == right(r)) return toRight;
+    throw std::runtime_error("solvent particle " + std::to_string(id) + " at y = " + std::to_string(y) +
+                             " moved past the neighbouring slabs of rank " + std::to_string(r) +
+                             " in one step (is the flow far too fast for the slabs of " + std::to_string(thinnest()) +
+                             " rows?)");
+  }
 
  private:
   int rows_, ranks_;

@@ -16,6 +16,7 @@
 #include "core/Units.h"
 #include "deposits/SphereDeposits.h"
 #include "sim/Progress.h"
+#include "solvent/SlotCollision.h"
 #include "solvent/SrdTheory.h"
 
 namespace clogsim {
@@ -28,16 +29,15 @@ void SlotFieldAverager::reset() {
   samples_ = 0;
 }
 
-void SlotFieldAverager::sample(const Srd3dSolvent& srd) {
-  const SolventParticles3& p = srd.particles();
-  const Slot& slot = srd.slot();
+void SlotFieldAverager::sample(const Slot& slot, const SolventParticles3& p, bool exact) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t c = slot.fixedCellOf(p.x[i], p.y[i], p.z[i]);
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
     n_[c] += 1.0;
-    px_[c] += p.vx[i];
-    py_[c] += p.vy[i];
-    pz_[c] += p.vz[i];
-    v2_[c] += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    px_[c] += exact ? exactValue(p.vx[i]) : p.vx[i];
+    py_[c] += exact ? exactValue(p.vy[i]) : p.vy[i];
+    pz_[c] += exact ? exactValue(p.vz[i]) : p.vz[i];
+    v2_[c] += exact ? exactValue(v2) : v2;
   }
   ++samples_;
 }
@@ -104,10 +104,31 @@ double slotBodyForce(const Config& c) {
   if (!slot.wallsX() && !slot.wallsZ())
     throw ConfigError(std::string(c.flow.peclet > 0.0 ? "flow.peclet" : "flow.mean_velocity") +
                       " needs walls (box.x_boundary or box.z_boundary = walls): a periodic box has no steady flow");
-  const SolventParams& s = c.solvent;
-  const double nu = srd_theory::kinematicViscosity3d(s.density, s.kT, s.mass, s.dt, units::degToRad(s.alphaDeg));
+  const double nu = analyticNu3d(c.solvent);
   return mean / slot.cleanMeanVelocity(1.0, nu);
 }
+
+ExactMoments slotMoments(const SolventParticles3& p) {
+  std::int64_t n = static_cast<std::int64_t>(p.size()), vx = 0, vy = 0, v2 = 0;
+  const auto count = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for reduction(+ : vx, vy, v2) schedule(static)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {  // integers: the same sums in any order
+    vx += SrdCollision::fastFixed(p.vx[i]);
+    vy += SrdCollision::fastFixed(p.vy[i]);
+    v2 += SrdCollision::fastFixed(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+  }
+  ExactMoments m;
+  m.n = n, m.vx = vx, m.vy = vy, m.v2 = v2;
+  return m;
+}
+
+SlotFlow slotFlowOf(const ExactMoments& m, double mass) {
+  if (m.n == 0) return {};
+  const double n = static_cast<double>(m.n), u = m.sumVy() / n;
+  return {u, mass * (m.sumV2() / n - u * u) / 3.0};
+}
+
+int SlotStepper::stopSignal() { return StopSignal::received(); }
 
 namespace {
 
@@ -130,16 +151,16 @@ double kineticTemperature(const SolventParticles3& p, double mass, double uy) {
 
 namespace {
 
-std::string summaryText(const Config& c, const Srd3dSolvent& srd, const SlotRunResult& r, std::int64_t from,
+std::string summaryText(const Config& c, std::size_t particles, const SlotRunResult& r, std::int64_t from,
                         double nu) {
   char text[800];
   std::snprintf(text, sizeof text,
                 "%s\n3-D slot %d x %d x %d, %zu particles, %lld steps in %.1f s (%.1f M particle-steps/s)\n"
                 "mean velocity along y: %.6g a0/t0 (mean of %lld time-series rows after step %lld); clean slot "
                 "(series solution, analytic nu %.6g): %.6g a0/t0\n",
-                provenanceComment().c_str(), c.box.lx, c.box.ly, c.box.lz, srd.particles().size(),
+                provenanceComment().c_str(), c.box.lx, c.box.ly, c.box.lz, particles,
                 static_cast<long long>(r.steps), r.seconds,
-                static_cast<double>(r.steps) * static_cast<double>(srd.particles().size()) / r.seconds / 1e6,
+                static_cast<double>(r.steps) * static_cast<double>(particles) / r.seconds / 1e6,
                 r.meanVelocity, static_cast<long long>(r.averagedRows), static_cast<long long>(from), nu,
                 r.cleanMeanVelocity);
   std::string out = text;
@@ -180,15 +201,15 @@ namespace {
 // with their rows up to the saved step.
 class SlotSeries {
  public:
-  SlotSeries(const Config& c, const std::string& dir, const SlotResume* resume, const SlotSystem& sys)
-      : dt_(c.solvent.dt), mass_(c.solvent.mass) {
+  SlotSeries(const Config& c, const std::string& dir, bool continued, std::uint64_t saved, const SlotStepper& sys)
+      : dt_(c.solvent.dt) {
     namespace fs = std::filesystem;
     const std::string path = (fs::path(dir) / "timeseries.csv").string();
     const std::string coveragePath = (fs::path(dir) / "coverage.csv").string();
-    const bool walls = sys.solvent().slot().wallsX() || sys.solvent().slot().wallsZ();
-    if (sys.hasSpheres()) deposits_ = std::make_unique<SphereDeposits>(sys.solvent().slot(), c.colloids);
-    if (resume) {
-      const std::uint64_t saved = resume->step;
+    const Slot slot(slotBoxOf(c));
+    const bool walls = slot.wallsX() || slot.wallsZ();
+    if (sys.hasSpheres()) deposits_ = std::make_unique<SphereDeposits>(slot, c.colloids);
+    if (continued) {
       auto keep = [saved](std::uint64_t step) { return step <= saved; };
       series_ = std::make_unique<CsvAppender>(path, keep);
       if (deposits_ && walls) coverage_ = std::make_unique<CsvAppender>(coveragePath, keep);
@@ -201,14 +222,13 @@ class SlotSeries {
                             " segments along y of a wall's area shadowed by the spheres on it (wall 0: x = 0, 1: "
                             "x = Lx, 2: z = 0, 3: z = Lz; walled sides only)\nstep,wall,coverage...\n");
   }
-  /// One row at `step`.
-  void write(const SlotSystem& sys, std::uint64_t step, double clean) {
-    const SolventParticles3& p = sys.solvent().particles();
-    const double u = meanVelocityY(p);
+  /// One row at `step`, with the solvent's `flow`.
+  void write(const SlotStepper& sys, std::uint64_t step, double clean, const SlotFlow& flow) {
+    const double u = flow.meanVy;
     char row[400];
     int len = std::snprintf(row, sizeof row, "%llu,%.10g,%.10g,%.10g,%.10g,%.10g",
                             static_cast<unsigned long long>(step), static_cast<double>(step) * dt_, u, clean,
-                            clean != 0.0 ? u / clean : std::nan(""), kineticTemperature(p, mass_, u));
+                            clean != 0.0 ? u / clean : std::nan(""), flow.kT);
     if (deposits_) {
       last_ = deposits_->analyse(sys.spheres());
       const SphereDepositSummary& d = last_;
@@ -220,7 +240,7 @@ class SlotSeries {
     series_->write(row);
   }
   /// The deposit analysis of the spheres now (spheres only).
-  SphereDepositSummary analyse(const SlotSystem& sys) const { return deposits_->analyse(sys.spheres()); }
+  SphereDepositSummary analyse(const SlotStepper& sys) const { return deposits_->analyse(sys.spheres()); }
   void close() {
     series_.reset();
     coverage_.reset();
@@ -252,7 +272,7 @@ class SlotSeries {
       coverage_->write(line + "\n");
     }
   }
-  double dt_, mass_;
+  double dt_;
   std::unique_ptr<SphereDeposits> deposits_;
   std::unique_ptr<CsvAppender> series_, coverage_;
   SphereDepositSummary last_;
@@ -260,37 +280,80 @@ class SlotSeries {
 
 }  // namespace
 
+namespace {
+
+// One process's slot: its SlotSystem.
+class LocalSlot : public SlotStepper {
+ public:
+  explicit LocalSlot(SlotSystem& sys, double mass) : sys_(sys), mass_(mass) {}
+  void step() override { sys_.step(); }
+  std::uint64_t stepsDone() const override { return sys_.stepsDone(); }
+  std::size_t particleCount() const override { return sys_.solvent().particles().size(); }
+  SlotFlow flow() override {
+    const SolventParticles3& p = sys_.solvent().particles();
+    if (sys_.solvent().params().exactSums) return slotFlowOf(slotMoments(p), mass_);  // as the MPI ranks do
+    const double u = meanVelocityY(p);
+    return {u, kineticTemperature(p, mass_, u)};
+  }
+  void sampleFields(SlotFieldAverager& a) const override { a.sample(sys_.solvent()); }
+  std::string writeCheckpoint(const SlotFieldOutput& out, const NamedArrays& acc) override {
+    return out.checkpoint(sys_.stepsDone(), sys_.solvent().particles(), sys_.spheres(), acc);
+  }
+  const Spheres& spheres() const override { return sys_.spheres(); }
+  bool hasSpheres() const override { return sys_.hasSpheres(); }
+
+ private:
+  SlotSystem& sys_;
+  double mass_;
+};
+
+}  // namespace
+
+double analyticNu3d(const SolventParams& sp) {
+  return srd_theory::kinematicViscosity3d(sp.density, sp.kT, sp.mass, sp.dt, units::degToRad(sp.alphaDeg));
+}
+
 SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& out, bool progress,
                       const SlotResume* resume) {
-  namespace fs = std::filesystem;
   const double g = slotBodyForce(c);
   SlotSystem sys(slotBoxOf(c), c.solvent, c.colloids, g, c.run.seed);
+  if (!resume && c.flow.initialFlow == InitialFlow::Poiseuille) sys.startOnCleanFlow(g, analyticNu3d(c.solvent));
+  if (resume) sys.restore(resume->particles, resume->spheres, resume->step);
+  LocalSlot local(sys, c.solvent.mass);
+  return runSlotLoop(c, dir, out, progress, local, resume, resume != nullptr);
+}
+
+SlotRunResult runSlotLoop(const Config& c, const std::string& dir, const SlotFieldOutput& out, bool progress,
+                          SlotStepper& sys, const SlotResume* resume, bool continued) {
+  namespace fs = std::filesystem;
+  const double g = slotBodyForce(c);
   const SolventParams& sp = c.solvent;
-  const double nu = srd_theory::kinematicViscosity3d(sp.density, sp.kT, sp.mass, sp.dt, units::degToRad(sp.alphaDeg));
+  const double nu = analyticNu3d(sp);
+  const bool writer = sys.writes();
   SlotRunResult r;
-  r.cleanMeanVelocity = sys.solvent().slot().cleanMeanVelocity(g, nu);
-  SlotFieldAverager averager(sys.solvent().slot().box());
+  r.cleanMeanVelocity = Slot(slotBoxOf(c)).cleanMeanVelocity(g, nu);
+  SlotFieldAverager averager(slotBoxOf(c));
   // The summary's mean velocity: the rows after run.warmup (default: the second half of the run).
   const auto averageFrom = static_cast<std::uint64_t>(c.run.warmup > 0 ? c.run.warmup : c.run.steps / 2);
   const std::string seriesPath = (fs::path(dir) / "timeseries.csv").string();
-  if (!resume && c.flow.initialFlow == InitialFlow::Poiseuille) sys.startOnCleanFlow(g, nu);
-  if (resume) {
-    sys.restore(resume->particles, resume->spheres, resume->step);
+  if (writer && resume) {
     try {
       averager.restore(resume->accumulators);
     } catch (const std::runtime_error& e) {
       throw IoError(std::string("restart: ") + e.what());
     }
   }
-  SlotSeries series(c, dir, resume, sys);
+  std::unique_ptr<SlotSeries> series;
+  if (writer) series = std::make_unique<SlotSeries>(c, dir, continued, sys.stepsDone(), sys);
   auto checkpoint = [&] {
+    sys.combineFields(averager);
     NamedArrays acc;
-    averager.save(acc);
-    r.lastCheckpoint = out.checkpoint(sys, acc);
+    if (writer) averager.save(acc);
+    r.lastCheckpoint = sys.writeCheckpoint(out, acc);
   };
   const auto total = static_cast<std::uint64_t>(c.run.steps);
   const std::uint64_t first = sys.stepsDone();
-  Progress bar(progress, c.run.steps - static_cast<std::int64_t>(first), "step");
+  Progress bar(progress && writer, c.run.steps - static_cast<std::int64_t>(first), "step");
   const auto t0 = std::chrono::steady_clock::now();
   const auto every = [](std::uint64_t step, std::int64_t interval) {
     return interval > 0 && step % static_cast<std::uint64_t>(interval) == 0;
@@ -298,17 +361,23 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
   while (sys.stepsDone() < total) {
     sys.step();
     const std::uint64_t step = sys.stepsDone();
-    if (c.output.vtkInterval > 0 && every(step, c.output.fieldSampleInterval)) averager.sample(sys.solvent());
-    if (every(step, c.output.interval) || step == total) series.write(sys, step, r.cleanMeanVelocity);
+    if (c.output.vtkInterval > 0 && every(step, c.output.fieldSampleInterval)) sys.sampleFields(averager);
+    if (every(step, c.output.interval) || step == total) {
+      const SlotFlow flow = sys.flow();
+      if (writer) series->write(sys, step, r.cleanMeanVelocity, flow);
+    }
     if (every(step, c.output.vtkInterval)) {
-      out.write(averager.average(sp.mass), step, out.path(step));
-      out.listed(step);
+      sys.combineFields(averager);
+      if (writer) {
+        out.write(averager.average(sp.mass), step, out.path(step));
+        out.listed(step);
+        if (sys.hasSpheres()) out.spheres(sys.spheres(), series->analyse(sys), step);
+      }
       averager.reset();
-      if (sys.hasSpheres()) out.spheres(sys.spheres(), series.analyse(sys), step);
     }
     r.steps = static_cast<std::int64_t>(step - first);
     bar.update(r.steps);
-    if (const int sig = StopSignal::received()) {
+    if (const int sig = sys.stopSignal()) {
       r.stoppedBySignal = sig;
       break;
     }
@@ -317,12 +386,13 @@ SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOu
   bar.finish();
   checkpoint();  // at the end, or where a signal stopped the run
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  series.close();  // closed before it is read back
-  r.meanVelocity = meanAfter(seriesPath, averageFrom, r.averagedRows);
   r.spheres = sys.spheres().size();
-  if (sys.hasSpheres()) r.deposits = series.analyse(sys);
+  if (!writer) return r;
+  series->close();  // closed before it is read back
+  r.meanVelocity = meanAfter(seriesPath, averageFrom, r.averagedRows);
+  if (sys.hasSpheres()) r.deposits = series->analyse(sys);
   writeFileAtomic((fs::path(dir) / "summary.txt").string(),
-                  summaryText(c, sys.solvent(), r, static_cast<std::int64_t>(averageFrom), nu));
+                  summaryText(c, sys.particleCount(), r, static_cast<std::int64_t>(averageFrom), nu));
   return r;
 }
 

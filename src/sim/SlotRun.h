@@ -26,6 +26,8 @@
 #include "deposits/SphereDeposits.h"
 #include "sim/Config.h"
 #include "sim/OutputHook.h"
+#include "sim/SolventSums.h"
+#include "sim/State.h"
 #include "sim/SlotSystem.h"
 #include "solvent/Srd3d.h"
 
@@ -43,7 +45,16 @@ struct SlotFields {
 class SlotFieldAverager {
  public:
   explicit SlotFieldAverager(const SlotBox& box);
-  void sample(const Srd3dSolvent& srd);
+  void sample(const Srd3dSolvent& srd) { sample(srd.slot(), srd.particles(), srd.params().exactSums); }
+  /// Adds `p` (some or all of the slot's particles); `exact`: each velocity
+  /// and v^2 rounded to the fixed point of the exact sums (SlotCollision.h),
+  /// so that the sums do not depend on the order or the split of the particles.
+  void sample(const Slot& slot, const SolventParticles3& p, bool exact);
+  /// Applies f to each of its sum arrays (an MPI run's reduction onto rank 0).
+  template <class F>
+  void forEachSum(F&& f) {
+    for (auto* a : {&n_, &px_, &py_, &pz_, &v2_}) f(*a);
+  }
   SlotFields average(double mass) const;
   void reset();
   /// Partial sums for a checkpoint; restore() throws std::runtime_error if they do not fit.
@@ -55,6 +66,66 @@ class SlotFieldAverager {
   std::vector<double> n_, px_, py_, pz_, v2_;
   std::int64_t samples_ = 0;
 };
+
+/// The exact moments (count, sums of v_y and v^2 in 2^-32 units) of `p`:
+/// the same for any order or split of the particles.
+ExactMoments slotMoments(const SolventParticles3& p);
+
+/// The mean velocity along y and the kinetic temperature about it of the whole solvent.
+struct SlotFlow {
+  double meanVy = 0.0, kT = 0.0;
+};
+/// ... from exact moments (solvent.exact_sums, every MPI run).
+SlotFlow slotFlowOf(const ExactMoments& m, double mass);
+
+/// Runs config.run.steps steps into `dir` (prepared by the caller: empty of a
+/// run). `writeFields(fields, step, time, path)` writes one field file;
+/// `fieldPath(step)` names it and `listed(step, path)` adds it to the index.
+struct SlotFieldOutput {
+  std::function<void(const SlotFields&, std::uint64_t step, const std::string& path)> write;
+  std::function<std::string(std::uint64_t step)> path;
+  std::function<void(std::uint64_t step)> listed;
+  /// Writes the spheres' file of `step` and lists it (with colloids on).
+  std::function<void(const Spheres&, const SphereDepositSummary&, std::uint64_t step)> spheres;
+  /// Writes a checkpoint of the solvent, the spheres and the partial sums at `step`; returns its path.
+  std::function<std::string(std::uint64_t step, const SolventParticles3&, const Spheres&, const NamedArrays&)>
+      checkpoint;
+  /// An MPI run's: every rank's block of ids written into one file together
+  /// (the sums: rank 0's, empty on the others); returns its path. Collective.
+  std::function<std::string(std::uint64_t step, const SolventIdBlock&, const NamedArrays&)> collectiveCheckpoint;
+};
+/// What the 3-D run loop (runSlotLoop) steps and reads: one process's slot
+/// (its SlotSystem) or an MPI rank's slab of it (parallel/DistributedSlot.h).
+/// Every rank calls the same members at the same steps (the collective
+/// ones meet there); only the one that writes() writes files.
+class SlotStepper {
+ public:
+  virtual ~SlotStepper() = default;
+  virtual void step() = 0;
+  virtual std::uint64_t stepsDone() const = 0;
+  /// Solvent particles in the whole slot.
+  virtual std::size_t particleCount() const = 0;
+  /// The whole solvent's flow, on the writer (collective).
+  virtual SlotFlow flow() = 0;
+  /// Adds this process's particles to `a`.
+  virtual void sampleFields(SlotFieldAverager& a) const = 0;
+  /// Makes the writer's `a` hold every rank's sums and zeroes the others' (collective).
+  virtual void combineFields(SlotFieldAverager& a) { (void)a; }
+  /// Writes a checkpoint through `out` with the sums `acc` (the writer's;
+  /// empty elsewhere) and returns its path (collective).
+  virtual std::string writeCheckpoint(const SlotFieldOutput& out, const NamedArrays& acc) = 0;
+  virtual const Spheres& spheres() const = 0;
+  virtual bool hasSpheres() const = 0;
+  /// Whether this process writes the run's files.
+  virtual bool writes() const { return true; }
+  /// A signal that stops the run (0: none), the same on every rank (collective).
+  virtual int stopSignal();
+};
+
+/// The analytic 3-D SRD kinematic viscosity of `solvent` (random shift),
+/// a0^2/t0: the one value every caller uses (compiled once: its bits do not
+/// depend on the caller's floating-point contraction).
+double analyticNu3d(const SolventParams& solvent);
 
 /// The slot of a 3-D config (box.lz > 0).
 SlotBox slotBoxOf(const Config& c);
@@ -85,21 +156,15 @@ struct SlotResume {
   NamedArrays accumulators;
 };
 
-/// Runs config.run.steps steps into `dir` (prepared by the caller: empty of a
-/// run). `writeFields(fields, step, time, path)` writes one field file;
-/// `fieldPath(step)` names it and `listed(step, path)` adds it to the index.
-struct SlotFieldOutput {
-  std::function<void(const SlotFields&, std::uint64_t step, const std::string& path)> write;
-  std::function<std::string(std::uint64_t step)> path;
-  std::function<void(std::uint64_t step)> listed;
-  /// Writes the spheres' file of `step` and lists it (with colloids on).
-  std::function<void(const Spheres&, const SphereDepositSummary&, std::uint64_t step)> spheres;
-  /// Writes a checkpoint of the solvent, the spheres and the partial sums; returns its path.
-  std::function<std::string(const SlotSystem&, const NamedArrays&)> checkpoint;
-};
 /// `resume` null: a new run; else its continuation (the time series keeps its
 /// rows up to the saved step).
 SlotRunResult runSlot(const Config& c, const std::string& dir, const SlotFieldOutput& out, bool progress,
                       const SlotResume* resume = nullptr);
+/// The run loop over `sys`, which holds the start state (new, or the
+/// resumed one at resume->step). On the processes that do not write, `out`
+/// is not called and `resume` (its step and sums) may be null for a continued run
+/// only when `continued` says so.
+SlotRunResult runSlotLoop(const Config& c, const std::string& dir, const SlotFieldOutput& out, bool progress,
+                          SlotStepper& sys, const SlotResume* resume, bool continued);
 
 }  // namespace clogsim

@@ -30,8 +30,12 @@ void SlotSystem::step() {
 void SlotSystem::startOnCleanFlow(double g, double nu) {
   const Slot& slot = srd_.slot();
   SolventParticles3& p = srd_.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) p.vy[i] += slot.cleanVelocity(p.x[i], p.z[i], g, nu);
+  for (std::size_t i = 0; i < p.size(); ++i) p.vy[i] += cleanFlowVelocity(slot, p.x[i], p.z[i], g, nu);
   for (std::size_t i = 0; i < spheres_.size(); ++i) spheres_.vy[i] = slot.cleanVelocity(spheres_.x[i], spheres_.z[i], g, nu);
+}
+
+double SlotSystem::cleanFlowVelocity(const Slot& slot, double x, double z, double g, double nu) {
+  return slot.cleanVelocity(x, z, g, nu);
 }
 
 void SlotSystem::restore(SolventParticles3 p, Spheres s, std::uint64_t step) {

@@ -36,6 +36,9 @@ class SlotSystem {
   /// g with viscosity nu (flow.initial_profile = "poiseuille"): v_y += the
   /// series solution at each particle's (x, z), so k/k0 starts near 1.
   void startOnCleanFlow(double g, double nu);
+  /// The v_y that startOnCleanFlow adds at (x, z) (compiled once, so that an
+  /// MPI rank's start, parallel/DistributedSlot.h, adds the same bits).
+  static double cleanFlowVelocity(const Slot& slot, double x, double z, double g, double nu);
   /// Continues from a saved state after `step` collision steps (and `step * N_MD` MD steps).
   void restore(SolventParticles3 p, Spheres s, std::uint64_t step);
 

@@ -1,7 +1,10 @@
 #pragma once
 // Everything a run is made of at one instant: what a restart needs.
+#include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "colloids/ColloidInsertion.h"
 #include "colloids/Colloids.h"
@@ -10,6 +13,33 @@
 #include "solvent/SolventParticles.h"
 
 namespace clogsim {
+
+/// The particles of the global ids [first, first + count) of a run of
+/// `total`, in id order: one MPI rank's share of a checkpoint (z and vz:
+/// the 3-D slot's, empty in 2-D).
+struct SolventIdBlock {
+  std::uint64_t total = 0, first = 0, count = 0;
+  std::vector<double> x, y, vx, vy, z, vz;
+  /// Ids per block when `total` are split over `ranks`.
+  static std::uint64_t perRank(std::uint64_t total, int ranks) {
+    const auto r = static_cast<std::uint64_t>(ranks);
+    return std::max<std::uint64_t>(1, (total + r - 1) / r);
+  }
+  /// Rank `rank`'s block (its arrays empty).
+  static SolventIdBlock of(std::uint64_t total, int rank, int ranks) {
+    SolventIdBlock b;
+    b.total = total;
+    b.first = std::min<std::uint64_t>(total, perRank(total, ranks) * static_cast<std::uint64_t>(rank));
+    b.count = std::min<std::uint64_t>(total, b.first + perRank(total, ranks)) - b.first;
+    return b;
+  }
+  /// Throws std::runtime_error unless `received` particles are the block's.
+  void expect(std::size_t received, int rank) const {
+    if (received != count)
+      throw std::runtime_error("checkpoint: rank " + std::to_string(rank) + " received " + std::to_string(received) +
+                               " particles for its block of " + std::to_string(count) + " ids");
+  }
+};
 
 struct State {
   Config config;             ///< the validated input

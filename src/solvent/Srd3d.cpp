@@ -32,36 +32,42 @@ void checkBox(const SlotBox& box, const SolventParams& params) {
 
 }  // namespace
 
-Srd3dSolvent::Srd3dSolvent(const SlotBox& box, const SolventParams& params, double g, std::uint64_t seed)
-    : slot_(box), params_(params), g_(g), seed_(seed), key_(Rng::key(seed)) {
-  checkBox(box, params);
-  const auto n = static_cast<std::size_t>(std::llround(params.density * box.volume()));
-  p_.resize(n);
+void initialParticle3(const Slot& slot, const SolventParams& params, std::uint64_t seed, std::uint32_t id,
+                      double r[3], double v[3]) {
+  const double L[3] = {slot.lx(), slot.ly(), slot.lz()};
+  Rng pos(seed, RngStream::InitPosition, 0, id);
+  for (int a = 0; a < 3; ++a) r[a] = std::min(pos.uniform() * L[a], std::nextafter(L[a], 0.0));
+  Rng vel(seed, RngStream::InitVelocity, 0, id);
   const double sd = std::sqrt(params.kT / params.mass);
-  const double L[3] = {slot_.lx(), slot_.ly(), slot_.lz()};
+  if (params.initialVelocities == InitialVelocities::Maxwell) {
+    v[0] = sd * vel.normal();
+    v[1] = sd * vel.normal();
+    v[2] = sd * vel.normal();
+  } else {  // every particle at speed sqrt(3 kT/m), direction uniform on the sphere
+    const double u1 = vel.uniform(), u2 = vel.uniform();
+    const Vec3 d = uniformAxis(u1, u2);
+    v[0] = std::sqrt(3.0) * sd * d.x;
+    v[1] = std::sqrt(3.0) * sd * d.y;
+    v[2] = std::sqrt(3.0) * sd * d.z;
+  }
+}
+
+std::size_t initialParticleCount3(const SlotBox& box, const SolventParams& params) {
+  checkBox(box, params);
+  return static_cast<std::size_t>(std::llround(params.density * box.volume()));
+}
+
+Srd3dSolvent::Srd3dSolvent(const SlotBox& box, const SolventParams& params, double g, std::uint64_t seed)
+    : slot_(box), params_(params), g_(g), seed_(seed), rule_(slot_, params, seed) {
+  const std::size_t n = initialParticleCount3(box, params);
+  p_.resize(n);
   double m[3] = {0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i) {
-    const auto id = static_cast<std::uint32_t>(i);
-    Rng pos(seed, RngStream::InitPosition, 0, id);
-    double* r[3] = {&p_.x[i], &p_.y[i], &p_.z[i]};
-    for (int a = 0; a < 3; ++a) *r[a] = std::min(pos.uniform() * L[a], std::nextafter(L[a], 0.0));
-    Rng vel(seed, RngStream::InitVelocity, 0, id);
-    Vec3 v;
-    if (params.initialVelocities == InitialVelocities::Maxwell) {
-      v.x = sd * vel.normal();
-      v.y = sd * vel.normal();
-      v.z = sd * vel.normal();
-    } else {  // every particle at speed sqrt(3 kT/m), direction uniform on the sphere
-      const double u1 = vel.uniform(), u2 = vel.uniform();
-      const Vec3 d = uniformAxis(u1, u2);
-      v = {std::sqrt(3.0) * sd * d.x, std::sqrt(3.0) * sd * d.y, std::sqrt(3.0) * sd * d.z};
-    }
-    p_.vx[i] = v.x;
-    p_.vy[i] = v.y;
-    p_.vz[i] = v.z;
-    m[0] += v.x;
-    m[1] += v.y;
-    m[2] += v.z;
+    double r[3], v[3];
+    initialParticle3(slot_, params, seed, static_cast<std::uint32_t>(i), r, v);
+    p_.x[i] = r[0], p_.y[i] = r[1], p_.z[i] = r[2];
+    p_.vx[i] = v[0], p_.vy[i] = v[1], p_.vz[i] = v[2];
+    for (int a = 0; a < 3; ++a) m[a] += v[a];
   }
   for (std::size_t i = 0; i < n; ++i) {  // no net momentum: the box does not drift
     p_.vx[i] -= m[0] / static_cast<double>(n);
@@ -81,12 +87,7 @@ void Srd3dSolvent::restore(SolventParticles3 p, std::uint64_t step) {
   step_ = step;
 }
 
-GridShift3 Srd3dSolvent::gridShift(std::uint64_t step) const {
-  if (!params_.gridShift) return {};
-  Rng rng(seed_, RngStream::GridShift, step, 0);
-  const double sx = rng.uniform(), sy = rng.uniform();
-  return {sx, sy, rng.uniform()};
-}
+GridShift3 Srd3dSolvent::gridShift(std::uint64_t step) const { return slotGridShift(params_, seed_, step); }
 
 void Srd3dSolvent::advance(std::int64_t steps) {
   for (std::int64_t k = 0; k < steps; ++k) oneStep(nullptr);
@@ -149,68 +150,39 @@ void Srd3dSolvent::streamAndBin(const GridShift3& s, const std::uint8_t* held) {
         x[i] = v[0], y[i] = v[1], z[i] = v[2], vx[i] = v[3], vy[i] = v[4], vz[i] = v[5];
       }
       for (std::size_t i = b0; i < b0 + len; ++i) cell[i] = slot_.cellOf(x[i], y[i], z[i], s);
-      for (std::size_t i = b0; i < b0 + len; ++i) {
-        Sums& a = sums[cell[i]];
-        a.n += 1.0;
-        a.px += vx[i];
-        a.py += vy[i];
-        a.pz += vz[i];
-        a.v2 += vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
-      }
+      if (params_.exactSums)
+        binBlock<true>(b0, len, sums);
+      else
+        binBlock<false>(b0, len, sums);
     }
   }
 }
 
-Srd3dSolvent::Rotation Srd3dSolvent::cellRotation(int ix, int iy, int iz, bool thermostat, double cosA,
-                                                  double sinA) const {
+template <bool Exact>
+void Srd3dSolvent::binBlock(std::size_t b0, std::size_t len, Sums* sums) {
+  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data();
+  const std::uint32_t* cell = p_.cell.data();
+  for (std::size_t i = b0; i < b0 + len; ++i) addToSums<Exact>(sums[cell[i]], vx[i], vy[i], vz[i]);
+}
+
+Srd3dSolvent::Rotation Srd3dSolvent::cellRotation(int ix, int iy, int iz) const {
   const std::size_t c = slot_.cellIndex(ix, iy, iz);
   Sums t = sums_[0][c];
-  for (int k = 1; k < kChunks; ++k) {
-    const Sums& o = sums_[k][c];
-    t = {t.n + o.n, t.px + o.px, t.py + o.py, t.pz + o.pz, t.v2 + o.v2};
-  }
-  const double m = params_.mass, kT = params_.kT, M = params_.density;
-  VirtualFill3 v;
-  if (params_.virtualWallParticles && slot_.wallCut(ix, iz) && t.n > 0.0) {
-    WallReference3 ref;
-    if (params_.wallFill == WallFill::Mirror) {  // the same column and layer, the rows on either side
-      const int rows = slot_.rows(), w = mirrorRowsUsed(params_.wallMirrorRows, rows);
-      double rn = 0, rx = 0, ry = 0, rz = 0;
-      for (int d = -w; d <= w; ++d) {
-        if (d == 0) continue;
-        const std::size_t cc = slot_.cellIndex(ix, ((iy + d) % rows + rows) % rows, iz);
-        for (const auto& chunk : sums_) {
-          rn += chunk[cc].n;
-          rx += chunk[cc].px;
-          ry += chunk[cc].py;
-          rz += chunk[cc].pz;
-        }
-      }
-      if (rn > 0.0) ref = {rx / rn, ry / rn, rz / rn, rn};
+  for (int k = 1; k < kChunks; ++k) t += sums_[k][c];
+  Sums ref{0, 0, 0, 0, 0};
+  if (rule_.needsReference(ix, iz) && t.n > 0.0) {  // the same column and layer, the rows on either side
+    const int rows = slot_.rows(), w = mirrorRowsUsed(params_.wallMirrorRows, rows);
+    for (int d = -w; d <= w; ++d) {
+      if (d == 0) continue;
+      const std::size_t cc = slot_.cellIndex(ix, ((iy + d) % rows + rows) % rows, iz);
+      for (const auto& chunk : sums_) ref += chunk[cc];
     }
-    Rng wallRng(seed_, RngStream::WallFill, step_, static_cast<std::uint32_t>(c));
-    v = fillWallCell3(t.n, M, m, kT, wallRng, params_.wallFill == WallFill::Mirror ? &ref : nullptr);
   }
-  const double mass = t.n + v.count > 0.0 ? (t.n + v.count) * m : m;
-  const double ux = (t.px * m + v.px) / mass, uy = (t.py * m + v.py) / mass, uz = (t.pz * m + v.pz) / mass;
-  const auto words = Rng::block(Rng::counter(RngStream::Collision, step_, static_cast<std::uint32_t>(c), 0), key_);
-  const double sign = (words.v[0] & 1u) ? 1.0 : -1.0;
-  const Vec3 axis = uniformAxis(Rng::unitOpen(words.v[1]), Rng::unitOpen(words.v[2]));
-  double scale = 1.0;
-  if (thermostat && t.n > 1.0) {
-    Rng rng(seed_, RngStream::Collision, step_, static_cast<std::uint32_t>(c), 1);
-    const double e = 0.5 * m * (t.v2 - 2.0 * (ux * t.px + uy * t.py + uz * t.pz) + t.n * (ux * ux + uy * uy + uz * uz));
-    const double shape = 1.5 * (v.count > 0.0 ? t.n * (1.0 - 1.0 / (t.n + v.count)) : t.n - 1.0);
-    if (e > 0.0) scale = std::sqrt(kT * rng.gamma(shape) / e);
-  }
-  const double d = std::sqrt(scale * (1.0 - cosA));
-  return {ux, uy, uz, d * axis.x, d * axis.y, d * axis.z, scale * cosA, d > 0.0 ? sign * scale * sinA / d : 0.0};
+  return rule_.rotation(t, ref, ix, iy, iz);
 }
 
 void Srd3dSolvent::computeRotations() {
-  const double alpha = units::degToRad(params_.alphaDeg), cosA = std::cos(alpha), sinA = std::sin(alpha);
-  const bool thermostat = params_.thermostat == Thermostat::MaxwellBoltzmannScaling &&
-                          step_ % static_cast<std::uint64_t>(params_.thermostatInterval) == 0;
+  rule_.beginStep(step_);
   const int ncx = slot_.columns(), rows = slot_.rows();
   const auto lines = static_cast<std::ptrdiff_t>(rows) * slot_.layers();  // rows of cells along x, no divisions inside
 #pragma omp parallel for schedule(static)
@@ -220,7 +192,23 @@ void Srd3dSolvent::computeRotations() {
     for (int ix = 0; ix < ncx; ++ix) {
       bool empty = true;
       for (const auto& chunk : sums_) empty = empty && chunk[c0 + ix].n == 0.0;
-      if (!empty) rot_[c0 + ix] = cellRotation(ix, iy, iz, thermostat, cosA, sinA);
+      if (!empty) rot_[c0 + ix] = cellRotation(ix, iy, iz);
+    }
+  }
+}
+
+void rotateAndZeroSums(SolventParticles3& p, const SlotRotation* rot, std::vector<SlotCellSums>* sums, int chunks,
+                       std::size_t cells) {
+  const auto n = static_cast<std::ptrdiff_t>(p.size());
+  const auto ncell = static_cast<std::ptrdiff_t>(cells);
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) rot[p.cell[i]].apply(p.vx[i], p.vy[i], p.vz[i]);
+    for (int k = 0; k < chunks; ++k) {  // ready for the next step's sums
+      SlotCellSums* chunk = sums[k].data();
+#pragma omp for schedule(static) nowait
+      for (std::ptrdiff_t c = 0; c < ncell; ++c) chunk[c] = SlotCellSums{0, 0, 0, 0, 0};
     }
   }
 }
@@ -229,18 +217,7 @@ void Srd3dSolvent::rotateAndZero() {
   // Measured (2026-12-21): fusing this pass into the next step's streaming
   // pass, which saves one read and write of the velocities, was 20-30 %
   // slower on 2 threads (26-28 against 34-39 M particle-steps/s).
-  const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  const auto ncell = static_cast<std::ptrdiff_t>(slot_.cellCount());
-  const Rotation* rot = rot_.data();
-#pragma omp parallel
-  {
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) rotateParticle(rot[p_.cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
-    for (auto& chunk : sums_) {  // ready for the next step's sums
-#pragma omp for schedule(static) nowait
-      for (std::ptrdiff_t c = 0; c < ncell; ++c) chunk[c] = Sums{0, 0, 0, 0, 0};
-    }
-  }
+  rotateAndZeroSums(p_, rot_.data(), sums_, kChunks, slot_.cellCount());
 }
 
 void Srd3dSolvent::sortByCell() {

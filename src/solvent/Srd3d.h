@@ -37,8 +37,8 @@
 #include <vector>
 
 #include "core/PhaseClock.h"
-#include "core/Random.h"
 #include "geometry/Slot.h"
+#include "solvent/SlotCollision.h"
 #include "solvent/SolventParams.h"
 
 namespace clogsim {
@@ -54,6 +54,19 @@ struct SolventParticles3 {
   }
   static constexpr std::size_t bytesPerParticle() { return 6 * sizeof(double) + sizeof(std::uint32_t); }
 };
+
+/// Particle `id`'s initial position r and velocity v in `slot` (before the
+/// box's net momentum is taken out): a pure function of (seed, id).
+void initialParticle3(const Slot& slot, const SolventParams& params, std::uint64_t seed, std::uint32_t id,
+                      double r[3], double v[3]);
+/// round(M V): the particles of a new slot. Throws ConfigError for an impossible box.
+std::size_t initialParticleCount3(const SlotBox& box, const SolventParams& params);
+
+/// Rotates every particle of `p` by the rotation of its cell (p.cell) and
+/// zeroes the `chunks` arrays of `cells` sums for the next step, in one
+/// parallel pass: the last pass of a collision step.
+void rotateAndZeroSums(SolventParticles3& p, const SlotRotation* rot, std::vector<SlotCellSums>* sums, int chunks,
+                       std::size_t cells);
 
 class Srd3dSolvent {
  public:
@@ -94,35 +107,22 @@ class Srd3dSolvent {
   std::vector<std::pair<std::string, double>> phaseSeconds() const;
 
  private:
-  struct Sums {
-    double n, px, py, pz, v2;  // count, velocity sum, sum of v^2
-  };
-  // v' = u + a w + b (q x w) + q (q . w), w = v - u: Rodrigues' formula with
-  // q = n sqrt(s (1 - cos alpha)), a = s cos alpha, b = +-s sin alpha / |q|
-  // (s: the thermostat's factor). One cache line per cell.
-  struct alignas(64) Rotation {
-    double ux, uy, uz, qx, qy, qz, a, b;
-  };
-  static void rotateParticle(const Rotation& r, double& vx, double& vy, double& vz) {
-    const double wx = vx - r.ux, wy = vy - r.uy, wz = vz - r.uz;
-    const double qw = r.qx * wx + r.qy * wy + r.qz * wz;
-    const double cx = r.qy * wz - r.qz * wy, cy = r.qz * wx - r.qx * wz, cz = r.qx * wy - r.qy * wx;
-    vx = r.ux + r.a * wx + r.b * cx + r.qx * qw;
-    vy = r.uy + r.a * wy + r.b * cy + r.qy * qw;
-    vz = r.uz + r.a * wz + r.b * cz + r.qz * qw;
-  }
+  using Sums = SlotCellSums;
+  using Rotation = SlotRotation;
+  template <bool Exact>
+  void binBlock(std::size_t b0, std::size_t len, Sums* sums);
   void streamAndBin(const GridShift3& s, const std::uint8_t* held);
   void oneStep(const std::uint8_t* held);
   void computeRotations();
   void rotateAndZero();
-  Rotation cellRotation(int ix, int iy, int iz, bool thermostat, double cosA, double sinA) const;
+  Rotation cellRotation(int ix, int iy, int iz) const;
   void sortByCell();
 
   Slot slot_;
   SolventParams params_;
   double g_;
   std::uint64_t seed_;
-  Rng::Engine::key_type key_;
+  SlotCellRule rule_;
   std::uint64_t step_ = 0;
   SolventParticles3 p_;
   std::vector<Sums> sums_[kChunks];

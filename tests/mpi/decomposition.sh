@@ -23,14 +23,13 @@
 set -euo pipefail
 [ $# = 4 ] || { echo "usage: $0 CLOGSIM MPIRUN WORKDIR PVPYTHON" >&2; exit 2; }
 clogsim=$1 mpirun=$2 work=$3 pvpython=$4
-compare_runs=$(cd "$(dirname "$0")/../.." && pwd)/pipelines/paraview/compare_runs.py
+here=$(cd "$(dirname "$0")" && pwd)
+compare_runs=$here/../../pipelines/paraview/compare_runs.py
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 mpi=("$mpirun" --allow-run-as-root --oversubscribe)
 exec < /dev/null  # mpirun forwards its standard input to rank 0: none here
 base=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.body_force=0.002
       --set run.steps=300 --set run.warmup=100 --set output.vtk_interval=100 --set output.checkpoint_interval=150)
-fail() { echo "FAIL: $*" >&2; exit 1; }
-digest() { "$clogsim" inspect "$1" | sed -n 's/^state digest: //p'; }
 same_fields() {  # the VTK series of two run folders, as ParaView reads them
   "$pvpython" "$compare_runs" "$1" "$2" > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other data in $2 than in $1"; }
   tail -1 compare.out
@@ -63,6 +62,8 @@ on_ranks() {
   fi
 }
 exact=(--set solvent.exact_sums=true --set solvent.sort_interval=0)
+# shellcheck source=common.sh
+source "$here/common.sh"
 
 echo "== 1. decomposition independence"
 mkdir -p nps && (cd nps && "$clogsim" run "${base[@]}" "${exact[@]}" -o run)
@@ -118,7 +119,7 @@ done
 echo "settled at step $sstep on 1, 2 and 3 ranks, in state $(digest ss/run)"
 
 echo "== bad input: one line, a non-zero exit, nothing written"
-for bad in "--set solvent.density=-1" "--set box.ly=6" "--set box.lz=8"; do
+for bad in "--set solvent.density=-1" "--set box.ly=6" "--set box.lz=8 --set colloids.count=4"; do
   rc=0
   timeout 60 "${mpi[@]}" -np 4 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)
@@ -169,22 +170,7 @@ diff -r damaged damaged.before > /dev/null || fail "a refused restart changed it
 echo "== 3a. SIGTERM to mpirun"
 long=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.body_force=0.002
       --set run.steps=100000000 --set output.checkpoint_interval=1000000)
-"${mpi[@]}" -np 2 "$clogsim" run "${long[@]}" -o term 2> term.err &
-pid=$!
-sleep 1.5
-kill -TERM $pid
-rc=0; wait $pid || rc=$?
-grep -q "stopped by signal 15" term.err || { cat term.err >&2; fail "no stop message after SIGTERM"; }
-[ "$rc" != 0 ] || fail "mpirun exited 0 after SIGTERM"
-ckpt=$(ls term/checkpoints/checkpoint_*.h5 | tail -1)
-step=$((10#$(basename "$ckpt" .h5 | sed 's/checkpoint_//')))
-echo "stopped at step $step (mpirun exit $rc)"
-[ "$step" -gt 0 ] || fail "no checkpoint after SIGTERM"
-to=$((step + 50))
-timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart term --set run.steps=$to
-"$clogsim" run "${long[@]}" --set run.steps=$to "${exact[@]}" \
-  --set output.checkpoint_interval=0 -o straight
-[ "$(digest term)" = "$(digest straight)" ] || fail "the run stopped by SIGTERM and continued differs from a straight one"
+sigterm_continues "${long[@]}"
 
 echo "== 3b. SIGKILL of one rank"
 "${mpi[@]}" -np 2 "$clogsim" run "${long[@]}" --set output.checkpoint_interval=200 -o killed 2> killed.err &

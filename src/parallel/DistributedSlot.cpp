@@ -1,0 +1,392 @@
+#include "parallel/DistributedSlot.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/Errors.h"
+#include "core/StopSignal.h"
+#include "parallel/MpiWorld.h"
+#include "solvent/WallFiller.h"
+
+namespace clogsim {
+namespace {
+
+constexpr std::size_t kFields = 7;  // a particle on the wire: x, y, z, vx, vy, vz, id
+constexpr std::uint32_t kLeaving = 1u << 31;  // in p_.cell: the particle leaves for the row in the low bits
+
+int haloRowsOf(const Config& c) {
+  const bool walls = c.box.walls() || c.box.zBoundary == XBoundary::Walls;
+  const bool mirror = walls && c.solvent.virtualWallParticles && c.solvent.wallFill == WallFill::Mirror;
+  return mirror ? mirrorRowsUsed(c.solvent.wallMirrorRows, c.box.ly) : 0;
+}
+
+void chunkRange(int k, std::size_t n, std::size_t& b, std::size_t& e) {
+  b = n * static_cast<std::size_t>(k) / DistributedSlot::kChunks;
+  e = n * static_cast<std::size_t>(k + 1) / DistributedSlot::kChunks;
+}
+
+}  // namespace
+
+void DistributedSlot::checkDecomposition(const Config& config, int ranks) {
+  if (!config.solvent.exactSums)
+    throw ConfigError("an MPI run needs solvent.exact_sums = true (its sums must not depend on the decomposition)");
+  if (config.colloids.enabled())
+    throw ConfigError("colloids.count: the spheres of a 3-D slot do not run over MPI ranks yet; set it to 0, or run "
+                      "without mpirun");
+  if (ranks < 2) return;
+  const SlabDecomposition slabs(config.box.ly, ranks);
+  const int halo = haloRowsOf(config), need = std::max(2, halo);
+  bool bandFits = true;
+  for (int r = 0; r < ranks; ++r) bandFits = bandFits && slabs.rowsOf(r) + 2 * halo <= config.box.ly;
+  if (slabs.thinnest() < need || !bandFits)
+    throw ConfigError("box.ly = " + std::to_string(config.box.ly) + " over " + std::to_string(ranks) +
+                      " MPI ranks leaves slabs of " + std::to_string(slabs.thinnest()) + " rows; each needs at least " +
+                      std::to_string(need) + " rows" +
+                      (halo > 0 ? ", and " + std::to_string(2 * halo) + " rows beyond it (the mirror wall fill's "
+                                  "solvent.wall_mirror_rows on either side)"
+                                : "") +
+                      ": use fewer ranks or a longer box");
+}
+
+DistributedSlot::DistributedSlot(const Config& config, double g, int)
+    : config_(config),
+      slot_(slotBoxOf(config)),
+      params_(config.solvent),
+      g_(g),
+      seed_(config.run.seed),
+      rule_(slot_, config.solvent, config.run.seed),
+      slabs_(config.box.ly, mpi::size()),
+      rank_(mpi::rank()),
+      size_(mpi::size()),
+      ly_(config.box.ly),
+      ncx_(slot_.columns()),
+      ncz_(slot_.layers()) {
+  checkDecomposition(config, size_);
+  rowBegin_ = slabs_.begin(rank_);
+  rowEnd_ = slabs_.end(rank_);
+  if (size_ > 1) {
+    halo_ = haloRowsOf(config);
+    band0_ = rowBegin_ - halo_;
+    bandRows_ = rowEnd_ - rowBegin_ + 2 * halo_;
+  } else {  // one rank holds every row; the mirror's rows wrap inside them
+    band0_ = 0;
+    bandRows_ = ly_;
+  }
+  const std::size_t cells = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(bandRows_) * ncz_;
+  for (auto& s : sums_) s.assign(cells, SlotCellSums{0, 0, 0, 0, 0});
+  rot_.resize(cells);
+  for (int iz = 0; iz < ncz_; ++iz)
+    for (int ix = 0; ix < ncx_; ++ix)
+      if (slot_.wallCut(ix, iz)) wallColumns_.emplace_back(ix, iz);
+}
+
+int DistributedSlot::startOwner(double y) const {
+  const int row = std::clamp(static_cast<int>(y), 0, ly_ - 1);
+  return slabs_.ownerOfRow(row);
+}
+
+void DistributedSlot::append(const double* f) {
+  p_.x.push_back(f[0]);
+  p_.y.push_back(f[1]);
+  p_.z.push_back(f[2]);
+  p_.vx.push_back(f[3]);
+  p_.vy.push_back(f[4]);
+  p_.vz.push_back(f[5]);
+  p_.cell.push_back(0);
+  id_.push_back(static_cast<std::uint32_t>(f[6]));
+}
+
+DistributedSlot::DistributedSlot(const Config& config, double g) : DistributedSlot(config, g, 0) {
+  total_ = initialParticleCount3(slot_.box(), params_);
+  // The net momentum over every particle in id order, as one process sums it;
+  // then the particles of this rank's rows, made again.
+  double m[3] = {0.0, 0.0, 0.0}, r[3], v[3];
+  for (std::size_t i = 0; i < total_; ++i) {
+    initialParticle3(slot_, params_, seed_, static_cast<std::uint32_t>(i), r, v);
+    for (int a = 0; a < 3; ++a) m[a] += v[a];
+  }
+  const double n = static_cast<double>(total_);
+  const bool clean = config.flow.initialFlow == InitialFlow::Poiseuille;
+  const double nu = analyticNu3d(params_);
+  for (std::size_t i = 0; i < total_; ++i) {
+    initialParticle3(slot_, params_, seed_, static_cast<std::uint32_t>(i), r, v);
+    if (startOwner(r[1]) != rank_) continue;
+    double f[kFields] = {r[0], r[1], r[2], v[0] - m[0] / n, v[1] - m[1] / n, v[2] - m[2] / n,
+                         static_cast<double>(i)};
+    if (clean) f[4] += SlotSystem::cleanFlowVelocity(slot_, f[0], f[2], g_, nu);  // SlotSystem::startOnCleanFlow's
+    append(f);
+  }
+}
+
+DistributedSlot::DistributedSlot(const Config& config, double g, const SolventParticles3* saved, std::uint64_t step)
+    : DistributedSlot(config, g, 0) {
+  step_ = step;
+  std::vector<double> all;
+  std::vector<int> counts(static_cast<std::size_t>(size_), 0);
+  if (rank_ == 0) {
+    if (!saved) throw std::logic_error("DistributedSlot: rank 0 needs the saved particles");
+    total_ = saved->size();
+    std::vector<std::vector<double>> to(static_cast<std::size_t>(size_));
+    for (std::size_t i = 0; i < saved->size(); ++i) {
+      const double f[kFields] = {saved->x[i],  saved->y[i],  saved->z[i], saved->vx[i],
+                                 saved->vy[i], saved->vz[i], static_cast<double>(i)};
+      auto& out = to[static_cast<std::size_t>(startOwner(f[1]))];
+      out.insert(out.end(), f, f + kFields);
+    }
+    for (std::size_t r = 0; r < to.size(); ++r) {
+      counts[r] = static_cast<int>(to[r].size());
+      all.insert(all.end(), to[r].begin(), to[r].end());
+    }
+  }
+  mpi::broadcastArray(counts);
+  std::vector<std::size_t> totals{total_};
+  mpi::broadcastArray(totals);
+  total_ = totals[0];
+  const std::vector<double> mine = mpi::scatterFromRoot(all, counts);
+  for (std::size_t j = 0; j < mine.size(); j += kFields) append(&mine[j]);
+}
+
+void DistributedSlot::step() {
+  const GridShift3 s = slotGridShift(params_, seed_, step_);
+  clock_.start();
+  streamAndBin(s);
+  clock_.lap(kStreamBin);
+  migrate();
+  clock_.lap(kMigrate);
+  exchangeHalo();
+  clock_.lap(kHalo);
+  cellRotations();
+  clock_.lap(kCells);
+  rotateAndZero();
+  clock_.lap(kRotate);
+  ++step_;
+  if (params_.sortInterval > 0 && step_ % static_cast<std::uint64_t>(params_.sortInterval) == 0) {
+    sortLocal();
+    clock_.lap(kSort);
+  }
+}
+
+void DistributedSlot::streamAndBin(const GridShift3& s) {
+  constexpr std::size_t kBlock = 256;
+  const std::size_t n = p_.size();
+  const double dt = params_.dt, g = g_;
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < kChunks; ++k) {
+    std::size_t b, e;
+    chunkRange(k, n, b, e);
+    SlotCellSums* sums = sums_[k].data();
+    std::vector<std::uint32_t>& leaving = leaving_[k];
+    leaving.clear();
+    std::uint8_t flags[kBlock];
+    for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
+      const std::size_t len = std::min(kBlock, e - b0);
+      slot_.streamBlock(p_.x.data() + b0, p_.y.data() + b0, p_.z.data() + b0, p_.vx.data() + b0,
+                        p_.vy.data() + b0, p_.vz.data() + b0, len, dt, g, flags);
+      // The cells first (a loop without branches), then the sums in particle order.
+      std::uint32_t* cell = p_.cell.data();
+      for (std::size_t i = b0; i < b0 + len; ++i) {
+        int ix, iy, iz;
+        slot_.shiftedCell(p_.x[i], p_.y[i], p_.z[i], s, ix, iy, iz);
+        const bool mine = iy >= rowBegin_ && iy < rowEnd_;
+        // A leaver keeps its row, for migrate().
+        cell[i] = mine ? static_cast<std::uint32_t>(bandCell(ix, iy, iz)) : kLeaving | static_cast<std::uint32_t>(iy);
+      }
+      for (std::size_t i = b0; i < b0 + len; ++i) {
+        if (cell[i] & kLeaving) {
+          leaving.push_back(static_cast<std::uint32_t>(i));
+          continue;
+        }
+        addToSums<true>(sums[cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
+      }
+    }
+  }
+}
+
+std::vector<double> DistributedSlot::sendTo(const std::vector<double>& out, int to, int from, int tag) {
+  messages_ += 2;
+  bytes_ += sizeof(long long) + out.size() * sizeof(double);
+  return mpi::sendReceive(out, to, from, tag);
+}
+
+void DistributedSlot::migrate() {
+  std::vector<std::uint32_t> leaving;
+  for (const auto& l : leaving_) leaving.insert(leaving.end(), l.begin(), l.end());  // ascending
+  if (leaving.empty() && size_ == 1) return;
+  const int left = slabs_.left(rank_), right = slabs_.right(rank_);
+  std::vector<double> toLeft, toRight;
+  for (const std::uint32_t i : leaving) {
+    const int owner = slabs_.ownerOfRow(static_cast<int>(p_.cell[i] & ~kLeaving));
+    std::vector<double>& out = slabs_.towards(rank_, owner, toLeft, toRight, id_[i], p_.y[i]);
+    out.insert(out.end(), {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], static_cast<double>(id_[i])});
+  }
+  // The leavers' places are filled from the end: the order of a rank's
+  // particles does not matter (exact sums; the ids keep the outputs' order).
+  std::size_t n = p_.size();
+  for (auto it = leaving.rbegin(); it != leaving.rend(); ++it) {
+    const std::size_t i = *it, last = --n;
+    for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz}) (*a)[i] = (*a)[last];
+    p_.cell[i] = p_.cell[last];
+    id_[i] = id_[last];
+  }
+  p_.resize(n);
+  id_.resize(n);
+  migrated_ += leaving.size();
+  if (size_ == 1) return;
+  const std::vector<double> fromRight = sendTo(toLeft, left, right, 110);
+  const std::vector<double> fromLeft = sendTo(toRight, right, left, 120);
+  const GridShift3 s = slotGridShift(params_, seed_, step_);
+  p_.x.reserve(n + (fromLeft.size() + fromRight.size()) / kFields);
+  for (const std::vector<double>* in : {&fromLeft, &fromRight})
+    for (std::size_t j = 0; j < in->size(); j += kFields) {
+      append(&(*in)[j]);
+      const std::size_t i = p_.size() - 1;
+      int ix, iy, iz;
+      slot_.shiftedCell(p_.x[i], p_.y[i], p_.z[i], s, ix, iy, iz);
+      if (iy < rowBegin_ || iy >= rowEnd_)
+        throw std::logic_error("DistributedSlot: a particle arrived on rank " + std::to_string(rank_) +
+                               " for another rank's row " + std::to_string(iy));
+      p_.cell[i] = static_cast<std::uint32_t>(bandCell(ix, iy, iz));
+      addToSums<true>(sums_[0][p_.cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
+    }
+}
+
+void DistributedSlot::exchangeHalo() {
+  if (halo_ == 0 || wallColumns_.empty()) return;
+  // The wall-cut cells of this rank's first halo_ rows go down (they are the
+  // left neighbour's upper halo), those of its last halo_ rows up.
+  auto pack = [&](int row0) {
+    std::vector<double> out;
+    for (int r = row0; r < row0 + halo_; ++r)
+      for (const auto& [ix, iz] : wallColumns_) {
+        const SlotCellSums t = cellTotal(bandCell(ix, r, iz));
+        out.insert(out.end(), {t.n, t.px, t.py, t.pz, t.v2});
+      }
+    return out;
+  };
+  auto unpack = [&](const std::vector<double>& in, int row0) {
+    if (in.size() != static_cast<std::size_t>(halo_) * wallColumns_.size() * 5)
+      throw std::logic_error("DistributedSlot: a halo of the wrong size arrived");
+    std::size_t j = 0;
+    for (int r = row0; r < row0 + halo_; ++r)
+      for (const auto& [ix, iz] : wallColumns_) {
+        const std::size_t c = bandCell(ix, r, iz);
+        sums_[0][c] = {in[j], in[j + 1], in[j + 2], in[j + 3], in[j + 4]};
+        for (int k = 1; k < kChunks; ++k) sums_[k][c] = SlotCellSums{0, 0, 0, 0, 0};
+        j += 5;
+      }
+  };
+  const int left = slabs_.left(rank_), right = slabs_.right(rank_);
+  const std::vector<double> fromRight = sendTo(pack(rowBegin_), left, right, 130);
+  const std::vector<double> fromLeft = sendTo(pack(rowEnd_ - halo_), right, left, 140);
+  unpack(fromRight, rowEnd_);
+  unpack(fromLeft, rowBegin_ - halo_);
+}
+
+void DistributedSlot::cellRotations() {
+  rule_.beginStep(step_);
+  const int rows = rowEnd_ - rowBegin_, w = mirrorRowsUsed(params_.wallMirrorRows, ly_);
+  const auto lines = static_cast<std::ptrdiff_t>(rows) * ncz_;
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t line = 0; line < lines; ++line) {
+    const int iy = rowBegin_ + static_cast<int>(line % rows), iz = static_cast<int>(line / rows);
+    for (int ix = 0; ix < ncx_; ++ix) {
+      const std::size_t c = bandCell(ix, iy, iz);
+      const SlotCellSums t = cellTotal(c);
+      if (t.n == 0.0) continue;
+      SlotCellSums ref{0, 0, 0, 0, 0};
+      if (rule_.needsReference(ix, iz))  // the same column and layer, the rows on either side
+        for (int d = -w; d <= w; ++d)
+          if (d != 0) ref += cellTotal(bandCell(ix, ((iy + d) % ly_ + ly_) % ly_, iz));
+      rot_[c] = rule_.rotation(t, ref, ix, iy, iz);
+    }
+  }
+}
+
+void DistributedSlot::rotateAndZero() { rotateAndZeroSums(p_, rot_.data(), sums_, kChunks, rot_.size()); }
+
+void DistributedSlot::sortLocal() {
+  // A stable counting sort by fixed cell, rows of the band outermost: nearby
+  // particles together in memory. The order changes nothing else (exact
+  // sums; the outputs follow the ids).
+  const std::size_t n = p_.size();
+  const int lx = slot_.box().lx, lz = slot_.box().lz;
+  const std::size_t keys = static_cast<std::size_t>(bandRows_ + 2) * lz * lx;
+  std::vector<std::uint32_t> start(keys + 1, 0), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ix = std::clamp(static_cast<int>(p_.x[i]), 0, lx - 1), iz = std::clamp(static_cast<int>(p_.z[i]), 0, lz - 1);
+    int row = std::clamp(static_cast<int>(p_.y[i]), 0, ly_ - 1) - band0_ + 1;  // a fixed row may lie one below the band
+    row += row < 0 ? ly_ : 0;
+    row -= row >= ly_ ? ly_ : 0;
+    row = std::min(row, bandRows_ + 1);
+    p_.cell[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(row) * lz + iz) * lx + ix);
+    ++start[p_.cell[i] + 1];
+  }
+  for (std::size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
+  for (std::size_t i = 0; i < n; ++i) order[start[p_.cell[i]]++] = static_cast<std::uint32_t>(i);
+  std::vector<double> scratch(n);
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+  for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz}) {
+    const std::vector<double>& from = *a;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t j = 0; j < sn; ++j) scratch[j] = from[order[j]];
+    a->swap(scratch);
+  }
+  std::vector<std::uint32_t> ids(n);
+  for (std::size_t j = 0; j < n; ++j) ids[j] = id_[order[j]];
+  id_.swap(ids);
+}
+
+SlotFlow DistributedSlot::flow() {
+  const ExactMoments m = slotMoments(p_);
+  std::vector<std::int64_t> v{m.n, m.vx, m.vy, m.v2};
+  mpi::sumToRoot(v);
+  ExactMoments all;
+  all.n = v[0], all.vx = v[1], all.vy = v[2], all.v2 = v[3];
+  return slotFlowOf(all, params_.mass);
+}
+
+void DistributedSlot::combineFields(SlotFieldAverager& a) {
+  if (size_ == 1) return;
+  a.forEachSum([&](std::vector<double>& sums) {
+    mpi::sumToRoot(sums);  // exact: every value a multiple of 2^-32
+    if (rank_ != 0) std::fill(sums.begin(), sums.end(), 0.0);
+  });
+}
+
+SolventIdBlock DistributedSlot::idBlock() const {
+  const std::uint64_t per = SolventIdBlock::perRank(total_, size_);
+  std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(size_));
+  for (std::size_t i = 0; i < p_.size(); ++i) to[id_[i] / per].push_back(static_cast<std::uint32_t>(i));
+  std::vector<double> out;
+  out.reserve(p_.size() * kFields);
+  std::vector<int> counts(to.size());
+  for (std::size_t r = 0; r < to.size(); ++r) {
+    for (const std::uint32_t i : to[r])
+      out.insert(out.end(), {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], static_cast<double>(id_[i])});
+    counts[r] = static_cast<int>(to[r].size() * kFields);
+  }
+  const std::vector<double> in = mpi::allToAll(out, counts);
+  std::vector<double>().swap(out);  // let the copy go before the block is built
+  SolventIdBlock b = SolventIdBlock::of(total_, rank_, size_);
+  b.expect(in.size() / kFields, rank_);
+  for (auto* v : {&b.x, &b.y, &b.vx, &b.vy, &b.z, &b.vz}) v->resize(b.count);
+  for (std::size_t j = 0; j < in.size(); j += kFields) {
+    const auto i = static_cast<std::size_t>(in[j + 6]) - b.first;
+    b.x[i] = in[j], b.y[i] = in[j + 1], b.z[i] = in[j + 2];
+    b.vx[i] = in[j + 3], b.vy[i] = in[j + 4], b.vz[i] = in[j + 5];
+  }
+  return b;
+}
+
+int DistributedSlot::stopSignal() { return mpi::maxOverRanks(StopSignal::received()); }
+
+std::vector<std::pair<std::string, double>> DistributedSlot::phaseSeconds() const {
+  return {{"stream + bin (one pass)", clock_.seconds(kStreamBin)},
+          {"migrate", clock_.seconds(kMigrate)},
+          {"wall halo", clock_.seconds(kHalo)},
+          {"cell rotations + thermostat + virtual particles", clock_.seconds(kCells)},
+          {"rotate", clock_.seconds(kRotate)},
+          {"sort", clock_.seconds(kSort)}};
+}
+
+}  // namespace clogsim

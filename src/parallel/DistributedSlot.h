@@ -1,0 +1,145 @@
+#pragma once
+// One MPI rank's share of the 3-D slot's solvent (solver: solvent/Srd3d.h),
+// decomposed like the 2-D capillary in slabs along the flow direction y
+// (SlabDecomposition.h): rank r owns rows [r Ly / P, (r + 1) Ly / P) of the
+// SHIFTED collision grid, every column x and layer z of them, so each
+// collision cell is summed whole on one rank. A step, on every rank:
+//   1. stream its particles (bounce-back at the x and z walls, body force),
+//      as one process does, and bin those whose shifted cell it owns into
+//      exact cell sums (SlotCollision.h) in the same pass;
+//   2. migrate: a particle whose cell lies in a neighbour's rows goes there
+//      and is binned on arrival (the exact sums do not care in which order);
+//   3. mirror wall fill: the wall-cut cells of the solvent.wall_mirror_rows
+//      rows beyond either edge of the slab, whose sums give the virtual
+//      particles their reference velocity, come from the neighbours;
+//   4. per owned cell the rotation and thermostat of SlotCellRule (random
+//      numbers keyed by the global cell), then every particle rotated
+//      (the sums zeroed in the same pass);
+//   5. every sort_interval steps its particles sorted by fixed cell.
+// Since every sum is exact and every per-particle operation is the same
+// arithmetic wherever the particle is, the state after N steps is bitwise the
+// same on any number of ranks and threads, and equals one process with
+// solvent.exact_sums and no sort (the ids keep the order of the outputs).
+//
+// Memory: a rank holds its particles (and their 32-bit ids) and the cell
+// sums of its rows plus the halo rows; nobody builds the whole solvent at a
+// new start (each rank makes the particles of its rows by id).
+// Checkpoints are written by the ranks together into one file (parallel
+// HDF5, as in 2-D: rank r writes the r-th block of ids, after one
+// all-to-all), which any number of ranks can continue. What still passes
+// through rank 0, O(whole slot): a restart (rank 0 reads the file and
+// scatters it), and the VTK fields (each rank samples its particles into
+// whole-grid sums, reduced onto rank 0 when a file or a checkpoint is
+// written). The time series reduces four integers. The spheres are not
+// decomposed yet: an MPI run of the slot is solvent only.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "colloids/Spheres.h"
+#include "core/PhaseClock.h"
+#include "parallel/SlabDecomposition.h"
+#include "sim/Config.h"
+#include "sim/SlotRun.h"
+#include "solvent/SlotCollision.h"
+#include "solvent/Srd3d.h"
+
+namespace clogsim {
+
+class DistributedSlot : public SlotStepper {
+ public:
+  static constexpr int kChunks = 2;
+
+  /// A new run: every rank makes the initial particles of its rows
+  /// (initialParticle3 by id, the box's net momentum summed over every id in
+  /// id order, then the clean duct flow when flow.initial_profile =
+  /// "poiseuille"): the bits one process starts from. Collective only later.
+  DistributedSlot(const Config& config, double g);
+  /// A continued run at `step`: rank 0's saved particles (in id order; null
+  /// on the other ranks) scattered over the ranks (collective).
+  DistributedSlot(const Config& config, double g, const SolventParticles3* saved, std::uint64_t step);
+
+  /// Throws ConfigError when `config` cannot run over `ranks` ranks.
+  static void checkDecomposition(const Config& config, int ranks);
+
+  void step() override;
+  std::uint64_t stepsDone() const override { return step_; }
+  std::size_t particleCount() const override { return total_; }
+  SlotFlow flow() override;
+  void sampleFields(SlotFieldAverager& a) const override { a.sample(slot_, p_, true); }
+  void combineFields(SlotFieldAverager& a) override;
+  std::string writeCheckpoint(const SlotFieldOutput& out, const NamedArrays& acc) override {
+    return out.collectiveCheckpoint(step_, idBlock(), acc);
+  }
+  /// The ranks' particles swapped so that rank r holds the r-th block of ids
+  /// (MPI_Alltoallv): what a collective checkpoint writes.
+  SolventIdBlock idBlock() const;
+  const Spheres& spheres() const override { return none_; }
+  bool hasSpheres() const override { return false; }
+  bool writes() const override { return rank_ == 0; }
+  int stopSignal() override;
+
+  std::size_t localParticles() const { return p_.size(); }
+  const SlabDecomposition& slabs() const { return slabs_; }
+  /// Wall time per phase of this rank's steps: (name, seconds).
+  std::vector<std::pair<std::string, double>> phaseSeconds() const;
+  /// Particles this rank sent to a neighbour, and the bytes and messages it sent point to point.
+  std::uint64_t migrated() const { return migrated_; }
+  std::uint64_t bytesSent() const { return bytes_; }
+  std::uint64_t messagesSent() const { return messages_; }
+
+ private:
+  DistributedSlot(const Config& config, double g, int);  // the members both starts share
+  /// The band index of cell (ix, iy, iz) (iy global, in the band).
+  std::size_t bandCell(int ix, int iy, int iz) const {
+    int row = iy - band0_;  // iy and band0_ both in (-ly, ly)
+    row += row < 0 ? ly_ : 0;
+    row -= row >= ly_ ? ly_ : 0;
+    return (static_cast<std::size_t>(iz) * static_cast<std::size_t>(bandRows_) + static_cast<std::size_t>(row)) *
+               static_cast<std::size_t>(ncx_) +
+           static_cast<std::size_t>(ix);
+  }
+  /// The owner of a particle at (x, y, z) before its first step here: its fixed row's.
+  int startOwner(double y) const;
+  void append(const double* record);
+  std::vector<double> sendTo(const std::vector<double>& out, int to, int from, int tag);
+  void streamAndBin(const GridShift3& s);
+  void migrate();
+  void exchangeHalo();
+  void cellRotations();
+  void rotateAndZero();
+  void sortLocal();
+  SlotCellSums cellTotal(std::size_t c) const {
+    SlotCellSums t = sums_[0][c];
+    for (int k = 1; k < kChunks; ++k) t += sums_[k][c];
+    return t;
+  }
+
+  Config config_;
+  Slot slot_;
+  SolventParams params_;
+  double g_;
+  std::uint64_t seed_;
+  SlotCellRule rule_;
+  SlabDecomposition slabs_;
+  int rank_, size_;
+  int ly_, ncx_, ncz_;
+  int rowBegin_, rowEnd_;  ///< this rank's rows of the shifted grid
+  int halo_ = 0;           ///< rows of wall-cut sums taken from each neighbour (mirror fill)
+  int band0_ = 0, bandRows_ = 0;  ///< the rows held: [band0_, band0_ + bandRows_) periodically
+  std::uint64_t step_ = 0;
+  std::size_t total_ = 0;
+  SolventParticles3 p_;  ///< this rank's particles; p_.cell their band cell this step
+  std::vector<std::uint32_t> id_;
+  std::vector<SlotCellSums> sums_[kChunks];
+  std::vector<SlotRotation> rot_;
+  std::vector<std::uint32_t> leaving_[kChunks];
+  std::vector<std::pair<int, int>> wallColumns_;  ///< (ix, iz) of the wall-cut columns
+  Spheres none_;
+  std::uint64_t migrated_ = 0, bytes_ = 0, messages_ = 0;
+  enum Phase : std::size_t { kStreamBin, kMigrate, kHalo, kCells, kRotate, kSort, kPhases };
+  PhaseClock clock_{kPhases};
+};
+
+}  // namespace clogsim

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# MPI runs of the 3-D slot's solvent (tests/CMakeLists.txt runs this under CTest):
+#   1. the same state, bit for bit, on 1, 2, 3 and 4 ranks (and 2 ranks x 2
+#      threads; walls in x and z, mirror fill, thermostat, body force), equal
+#      to one process with exact sums and no sort; the run folders of 2-4 ranks
+#      hold the bytes of the 1-rank one (summary.txt aside), VTK fields
+#      included; ParaView reads the one process's and the 2 ranks' fields as
+#      the same grids with the same values; a periodic box, a run started on
+#      the clean duct flow with the rest fill likewise;
+#   2. a 2-rank run continued on 3 ranks equals the straight run;
+#   3. SIGTERM to mpirun stops every rank with a checkpoint that continues
+#      the run exactly;
+#   4. bad input (spheres over MPI, slabs too thin for the mirror rows):
+#      one line, a non-zero exit, nothing written.
+# Usage: tests/mpi/slot3d.sh CLOGSIM MPIRUN WORKDIR PVPYTHON
+set -euo pipefail
+[ $# = 4 ] || { echo "usage: $0 CLOGSIM MPIRUN WORKDIR PVPYTHON" >&2; exit 2; }
+clogsim=$1 mpirun=$2 work=$3 pvpython=$4
+here=$(cd "$(dirname "$0")" && pwd)
+compare_runs=$here/../../pipelines/paraview/compare_runs.py
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+mpi=("$mpirun" --allow-run-as-root --oversubscribe)
+exec < /dev/null  # mpirun forwards its standard input to rank 0: none here
+exact=(--set solvent.exact_sums=true --set solvent.sort_interval=0)
+# shellcheck source=common.sh
+source "$here/common.sh"
+base=(-q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.body_force=0.002 --set run.steps=200
+      --set output.vtk_interval=50 --set output.checkpoint_interval=100)
+end=checkpoints/checkpoint_000000000200.h5
+
+# on_ranks NAME RANKS ARGS...: runs ARGS on each of RANKS into NAME<n>; every one
+# ends in the state of one process with exact sums and no sort (NAMEs), and
+# holds the bytes of the first one's folder.
+on_ranks() {
+  local name=$1 ranks=$2 n first="" ref d
+  shift 2
+  "$clogsim" run "$@" "${exact[@]}" -o ${name}s
+  ref=$(digest ${name}s/$end)
+  [ -n "$ref" ] || fail "no digest of the one-process run $name"
+  for n in $ranks; do
+    timeout 120 "${mpi[@]}" -np "$n" "$clogsim" run "$@" -o $name$n
+    d=$(digest $name$n/$end)
+    echo "$name, $n ranks: $d (one process, exact sums, no sort: $ref)"
+    [ "$d" = "$ref" ] || fail "$name: $n ranks end in state $d, one process in $ref"
+    cmp -s ${name}s/timeseries.csv $name$n/timeseries.csv || fail "$name: the time series of $n ranks differs"
+    if [ -z "$first" ]; then first=$n; continue; fi
+    diff -rq -x summary.txt $name$first $name$n >/dev/null || { diff -rq -x summary.txt $name$first $name$n >&2; \
+      fail "$name: the folders of $first and $n ranks differ"; }
+  done
+}
+
+echo "== 1. decomposition independence"
+on_ranks w "1 2 3 4" "${base[@]}"
+"$pvpython" "$compare_runs" ws w2 > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other fields"; }
+tail -1 compare.out
+mkdir -p t && timeout 120 "${mpi[@]}" -np 2 -x OMP_NUM_THREADS=2 -x OMP_WAIT_POLICY=passive "$clogsim" run \
+  "${base[@]}" --set run.threads=2 -o t/run
+[ "$(digest t/run/$end)" = "$(digest w1/$end)" ] || fail "2 ranks x 2 threads end in another state"
+echo "2 ranks x 2 threads: $(digest t/run/$end)"
+# A floating-sum run is a different state (the comparison can fail).
+"$clogsim" run "${base[@]}" -o plain
+[ "$(digest plain/$end)" != "$(digest w1/$end)" ] || fail "floating sums gave the exact state"
+on_ranks p "1 3" "${base[@]}" --set box.x_boundary='"periodic"' --set box.z_boundary='"periodic"' \
+  --set solvent.body_force=0
+on_ranks f "2 4" "${base[@]}" --set box.ly=32 --set flow.initial_profile='"poiseuille"' \
+  --set solvent.wall_fill='"rest"' --set solvent.thermostat='"none"'
+
+echo "== 2. restart on another number of ranks"
+timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set run.steps=130 -o half
+timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart half --set run.steps=200
+d=$(digest half/$end)
+echo "2 ranks to step 130, then 3 ranks to 200: $d"
+[ "$d" = "$(digest w1/$end)" ] || fail "the continued run ends in $d, the straight run in $(digest w1/$end)"
+cmp -s w1/fields/fields_000000000200.vti half/fields/fields_000000000200.vti ||
+  fail "the continued run's last field file differs (its sums crossed the restart)"
+
+echo "== 3. SIGTERM to mpirun"
+long=(-q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.body_force=0.002 --set run.steps=100000000
+      --set output.checkpoint_interval=1000000)
+sigterm_continues "${long[@]}"
+
+echo "== 4. bad input: one line, a non-zero exit, nothing written"
+for bad in "--set colloids.count=4" "--set box.ly=12"; do
+  rc=0
+  timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
+  lines=$(grep -c "clogsim: error" refused.err || true)
+  echo "$bad: exit $rc, $(grep "clogsim: error" refused.err | head -1)"
+  [ "$rc" = 2 ] && [ "$lines" = 1 ] || { cat refused.err >&2; fail "$bad: exit $rc, $lines error lines"; }
+  [ ! -e refused ] || fail "$bad: the refused run wrote its folder"
+done
+echo "slot3d MPI: all checks passed"
