@@ -242,7 +242,8 @@ SlotRunResult runSlotOnRanks(const RunOptions& o, const Config& config, const st
   std::vector<std::uint64_t> step{resume.step};
   mpi::broadcastArray(step);  // the others know the step rank 0 read
   std::unique_ptr<DistributedSlot> share =
-      continued ? std::make_unique<DistributedSlot>(config, g, writer ? &resume.particles : nullptr, step[0])
+      continued ? std::make_unique<DistributedSlot>(config, g, writer ? &resume.particles : nullptr,
+                                                    writer ? &resume.spheres : nullptr, step[0])
                 : std::make_unique<DistributedSlot>(config, g);
   resume.particles = {};  // scattered: rank 0 lets the whole solvent go
   const SlotRunResult r = runSlotLoop(config, dir, out, showProgress(o, config) && writer, *share,
@@ -281,11 +282,17 @@ void printSlotResult(const SlotRunResult& r, const Config& config, const std::st
 // solvent is decomposed (parallel/DistributedSlot.h), rank 0 alone
 // prepares the folder and writes the files (`restart` is rank 0's).
 // `config`: checked by checkedNewRun, or the restart's.
-int slotRun(const RunOptions& o, const std::string& dir, const Config& config, Restart* restart) {
+// What a 3-D run refuses before anything is written (under mpirun: on every rank, said once).
+void requireSlotSupport(const RunOptions& o, const Config& config) {
   if (!o.catalystScripts.empty()) throw ConfigError("--catalyst does not take a 3-D slot (box.lz > 0) yet");
   if (config.output.frameInterval > 0)
     throw ConfigError("output.frame_interval: frames of a 3-D slot (box.lz > 0) are not built yet; set it to 0");
-  const double g = slotBodyForce(config);  // its errors before the folder is touched
+  slotBodyForce(config);
+}
+
+int slotRun(const RunOptions& o, const std::string& dir, const Config& config, Restart* restart) {
+  requireSlotSupport(o, config);
+  const double g = slotBodyForce(config);
   const bool ranks = mpi::active(), writer = mpi::rank() == 0;
   PvdIndex index((fs::path(dir) / "fields.pvd").string());
   const bool spheres = config.colloids.enabled();
@@ -325,11 +332,12 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
     Checkpoint::prune(dir);
     return path;
   };
-  out.collectiveCheckpoint = [&](std::uint64_t step, const SolventIdBlock& block, const NamedArrays& acc) {
+  out.collectiveCheckpoint = [&](std::uint64_t step, const SolventIdBlock& block, const Spheres& s,
+                                  const NamedArrays& acc) {
     State meta;
     meta.config = config;
     meta.step = step;
-    return Checkpoint::writeCollectiveIn(dir, meta, block, acc);
+    return Checkpoint::writeCollectiveIn(dir, meta, block, acc, &s);
   };
   const SlotRunResult r = ranks ? runSlotOnRanks(o, config, dir, out, resume, g)
                                 : runSlot(config, dir, out, showProgress(o, config), restart ? &resume : nullptr);
@@ -488,7 +496,11 @@ int mpiRun(const RunOptions& o) {
     mpi::broadcastBytes(start.dir);
     if (mpi::rank() != 0) loadConfigText(start.config, toml, "the checkpoint's config (from rank 0)");
   }
-  if (const auto code = onEveryRank([&] { checkMpiRun(start.config); })) return *code;
+  if (const auto code = onEveryRank([&] {
+        checkMpiRun(start.config);
+        if (start.config.box.threeD()) requireSlotSupport(o, start.config);
+      }))
+    return *code;
   std::string& dir = start.dir;
   std::optional<Restart>& restart = start.restart;
   const Config& config = start.config;

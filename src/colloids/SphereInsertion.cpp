@@ -103,24 +103,37 @@ Spheres insertSpheres(const Slot& slot, const SolventParams& solvent, const Coll
   return s;
 }
 
+struct SolventRelocation3::Grid : SphereGrid {
+  using SphereGrid::SphereGrid;
+};
+
+SolventRelocation3::SolventRelocation3(const Slot& slot, std::uint64_t seed, const Spheres& s, double reach)
+    : slot_(slot), seed_(seed), spheres_(s), reach2_(reach * reach), grid_(std::make_unique<Grid>(slot, reach)) {
+  for (std::size_t i = 0; i < s.size(); ++i) grid_->add(i, s.x[i], s.y[i], s.z[i]);
+}
+
+SolventRelocation3::~SolventRelocation3() = default;
+
+void SolventRelocation3::place(std::uint32_t id, double& x, double& y, double& z) const {
+  if (grid_->nearest2(spheres_, x, y, z) >= reach2_) return;
+  const double L[3] = {slot_.lx(), slot_.ly(), slot_.lz()};
+  Rng rng(seed_, RngStream::InitPosition, 1, id);
+  int draws = 0;
+  do {
+    if (++draws > kMaxRelocationDraws)
+      throw ConfigError("could not place solvent particle " + std::to_string(id) + " outside the reach " +
+                        std::to_string(std::sqrt(reach2_)) + " a0 of the sphere-solvent repulsion: the spheres leave "
+                        "too little room; lower colloids.count or colloids.sigma_cs");
+    double* r[3] = {&x, &y, &z};
+    for (int a = 0; a < 3; ++a) *r[a] = std::min(rng.uniform() * L[a], std::nextafter(L[a], 0.0));
+  } while (grid_->nearest2(spheres_, x, y, z) < reach2_);
+}
+
 void relocateSolvent3(const Slot& slot, std::uint64_t seed, const Spheres& s, double reach, SolventParticles3& p) {
-  const double r2 = reach * reach;
-  SphereGrid grid(slot, reach);
-  for (std::size_t i = 0; i < s.size(); ++i) grid.add(i, s.x[i], s.y[i], s.z[i]);
-  const double L[3] = {slot.lx(), slot.ly(), slot.lz()};
+  const SolventRelocation3 relocation(slot, seed, s, reach);
   for (std::size_t j = 0; j < p.size(); ++j) {
     if (j % 65536 == 0) StopSignal::checkStop("solvent relocation out of the spheres");
-    if (grid.nearest2(s, p.x[j], p.y[j], p.z[j]) >= r2) continue;
-    Rng rng(seed, RngStream::InitPosition, 1, static_cast<std::uint32_t>(j));
-    int draws = 0;
-    do {
-      if (++draws > kMaxRelocationDraws)
-        throw ConfigError("could not place solvent particle " + std::to_string(j) + " outside the reach " +
-                          std::to_string(reach) + " a0 of the sphere-solvent repulsion: the spheres leave too "
-                          "little room; lower colloids.count or colloids.sigma_cs");
-      double* r[3] = {&p.x[j], &p.y[j], &p.z[j]};
-      for (int a = 0; a < 3; ++a) *r[a] = std::min(rng.uniform() * L[a], std::nextafter(L[a], 0.0));
-    } while (grid.nearest2(s, p.x[j], p.y[j], p.z[j]) < r2);
+    relocation.place(static_cast<std::uint32_t>(j), p.x[j], p.y[j], p.z[j]);
   }
 }
 

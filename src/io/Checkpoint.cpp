@@ -510,7 +510,7 @@ bool allSucceeded(const std::string& error) {
 }  // namespace
 
 void Checkpoint::writeCollective(const std::string& path, const State& s, const SolventIdBlock& block,
-                                 const NamedArrays& accumulators) {
+                                 const NamedArrays& accumulators, const Spheres* spheres) {
   silenceHdf5();
   const std::string tmp = path + ".tmp.mpi";
   // 1. Rank 0 alone: the file with everything but the solvent's values, its
@@ -522,6 +522,7 @@ void Checkpoint::writeCollective(const std::string& path, const State& s, const 
     if (!file.ok()) fail(tmp, std::string("cannot create: ") + std::strerror(errno));
     SolventArrays reserved{nullptr, nullptr, nullptr, nullptr};
     reserved.reserve = block.total;
+    if (spheres && spheres->size() > 0) reserved.spheres = spheres;  // the 3-D slot's: z, vz, fz beside the plane
     writeContent(file, s, reserved, accumulators, tmp);
     if (H5Fclose(file.release()) < 0) fail(tmp, "cannot write (is the disk full?)");
   }
@@ -652,13 +653,19 @@ std::string CollectiveCheckpointer::write(const State& s, const NamedArrays& acc
 }
 
 std::string Checkpoint::writeCollectiveIn(const std::string& runDir, const State& meta, const SolventIdBlock& block,
-                                          const NamedArrays& accumulators) {
+                                          const NamedArrays& accumulators, const Spheres* spheres) {
   const std::string path = pathFor(runDir, meta.step);
 #if defined(CLOGSIM_HAVE_MPI) && defined(H5_HAVE_PARALLEL)
-  writeCollective(path, meta, block, accumulators);
+  if (spheres && spheres->size() > 0) {
+    State withSpheres = meta;
+    withSpheres.colloids = planeColloids(*spheres);
+    writeCollective(path, withSpheres, block, accumulators, spheres);
+  } else {
+    writeCollective(path, meta, block, accumulators);
+  }
   if (mpi::rank() == 0) prune(runDir);
 #else
-  (void)block, (void)accumulators;
+  (void)block, (void)accumulators, (void)spheres;
   fail(path, "this clogsim was built without MPI and parallel HDF5");
 #endif
   return path;

@@ -113,12 +113,12 @@ class Checkpoint {
   /// the file (checksum, header, rename). The same state gives the same bytes
   /// on any number of ranks. Only in an MPI build.
   static void writeCollective(const std::string& path, const State& s, const SolventIdBlock& block,
-                              const NamedArrays& accumulators);
+                              const NamedArrays& accumulators, const Spheres* spheres = nullptr);
   /// writeCollective into the run folder's checkpoint of meta.step (the
-  /// config, the step and the colloids of `meta`), then rank 0 prunes the
-  /// older ones; returns its path. Collective.
+  /// config, the step and the colloids of `meta`, or the 3-D `spheres`
+  /// when given), then rank 0 prunes the older ones; returns its path. Collective.
   static std::string writeCollectiveIn(const std::string& runDir, const State& meta, const SolventIdBlock& block,
-                                       const NamedArrays& accumulators);
+                                       const NamedArrays& accumulators, const Spheres* spheres = nullptr);
   /// Reads and checks a checkpoint (length, checksum, layout). Throws IoError naming the file and the problem.
   static CheckpointData read(const std::string& path);
   /// The header of a checkpoint whose HDF5 part is `hdf5Image`.

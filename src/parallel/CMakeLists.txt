@@ -9,5 +9,3 @@ if(CLOGSIM_HAVE_MPI)
   # The C API only: OpenMPI's header would pull in its deprecated C++ bindings.
   target_compile_definitions(clogsim_parallel PUBLIC CLOGSIM_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 endif()
-# As solvent/Srd3d.cpp (see solvent/CMakeLists.txt): the slot's collision with the same bits as one process.
-set_source_files_properties(DistributedSlot.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -5,14 +5,16 @@
 
 #include "core/Errors.h"
 #include "core/StopSignal.h"
+#include "colloids/SphereInsertion.h"
 #include "parallel/MpiWorld.h"
+#include "sim/SlotSystem.h"
 #include "solvent/WallFiller.h"
 
 namespace clogsim {
 namespace {
 
 constexpr std::size_t kFields = 7;  // a particle on the wire: x, y, z, vx, vy, vz, id
-constexpr std::uint32_t kLeaving = 1u << 31;  // in p_.cell: the particle leaves for the row in the low bits
+constexpr std::uint32_t kLeaving = kSkipCell;  // in p_.cell: the particle leaves for the row in the low bits
 
 int haloRowsOf(const Config& c) {
   const bool walls = c.box.walls() || c.box.zBoundary == XBoundary::Walls;
@@ -30,9 +32,6 @@ void chunkRange(int k, std::size_t n, std::size_t& b, std::size_t& e) {
 void DistributedSlot::checkDecomposition(const Config& config, int ranks) {
   if (!config.solvent.exactSums)
     throw ConfigError("an MPI run needs solvent.exact_sums = true (its sums must not depend on the decomposition)");
-  if (config.colloids.enabled())
-    throw ConfigError("colloids.count: the spheres of a 3-D slot do not run over MPI ranks yet; set it to 0, or run "
-                      "without mpirun");
   if (ranks < 2) return;
   const SlabDecomposition slabs(config.box.ly, ranks);
   const int halo = haloRowsOf(config), need = std::max(2, halo);
@@ -78,6 +77,7 @@ DistributedSlot::DistributedSlot(const Config& config, double g, int)
   for (int iz = 0; iz < ncz_; ++iz)
     for (int ix = 0; ix < ncx_; ++ix)
       if (slot_.wallCut(ix, iz)) wallColumns_.emplace_back(ix, iz);
+  if (config.colloids.enabled()) md_ = std::make_unique<SphereDynamics>(slot_, params_, config.colloids, g);
 }
 
 int DistributedSlot::startOwner(double y) const {
@@ -98,6 +98,11 @@ void DistributedSlot::append(const double* f) {
 
 DistributedSlot::DistributedSlot(const Config& config, double g) : DistributedSlot(config, g, 0) {
   total_ = initialParticleCount3(slot_.box(), params_);
+  std::unique_ptr<SolventRelocation3> relocation;
+  if (md_) {  // as SlotSystem: the spheres, then the solvent moved out of their shells
+    spheres_ = insertSpheres(slot_, params_, config.colloids, seed_);
+    relocation = std::make_unique<SolventRelocation3>(slot_, seed_, spheres_, md_->solventRepulsion().reach());
+  }
   // The net momentum over every particle in id order, as one process sums it;
   // then the particles of this rank's rows, made again.
   double m[3] = {0.0, 0.0, 0.0}, r[3], v[3];
@@ -109,18 +114,39 @@ DistributedSlot::DistributedSlot(const Config& config, double g) : DistributedSl
   const bool clean = config.flow.initialFlow == InitialFlow::Poiseuille;
   const double nu = analyticNu3d(params_);
   for (std::size_t i = 0; i < total_; ++i) {
-    initialParticle3(slot_, params_, seed_, static_cast<std::uint32_t>(i), r, v);
+    const auto id = static_cast<std::uint32_t>(i);
+    initialParticle3(slot_, params_, seed_, id, r, v);
+    if (relocation) relocation->place(id, r[0], r[1], r[2]);
     if (startOwner(r[1]) != rank_) continue;
-    double f[kFields] = {r[0], r[1], r[2], v[0] - m[0] / n, v[1] - m[1] / n, v[2] - m[2] / n,
-                         static_cast<double>(i)};
+    double f[kFields] = {r[0], r[1], r[2], v[0] - m[0] / n, v[1] - m[1] / n, v[2] - m[2] / n, static_cast<double>(i)};
     if (clean) f[4] += SlotSystem::cleanFlowVelocity(slot_, f[0], f[2], g_, nu);  // SlotSystem::startOnCleanFlow's
     append(f);
   }
+  if (clean) SlotSystem::startSpheresOnCleanFlow(slot_, spheres_, g_, nu);
 }
 
-DistributedSlot::DistributedSlot(const Config& config, double g, const SolventParticles3* saved, std::uint64_t step)
+namespace {
+// Rank 0's spheres on every rank.
+void broadcastSpheres(Spheres& s) {
+  for (auto* a : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.fx, &s.fy, &s.fz, &s.mass, &s.radius})
+    mpi::broadcastArray(*a);
+  mpi::broadcastArray(s.state);
+  mpi::broadcastArray(s.id);
+  mpi::broadcastArray(s.attachStep);
+}
+}  // namespace
+
+DistributedSlot::DistributedSlot(const Config& config, double g, const SolventParticles3* saved,
+                                 const Spheres* spheres, std::uint64_t step)
     : DistributedSlot(config, g, 0) {
   step_ = step;
+  if (md_) {
+    if (rank_ == 0) spheres_ = *spheres;
+    broadcastSpheres(spheres_);
+    if (spheres_.size() != static_cast<std::size_t>(config.colloids.count))
+      throw ConfigError("the saved slot holds " + std::to_string(spheres_.size()) + " spheres, its config " +
+                        std::to_string(config.colloids.count));
+  }
   std::vector<double> all;
   std::vector<int> counts(static_cast<std::size_t>(size_), 0);
   if (rank_ == 0) {
@@ -149,7 +175,10 @@ DistributedSlot::DistributedSlot(const Config& config, double g, const SolventPa
 void DistributedSlot::step() {
   const GridShift3 s = slotGridShift(params_, seed_, step_);
   clock_.start();
+  if (md_) sphereMd();
+  clock_.lap(kSpheres);
   streamAndBin(s);
+  if (md_) sphereMdKeep(s);
   clock_.lap(kStreamBin);
   migrate();
   clock_.lap(kMigrate);
@@ -180,8 +209,8 @@ void DistributedSlot::streamAndBin(const GridShift3& s) {
     std::uint8_t flags[kBlock];
     for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
       const std::size_t len = std::min(kBlock, e - b0);
-      slot_.streamBlock(p_.x.data() + b0, p_.y.data() + b0, p_.z.data() + b0, p_.vx.data() + b0,
-                        p_.vy.data() + b0, p_.vz.data() + b0, len, dt, g, flags);
+      streamSlotBlock(slot_, p_.x.data() + b0, p_.y.data() + b0, p_.z.data() + b0, p_.vx.data() + b0,
+                      p_.vy.data() + b0, p_.vz.data() + b0, len, dt, g, flags);
       // The cells first (a loop without branches), then the sums in particle order.
       std::uint32_t* cell = p_.cell.data();
       for (std::size_t i = b0; i < b0 + len; ++i) {
@@ -191,13 +220,9 @@ void DistributedSlot::streamAndBin(const GridShift3& s) {
         // A leaver keeps its row, for migrate().
         cell[i] = mine ? static_cast<std::uint32_t>(bandCell(ix, iy, iz)) : kLeaving | static_cast<std::uint32_t>(iy);
       }
-      for (std::size_t i = b0; i < b0 + len; ++i) {
-        if (cell[i] & kLeaving) {
-          leaving.push_back(static_cast<std::uint32_t>(i));
-          continue;
-        }
-        addToSums<true>(sums[cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
-      }
+      for (std::size_t i = b0; i < b0 + len; ++i)
+        if (cell[i] & kLeaving) leaving.push_back(static_cast<std::uint32_t>(i));
+      binSlotBlock(true, sums, cell + b0, p_.vx.data() + b0, p_.vy.data() + b0, p_.vz.data() + b0, len);
     }
   }
 }
@@ -239,15 +264,72 @@ void DistributedSlot::migrate() {
   for (const std::vector<double>* in : {&fromLeft, &fromRight})
     for (std::size_t j = 0; j < in->size(); j += kFields) {
       append(&(*in)[j]);
-      const std::size_t i = p_.size() - 1;
-      int ix, iy, iz;
-      slot_.shiftedCell(p_.x[i], p_.y[i], p_.z[i], s, ix, iy, iz);
-      if (iy < rowBegin_ || iy >= rowEnd_)
-        throw std::logic_error("DistributedSlot: a particle arrived on rank " + std::to_string(rank_) +
-                               " for another rank's row " + std::to_string(iy));
-      p_.cell[i] = static_cast<std::uint32_t>(bandCell(ix, iy, iz));
-      addToSums<true>(sums_[0][p_.cell[i]], p_.vx[i], p_.vy[i], p_.vz[i]);
+      binArrived(p_.size() - 1, s);
     }
+}
+
+void DistributedSlot::binArrived(std::size_t i, const GridShift3& s) {
+  int ix, iy, iz;
+  slot_.shiftedCell(p_.x[i], p_.y[i], p_.z[i], s, ix, iy, iz);
+  if (iy < rowBegin_ || iy >= rowEnd_)
+    throw std::logic_error("DistributedSlot: a particle arrived on rank " + std::to_string(rank_) +
+                           " for another rank's row " + std::to_string(iy));
+  p_.cell[i] = static_cast<std::uint32_t>(bandCell(ix, iy, iz));
+  binSlotBlock(true, sums_[0].data(), &p_.cell[i], &p_.vx[i], &p_.vy[i], &p_.vz[i], 1);
+}
+
+void DistributedSlot::sphereMd() {
+  md_->beginInterval(spheres_);
+  md_->collectNear(p_, nearFlags_, nearIndex_);
+  std::vector<double> mine;
+  mine.reserve(nearIndex_.size() * kFields);
+  for (const std::uint32_t i : nearIndex_)
+    mine.insert(mine.end(), {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], static_cast<double>(id_[i])});
+  const std::vector<double> all = mpi::allGather(mine);
+  if (size_ > 1) {
+    messages_ += 1;
+    bytes_ += mine.size() * sizeof(double);
+  }
+  // In id order: the order one process (no sort) gives the MD.
+  const std::size_t n = all.size() / kFields;
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t j = 0; j < n; ++j) order[j] = static_cast<std::uint32_t>(j);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return all[a * kFields + 6] < all[b * kFields + 6]; });
+  mdNear_.resize(n);
+  mdIds_.resize(n);
+  mdOrder_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double* f = &all[order[j] * kFields];
+    mdNear_.x[j] = f[0], mdNear_.y[j] = f[1], mdNear_.z[j] = f[2];
+    mdNear_.vx[j] = f[3], mdNear_.vy[j] = f[4], mdNear_.vz[j] = f[5];
+    mdIds_[j] = static_cast<std::uint32_t>(f[6]);
+    mdOrder_[j] = static_cast<std::uint32_t>(j);
+  }
+  md_->integrate(spheres_, mdNear_, mdOrder_, static_cast<std::int64_t>(step_) * config_.colloids.mdSteps);
+  // This rank's near particles are replaced by the MD's copies (sphereMdKeep).
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (nearFlags_[i]) continue;
+    if (kept != i) {
+      for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz}) (*a)[kept] = (*a)[i];
+      id_[kept] = id_[i];
+    }
+    ++kept;
+  }
+  p_.resize(kept);
+  id_.resize(kept);
+}
+
+void DistributedSlot::sphereMdKeep(const GridShift3& s) {
+  for (std::size_t j = 0; j < mdNear_.size(); ++j) {
+    int ix, iy, iz;
+    slot_.shiftedCell(mdNear_.x[j], mdNear_.y[j], mdNear_.z[j], s, ix, iy, iz);
+    if (iy < rowBegin_ || iy >= rowEnd_) continue;  // another rank's
+    const double f[kFields] = {mdNear_.x[j],  mdNear_.y[j],  mdNear_.z[j], mdNear_.vx[j],
+                               mdNear_.vy[j], mdNear_.vz[j], static_cast<double>(mdIds_[j])};
+    append(f);
+    binArrived(p_.size() - 1, s);
+  }
 }
 
 void DistributedSlot::exchangeHalo() {
@@ -381,7 +463,8 @@ SolventIdBlock DistributedSlot::idBlock() const {
 int DistributedSlot::stopSignal() { return mpi::maxOverRanks(StopSignal::received()); }
 
 std::vector<std::pair<std::string, double>> DistributedSlot::phaseSeconds() const {
-  return {{"stream + bin (one pass)", clock_.seconds(kStreamBin)},
+  return {{"spheres (near solvent gathered, MD)", clock_.seconds(kSpheres)},
+          {"stream + bin (one pass)", clock_.seconds(kStreamBin)},
           {"migrate", clock_.seconds(kMigrate)},
           {"wall halo", clock_.seconds(kHalo)},
           {"cell rotations + thermostat + virtual particles", clock_.seconds(kCells)},

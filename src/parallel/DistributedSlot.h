@@ -33,10 +33,12 @@
 // written). The time series reduces four integers. The spheres are not
 // decomposed yet: an MPI run of the slot is solvent only.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "colloids/SphereDynamics.h"
 #include "colloids/Spheres.h"
 #include "core/PhaseClock.h"
 #include "parallel/SlabDecomposition.h"
@@ -51,14 +53,18 @@ class DistributedSlot : public SlotStepper {
  public:
   static constexpr int kChunks = 2;
 
-  /// A new run: every rank makes the initial particles of its rows
-  /// (initialParticle3 by id, the box's net momentum summed over every id in
-  /// id order, then the clean duct flow when flow.initial_profile =
-  /// "poiseuille"): the bits one process starts from. Collective only later.
+  /// A new run: every rank makes the spheres (insertSpheres) and the
+  /// initial particles of its rows (initialParticle3 by id, moved out of
+  /// the spheres by SolventRelocation3, the box's net momentum summed over
+  /// every id in id order, then the clean duct flow when
+  /// flow.initial_profile = "poiseuille"): the bits one process starts
+  /// from. Collective only later.
   DistributedSlot(const Config& config, double g);
   /// A continued run at `step`: rank 0's saved particles (in id order; null
-  /// on the other ranks) scattered over the ranks (collective).
-  DistributedSlot(const Config& config, double g, const SolventParticles3* saved, std::uint64_t step);
+  /// on the other ranks) scattered over the ranks, and its spheres
+  /// broadcast (collective).
+  DistributedSlot(const Config& config, double g, const SolventParticles3* saved, const Spheres* spheres,
+                  std::uint64_t step);
 
   /// Throws ConfigError when `config` cannot run over `ranks` ranks.
   static void checkDecomposition(const Config& config, int ranks);
@@ -70,13 +76,14 @@ class DistributedSlot : public SlotStepper {
   void sampleFields(SlotFieldAverager& a) const override { a.sample(slot_, p_, true); }
   void combineFields(SlotFieldAverager& a) override;
   std::string writeCheckpoint(const SlotFieldOutput& out, const NamedArrays& acc) override {
-    return out.collectiveCheckpoint(step_, idBlock(), acc);
+    return out.collectiveCheckpoint(step_, idBlock(), spheres_, acc);
   }
   /// The ranks' particles swapped so that rank r holds the r-th block of ids
   /// (MPI_Alltoallv): what a collective checkpoint writes.
   SolventIdBlock idBlock() const;
-  const Spheres& spheres() const override { return none_; }
-  bool hasSpheres() const override { return false; }
+  const Spheres& spheres() const override { return spheres_; }
+  bool hasSpheres() const override { return md_ != nullptr; }
+  const SphereDynamics* dynamics() const { return md_.get(); }
   bool writes() const override { return rank_ == 0; }
   int stopSignal() override;
 
@@ -105,6 +112,12 @@ class DistributedSlot : public SlotStepper {
   void append(const double* record);
   std::vector<double> sendTo(const std::vector<double>& out, int to, int from, int tag);
   void streamAndBin(const GridShift3& s);
+  /// The sphere MD of this step on every rank, on the near solvent of all
+  /// ranks; this rank's near particles leave p_ (sphereMdKeep adds back those it owns).
+  void sphereMd();
+  void sphereMdKeep(const GridShift3& s);
+  /// Bins particle i (appended, not streamed) into its cell of this step's grid; it must be this rank's.
+  void binArrived(std::size_t i, const GridShift3& s);
   void migrate();
   void exchangeHalo();
   void cellRotations();
@@ -136,9 +149,14 @@ class DistributedSlot : public SlotStepper {
   std::vector<SlotRotation> rot_;
   std::vector<std::uint32_t> leaving_[kChunks];
   std::vector<std::pair<int, int>> wallColumns_;  ///< (ix, iz) of the wall-cut columns
-  Spheres none_;
+  std::unique_ptr<SphereDynamics> md_;
+  Spheres spheres_;
+  std::vector<std::uint8_t> nearFlags_;
+  std::vector<std::uint32_t> nearIndex_, mdOrder_;
+  SolventParticles3 mdNear_;  ///< every rank's near solvent, in id order
+  std::vector<std::uint32_t> mdIds_;
   std::uint64_t migrated_ = 0, bytes_ = 0, messages_ = 0;
-  enum Phase : std::size_t { kStreamBin, kMigrate, kHalo, kCells, kRotate, kSort, kPhases };
+  enum Phase : std::size_t { kSpheres, kStreamBin, kMigrate, kHalo, kCells, kRotate, kSort, kPhases };
   PhaseClock clock_{kPhases};
 };
 

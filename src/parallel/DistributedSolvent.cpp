@@ -233,7 +233,7 @@ void DistributedSolvent::colloidMd(std::uint64_t step) {
   std::vector<double> mine;
   for (const auto& chunk : near_)
     for (const std::uint32_t i : chunk) pack(i, mine);
-  std::vector<double> all = allGather(mine);
+  std::vector<double> all = mpi::allGather(mine);
   const std::size_t m = all.size() / kFields;
   std::vector<std::size_t> order(m);
   for (std::size_t j = 0; j < m; ++j) order[j] = j;
@@ -266,24 +266,6 @@ std::vector<T> swap(const std::vector<T>& out, int to, int from, int tag, Exchan
 }
 }  // namespace
 #endif
-
-std::vector<double> DistributedSolvent::allGather(const std::vector<double>& mine) const {
-  if (size_ == 1) return mine;
-  std::vector<double> all;
-#ifdef CLOGSIM_HAVE_MPI
-  const int n = static_cast<int>(mine.size());
-  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(counts.size());
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  std::size_t total = 0;
-  for (std::size_t r = 0; r < counts.size(); ++r) {
-    offsets[r] = static_cast<int>(total);
-    total += static_cast<std::size_t>(counts[r]);
-  }
-  all.resize(total);
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-#endif
-  return all;
-}
 
 void DistributedSolvent::migrate(const GridShift& shift) {
   std::vector<std::uint32_t> leaving, removed;

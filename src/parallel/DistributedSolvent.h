@@ -140,7 +140,6 @@ class DistributedSolvent : public Stepper {
                                   const std::function<int(std::size_t)>& dest) const;
   void streamAndBin(const GridShift& shift);
   void colloidMd(std::uint64_t step);
-  std::vector<double> allGather(const std::vector<double>& mine) const;
   void migrate(const GridShift& shift);
   void exchangeWallHalo();
   void collide(std::uint64_t step);

@@ -181,6 +181,25 @@ std::string sendReceiveBytes(const void* out, std::size_t bytes, int to, int fro
   return std::string(static_cast<const char*>(out), bytes);
 }
 
+std::vector<double> allGather(const std::vector<double>& mine) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (started && size() > 1) {
+    const int n = static_cast<int>(mine.size());
+    std::vector<int> counts(static_cast<std::size_t>(size())), offsets(counts.size());
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+      offsets[r] = static_cast<int>(total);
+      total += static_cast<std::size_t>(counts[r]);
+    }
+    std::vector<double> all(total);
+    MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+    return all;
+  }
+#endif
+  return mine;
+}
+
 std::vector<double> allToAll(const std::vector<double>& out, const std::vector<int>& sendCounts) {
 #ifdef CLOGSIM_HAVE_MPI
   if (started && size() > 1) {

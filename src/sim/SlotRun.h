@@ -92,7 +92,8 @@ struct SlotFieldOutput {
       checkpoint;
   /// An MPI run's: every rank's block of ids written into one file together
   /// (the sums: rank 0's, empty on the others); returns its path. Collective.
-  std::function<std::string(std::uint64_t step, const SolventIdBlock&, const NamedArrays&)> collectiveCheckpoint;
+  std::function<std::string(std::uint64_t step, const SolventIdBlock&, const Spheres&, const NamedArrays&)>
+      collectiveCheckpoint;
 };
 /// What the 3-D run loop (runSlotLoop) steps and reads: one process's slot
 /// (its SlotSystem) or an MPI rank's slab of it (parallel/DistributedSlot.h).

@@ -31,7 +31,11 @@ void SlotSystem::startOnCleanFlow(double g, double nu) {
   const Slot& slot = srd_.slot();
   SolventParticles3& p = srd_.particles();
   for (std::size_t i = 0; i < p.size(); ++i) p.vy[i] += cleanFlowVelocity(slot, p.x[i], p.z[i], g, nu);
-  for (std::size_t i = 0; i < spheres_.size(); ++i) spheres_.vy[i] = slot.cleanVelocity(spheres_.x[i], spheres_.z[i], g, nu);
+  startSpheresOnCleanFlow(slot, spheres_, g, nu);
+}
+
+void SlotSystem::startSpheresOnCleanFlow(const Slot& slot, Spheres& s, double g, double nu) {
+  for (std::size_t i = 0; i < s.size(); ++i) s.vy[i] = cleanFlowVelocity(slot, s.x[i], s.z[i], g, nu);
 }
 
 double SlotSystem::cleanFlowVelocity(const Slot& slot, double x, double z, double g, double nu) {

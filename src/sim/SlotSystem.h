@@ -39,6 +39,8 @@ class SlotSystem {
   /// The v_y that startOnCleanFlow adds at (x, z) (compiled once, so that an
   /// MPI rank's start, parallel/DistributedSlot.h, adds the same bits).
   static double cleanFlowVelocity(const Slot& slot, double x, double z, double g, double nu);
+  /// The spheres' part of startOnCleanFlow: each at the clean flow's v_y at its centre.
+  static void startSpheresOnCleanFlow(const Slot& slot, Spheres& s, double g, double nu);
   /// Continues from a saved state after `step` collision steps (and `step * N_MD` MD steps).
   void restore(SolventParticles3 p, Spheres s, std::uint64_t step);
 

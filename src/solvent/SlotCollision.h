@@ -10,6 +10,12 @@
 //   * its centre-of-mass velocity u, the sign and axis of the rotation and,
 //     on thermostat steps, the Maxwell-Boltzmann scaling factor, all from
 //     random numbers keyed by (seed, step, global cell id).
+// Compiled once: the rule, the streaming and the binning (binSlotBlock,
+// streamSlotBlock) are out-of-line functions that the one-process solver and
+// the MPI ranks both call. Had each inlined its own copy, the compiler would
+// be free to fuse a * b + c differently in each (it did: other bits in the
+// two places, seen 2026-12-24), and the ranks would not reproduce one process.
+//
 // Exact sums (solvent.exact_sums): every velocity and v^2 is rounded to a
 // multiple of 2^-32 a0/t0 before it is added (exactValue). Sums of such
 // doubles below 2^21 in size are exact, so a cell's sums do not depend on
@@ -20,9 +26,7 @@
 #include "core/Random.h"
 #include "geometry/Slot.h"
 #include "solvent/SolventParams.h"
-#include "solvent/Rotation3.h"
 #include "solvent/SrdCollision.h"
-#include "solvent/WallFiller.h"
 
 namespace clogsim {
 
@@ -40,23 +44,17 @@ inline double exactValue(double v) {
   return static_cast<double>(SrdCollision::fastFixed(v)) * (1.0 / SrdCollision::kFixedUnit);
 }
 
-/// Adds one particle's velocity to a cell's sums, rounded when `Exact`.
-template <bool Exact>
-inline void addToSums(SlotCellSums& a, double vx, double vy, double vz) {
-  const double v2 = vx * vx + vy * vy + vz * vz;
-  a.n += 1.0;
-  if constexpr (Exact) {
-    a.px += exactValue(vx);
-    a.py += exactValue(vy);
-    a.pz += exactValue(vz);
-    a.v2 += exactValue(v2);
-  } else {
-    a.px += vx;
-    a.py += vy;
-    a.pz += vz;
-    a.v2 += v2;
-  }
-}
+/// Slot::streamBlock, compiled once.
+void streamSlotBlock(const Slot& slot, double* x, double* y, double* z, double* vx, double* vy, double* vz,
+                     std::size_t n, double dt, double g, std::uint8_t* scratch);
+
+/// Marks a cell index that binSlotBlock skips (a particle bound elsewhere).
+inline constexpr std::uint32_t kSkipCell = 1u << 31;
+
+/// Adds particles [0, n) to sums[cell[i]] (count, velocity, v^2), each
+/// rounded when `exact`; a cell with kSkipCell set is skipped.
+void binSlotBlock(bool exact, SlotCellSums* sums, const std::uint32_t* cell, const double* vx, const double* vy,
+                  const double* vz, std::size_t n);
 
 /// A cell's rotation: v' = u + a w + b (q x w) + q (q . w), w = v - u
 /// (Rodrigues' formula with q = n sqrt(s (1 - cos alpha)), a = s cos alpha,
@@ -90,6 +88,7 @@ class SlotCellRule {
   /// the reference rows' summed (n, px, py, pz) when needsReference (else ignored).
   SlotRotation rotation(const SlotCellSums& t, const SlotCellSums& ref, int ix, int iy, int iz) const;
 
+
  private:
   Slot slot_;
   SolventParams params_;
@@ -98,35 +97,5 @@ class SlotCellRule {
   double cosA_, sinA_;
   bool thermostat_ = false;
 };
-
-// Inline: the one-process solver and the ranks inline it into their cell loops.
-inline SlotRotation SlotCellRule::rotation(const SlotCellSums& t, const SlotCellSums& refSums, int ix, int iy,
-                                    int iz) const {
-  const auto c = static_cast<std::uint32_t>(slot_.cellIndex(ix, iy, iz));
-  const double m = params_.mass, kT = params_.kT, M = params_.density;
-  VirtualFill3 v;
-  if (params_.virtualWallParticles && slot_.wallCut(ix, iz) && t.n > 0.0) {
-    const bool mirror = params_.wallFill == WallFill::Mirror;
-    WallReference3 ref;
-    if (mirror && refSums.n > 0.0)
-      ref = {refSums.px / refSums.n, refSums.py / refSums.n, refSums.pz / refSums.n, refSums.n};
-    Rng wallRng(seed_, RngStream::WallFill, step_, c);
-    v = fillWallCell3(t.n, M, m, kT, wallRng, mirror ? &ref : nullptr);
-  }
-  const double mass = t.n + v.count > 0.0 ? (t.n + v.count) * m : m;
-  const double ux = (t.px * m + v.px) / mass, uy = (t.py * m + v.py) / mass, uz = (t.pz * m + v.pz) / mass;
-  const auto words = Rng::block(Rng::counter(RngStream::Collision, step_, c, 0), key_);
-  const double sign = (words.v[0] & 1u) ? 1.0 : -1.0;
-  const Vec3 axis = uniformAxis(Rng::unitOpen(words.v[1]), Rng::unitOpen(words.v[2]));
-  double scale = 1.0;
-  if (thermostat_ && t.n > 1.0) {
-    Rng rng(seed_, RngStream::Collision, step_, c, 1);
-    const double e = 0.5 * m * (t.v2 - 2.0 * (ux * t.px + uy * t.py + uz * t.pz) + t.n * (ux * ux + uy * uy + uz * uz));
-    const double shape = 1.5 * (v.count > 0.0 ? t.n * (1.0 - 1.0 / (t.n + v.count)) : t.n - 1.0);
-    if (e > 0.0) scale = std::sqrt(kT * rng.gamma(shape) / e);
-  }
-  const double d = std::sqrt(scale * (1.0 - cosA_));
-  return {ux, uy, uz, d * axis.x, d * axis.y, d * axis.z, scale * cosA_, d > 0.0 ? sign * scale * sinA_ / d : 0.0};
-}
 
 }  // namespace clogsim

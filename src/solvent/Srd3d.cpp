@@ -143,26 +143,16 @@ void Srd3dSolvent::streamAndBin(const GridShift3& s, const std::uint8_t* held) {
             const double v[6] = {x[i], y[i], z[i], vx[i], vy[i], vz[i]};
             std::copy(v, v + 6, keptState[kept++]);
           }
-      slot_.streamBlock(x + b0, y + b0, z + b0, vx + b0, vy + b0, vz + b0, len, dt, g, flags);
+      streamSlotBlock(slot_, x + b0, y + b0, z + b0, vx + b0, vy + b0, vz + b0, len, dt, g, flags);
       for (std::size_t q = 0; q < kept; ++q) {
         const std::uint32_t i = keptAt[q];
         const double* v = keptState[q];
         x[i] = v[0], y[i] = v[1], z[i] = v[2], vx[i] = v[3], vy[i] = v[4], vz[i] = v[5];
       }
       for (std::size_t i = b0; i < b0 + len; ++i) cell[i] = slot_.cellOf(x[i], y[i], z[i], s);
-      if (params_.exactSums)
-        binBlock<true>(b0, len, sums);
-      else
-        binBlock<false>(b0, len, sums);
+      binSlotBlock(params_.exactSums, sums, cell + b0, vx + b0, vy + b0, vz + b0, len);
     }
   }
-}
-
-template <bool Exact>
-void Srd3dSolvent::binBlock(std::size_t b0, std::size_t len, Sums* sums) {
-  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data();
-  const std::uint32_t* cell = p_.cell.data();
-  for (std::size_t i = b0; i < b0 + len; ++i) addToSums<Exact>(sums[cell[i]], vx[i], vy[i], vz[i]);
 }
 
 Srd3dSolvent::Rotation Srd3dSolvent::cellRotation(int ix, int iy, int iz) const {

@@ -109,8 +109,6 @@ class Srd3dSolvent {
  private:
   using Sums = SlotCellSums;
   using Rotation = SlotRotation;
-  template <bool Exact>
-  void binBlock(std::size_t b0, std::size_t len, Sums* sums);
   void streamAndBin(const GridShift3& s, const std::uint8_t* held);
   void oneStep(const std::uint8_t* held);
   void computeRotations();

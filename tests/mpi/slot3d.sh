@@ -7,11 +7,14 @@
 #      included; ParaView reads the one process's and the 2 ranks' fields as
 #      the same grids with the same values; a periodic box, a run started on
 #      the clean duct flow with the rest fill likewise;
-#   2. a 2-rank run continued on 3 ranks equals the straight run;
+#      the slot with spheres on sticky walls (replicated MD) likewise, its
+#      spheres' series too;
+#   2. a 2-rank run continued on 3 ranks equals the straight run, with and
+#      without spheres;
 #   3. SIGTERM to mpirun stops every rank with a checkpoint that continues
 #      the run exactly;
-#   4. bad input (spheres over MPI, slabs too thin for the mirror rows):
-#      one line, a non-zero exit, nothing written.
+#   4. bad input (spheres that cannot fit, slabs too thin for the mirror
+#      rows): one line, a non-zero exit, nothing written.
 # Usage: tests/mpi/slot3d.sh CLOGSIM MPIRUN WORKDIR PVPYTHON
 set -euo pipefail
 [ $# = 4 ] || { echo "usage: $0 CLOGSIM MPIRUN WORKDIR PVPYTHON" >&2; exit 2; }
@@ -65,6 +68,13 @@ on_ranks p "1 3" "${base[@]}" --set box.x_boundary='"periodic"' --set box.z_boun
 on_ranks f "2 4" "${base[@]}" --set box.ly=32 --set flow.initial_profile='"poiseuille"' \
   --set solvent.wall_fill='"rest"' --set solvent.thermostat='"none"'
 
+spheres=(-q -c "$here/../../pipelines/slot3d/slot.toml" --set box.ly=40 --set colloids.count=10 --set run.steps=200
+         --set output.vtk_interval=50 --set output.checkpoint_interval=100)
+on_ranks c "1 2 3" "${spheres[@]}"
+"$pvpython" "$compare_runs" cs c2 > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other spheres or fields"; }
+tail -1 compare.out
+awk -F, '$1 == 200 && $9 > 0 { found = 1 } END { exit !found }' c2/timeseries.csv || fail "no sphere deposited in the sphere run"
+
 echo "== 2. restart on another number of ranks"
 timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set run.steps=130 -o half
 timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart half --set run.steps=200
@@ -74,13 +84,19 @@ echo "2 ranks to step 130, then 3 ranks to 200: $d"
 cmp -s w1/fields/fields_000000000200.vti half/fields/fields_000000000200.vti ||
   fail "the continued run's last field file differs (its sums crossed the restart)"
 
+timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${spheres[@]}" --set run.steps=130 -o chalf
+timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart chalf --set run.steps=200
+d=$(digest chalf/$end)
+echo "spheres, 2 ranks to step 130, then 3 ranks to 200: $d"
+[ "$d" = "$(digest c1/$end)" ] || fail "the continued sphere run ends in $d, the straight run in $(digest c1/$end)"
+
 echo "== 3. SIGTERM to mpirun"
 long=(-q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.body_force=0.002 --set run.steps=100000000
       --set output.checkpoint_interval=1000000)
 sigterm_continues "${long[@]}"
 
 echo "== 4. bad input: one line, a non-zero exit, nothing written"
-for bad in "--set colloids.count=4" "--set box.ly=12"; do
+for bad in "--set colloids.count=3000" "--set box.ly=12"; do
   rc=0
   timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)
