@@ -4,6 +4,7 @@
 // (SlabDecomposition.h): rank r owns rows [r Ly / P, (r + 1) Ly / P) of the
 // SHIFTED collision grid, every column x and layer z of them, so each
 // collision cell is summed whole on one rank. A step, on every rank:
+//   0. with spheres, their MD on the near solvent of every rank (below);
 //   1. stream its particles (bounce-back at the x and z walls, body force),
 //      as one process does, and bin those whose shifted cell it owns into
 //      exact cell sums (SlotCollision.h) in the same pass;
@@ -30,8 +31,17 @@
 // through rank 0, O(whole slot): a restart (rank 0 reads the file and
 // scatters it), and the VTK fields (each rank samples its particles into
 // whole-grid sums, reduced onto rank 0 when a file or a checkpoint is
-// written). The time series reduces four integers. The spheres are not
-// decomposed yet: an MPI run of the slot is solvent only.
+// written). The time series reduces four integers.
+//
+// Spheres are replicated, as the 2-D discs are: every rank holds every
+// sphere and runs the same MD (SphereDynamics). At the start of each step
+// the solvent near the spheres is gathered from every rank onto every rank
+// in id order (MPI_Allgatherv), so the MD sees the particles in the order
+// one process (exact sums, no sort) has them; after the MD each rank keeps
+// the near particles whose collision cell it owns and bins them where the
+// MD left them (they do not stream). The limit: the MD is serial and the
+// near solvent crosses the network every step, fine for the default slot's
+// 150 spheres, not for thousands.
 #include <cstdint>
 #include <memory>
 #include <string>
