@@ -12,7 +12,8 @@
 #   2. a 2-rank run continued on 3 ranks equals the straight run, with and
 #      without spheres;
 #   3. SIGTERM to mpirun stops every rank with a checkpoint that continues
-#      the run exactly;
+#      the run exactly; a full disk under a checkpoint or a field file ends
+#      the job with one full-disk line and exit 3, the last checkpoint whole;
 #   4. bad input (spheres that cannot fit, slabs too thin for the mirror
 #      rows): one line, a non-zero exit, nothing written.
 # Usage: tests/mpi/slot3d.sh CLOGSIM MPIRUN WORKDIR PVPYTHON
@@ -94,6 +95,35 @@ echo "== 3. SIGTERM to mpirun"
 long=(-q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.body_force=0.002 --set run.steps=100000000
       --set output.checkpoint_interval=1000000)
 sigterm_continues "${long[@]}"
+
+echo "== 3b. a full disk under the ranks' checkpoint, and under rank 0's field file"
+# A 1 MB tmpfs (root only; skipped with a note where it cannot be mounted):
+# the second checkpoint (550 kB each at M = 10) does not fit. The job ends
+# with the full-disk message and exit 3, and the first checkpoint stays whole.
+mkdir -p full
+if mount -t tmpfs -o size=1M tmpfs full 2>/dev/null; then
+  trap 'umount "$work/full" 2>/dev/null || true' EXIT
+  rc=0
+  timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set solvent.density=10 --set output.vtk_interval=0 \
+    --set output.checkpoint_interval=50 -o full/run 2> full.err || rc=$?
+  grep -q "No space left on device (the disk is full" full.err && [ "$rc" = 3 ] &&
+    [ "$(grep -c 'clogsim: error' full.err)" = 1 ] ||
+    { cat full.err >&2; fail "a full disk: exit $rc, not one full-disk line"; }
+  "$clogsim" inspect full/run > full.inspect || { cat full.inspect >&2; fail "the checkpoint before the full disk is damaged"; }
+  echo "full disk: exit 3 with the message; the checkpoint of step $(sed -n 's/^step: //p' full.inspect) is whole"
+  umount full
+  mount -t tmpfs -o size=64k tmpfs full
+  rc=0
+  timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set output.vtk_interval=10 \
+    --set output.field_sample_interval=10 --set output.checkpoint_interval=0 -o full/run 2> full.err || rc=$?
+  grep -q "vti': No space left on device (the disk is full" full.err && [ "$rc" = 3 ] &&
+    [ "$(grep -c 'clogsim: error' full.err)" = 1 ] ||
+    { cat full.err >&2; fail "a full disk under the field files: exit $rc, not one full-disk line"; }
+  echo "full disk under the field files: exit 3, $(grep 'clogsim: error' full.err | cut -c1-90)..."
+  umount full
+else
+  echo "full disk: not checked (tmpfs cannot be mounted here)"
+fi
 
 echo "== 4. bad input: one line, a non-zero exit, nothing written"
 for bad in "--set colloids.count=3000" "--set box.ly=12"; do
