@@ -173,6 +173,7 @@ DistributedSlot::DistributedSlot(const Config& config, double g, const SolventPa
 }
 
 void DistributedSlot::step() {
+  mpi::injectedFailure(step_);
   const GridShift3 s = slotGridShift(params_, seed_, step_);
   clock_.start();
   if (md_) sphereMd();

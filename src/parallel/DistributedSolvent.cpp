@@ -433,22 +433,8 @@ void DistributedSolvent::gather(State& s) {
 #endif
 }
 
-namespace {
-// CLOGSIM_FAIL_AT=R:S makes rank R throw before step S: how the tests check
-// that an error on one rank stops the whole job with its message.
-void injectedFailure(int rank, std::uint64_t step) {
-  static const char* spec = std::getenv("CLOGSIM_FAIL_AT");
-  if (!spec) return;
-  int r = -1;
-  unsigned long long s = 0;
-  if (std::sscanf(spec, "%d:%llu", &r, &s) == 2 && r == rank && s == step)
-    throw std::runtime_error("failure injected by CLOGSIM_FAIL_AT=" + std::string(spec) + " at step " +
-                             std::to_string(step));
-}
-}  // namespace
-
 void DistributedSolvent::step(State& s) {
-  injectedFailure(rank_, s.step);
+  mpi::injectedFailure(s.step);
   const GridShift shift = gridShiftOf(config_, s.step);
   clock_.start();
   streamAndBin(shift);

@@ -3,7 +3,9 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <thread>
 
 #include "core/Errors.h"
@@ -305,6 +307,16 @@ bool reporter() { return reporterNow || rank() == 0; }
 
 void setRunning(bool r) { runningNow = r; }
 bool running() { return runningNow; }
+
+void injectedFailure(std::uint64_t step) {
+  static const char* spec = std::getenv("CLOGSIM_FAIL_AT");
+  if (!spec) return;
+  int r = -1;
+  unsigned long long s = 0;
+  if (std::sscanf(spec, "%d:%llu", &r, &s) == 2 && r == rank() && s == step)
+    throw std::runtime_error("failure injected by CLOGSIM_FAIL_AT=" + std::string(spec) + " at step " +
+                             std::to_string(step));
+}
 
 std::string where() {
   if (!started) return "";

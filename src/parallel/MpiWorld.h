@@ -111,6 +111,11 @@ std::pair<long long, long long> peakMemory();
 void setReporter(bool reporter);
 bool reporter();
 
+/// CLOGSIM_FAIL_AT=R:S makes rank R throw std::runtime_error before step S:
+/// how the tests check that an error on one rank stops the whole job with
+/// its message. Called by the ranks' steppers at the start of each step.
+void injectedFailure(std::uint64_t step);
+
 /// "rank 2 of 4" under MPI, "" otherwise.
 std::string where();
 
