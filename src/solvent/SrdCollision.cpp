@@ -31,7 +31,6 @@ void SrdCollision::keepRows(int rowBegin, int rowEnd, int halo) {
   firstRow_ = rowBegin - halo;  // each slab has at least halo rows, so the slab's rows do not wrap
   base_ = static_cast<std::ptrdiff_t>(firstRow_) * cells_.columns();
   for (auto& s : slots_) s.assign(keptCells(), Slot{{0, 0, 0, 0}});
-  for (auto& s : exactSlots_) s.assign(exact_ ? keptCells() : 0, ExactSums{{0, 0, 0, 0}});
 }
 
 void SrdCollision::computeWallReferences(int rowBegin, int rowEnd) {
@@ -45,13 +44,6 @@ void SrdCollision::computeWallReferences(int rowBegin, int rowEnd) {
         if (d == 0) continue;  // not the cell itself: no feedback on its own particles
         const int r = ((row + d) % rows + rows) % rows;
         const std::size_t s = storedRow(r) * ncx + column;  // where cell (r, column) is kept
-        if (exact_) {
-          const Slot t = cellTotals(s);
-          n += t.w[kN];
-          px += t.w[kPx];
-          py += t.w[kPy];
-          continue;
-        }
         for (const auto& chunk : slots_) {
           n += chunk[s].w[kN];
           px += chunk[s].w[kPx];
@@ -61,12 +53,6 @@ void SrdCollision::computeWallReferences(int rowBegin, int rowEnd) {
       wallRef_[2 * row + wall] = n > 0 ? WallReference{px / n, py / n, n} : WallReference{};
     }
   }
-}
-
-SrdCollision::Slot SrdCollision::cellTotals(std::size_t s) const {
-  const ExactSums t = storedSums(s);
-  return Slot{{static_cast<double>(t.w[kN]), static_cast<double>(t.w[kPx]) / kFixedUnit,
-               static_cast<double>(t.w[kPy]) / kFixedUnit, static_cast<double>(t.w[kV2]) / kFixedUnit}};
 }
 
 void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step, int rowBegin, int rowEnd) {
@@ -104,16 +90,7 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step, int 
     alignas(64) std::uint32_t words[kWords][kTile];
     alignas(64) double n[kTile], px[kTile], py[kTile], v2[kTile];
     alignas(64) double vn[kTile], vpx[kTile], vpy[kTile];  // virtual particles: count, momentum
-    for (int j = 0; j < len && exact_; ++j) {  // exact sums: read back, and zeroed for the next step
-      const Slot t = cellTotals(static_cast<std::size_t>(s0 + j));
-      for (auto& chunk : exactSlots_) chunk[static_cast<std::size_t>(s0 + j)] = ExactSums{{0, 0, 0, 0}};
-      n[j] = t.w[kN];
-      px[j] = t.w[kPx];
-      py[j] = t.w[kPy];
-      v2[j] = t.w[kV2];
-      vn[j] = vpx[j] = vpy[j] = 0.0;
-    }
-    for (int j = 0; j < len && !exact_; ++j) {
+    for (int j = 0; j < len; ++j) {  // exact sums too: their doubles add up exactly in any order
       Slot t = slots_[0][s0 + j];
       for (int k = 1; k < kChunks; ++k) {
         Slot& o = slots_[k][s0 + j];

@@ -17,20 +17,22 @@
 // on any number of threads.
 //
 // Exact sums (SolventParams::exactSums): each velocity, and v^2, is rounded
-// to a 64-bit integer in units of 2^-32 before it is added, so a cell's sums
+// to a multiple of 2^-32 (its fixed point, a 64-bit integer) before it is
+// added; a double holds every such sum below 2^21 exactly, so a cell's sums
 // are exact and the same in any order of its particles, on any thread or MPI
-// rank; the rotation then reads them back as doubles. The rounding is below
-// 1e-9 a0/t0 per particle, and only the sums see it (each particle keeps its
-// own velocity).
+// rank (the same numbers as 64-bit integer sums would give, which is how
+// they were kept until 2026-12-24, in a second array per cell: the doubles
+// cost less). The rounding is below 1e-9 a0/t0 per particle, and only the
+// sums see it (each particle keeps its own velocity).
 //
-// Memory: a cell holds kChunks slots of four doubles (and as many of four
-// 64-bit integers with exact sums). Chunk 0's slot holds
+// Memory: a cell holds kChunks slots of four doubles. Chunk 0's slot holds
 // the cell's sums while particles are binned and its rotation from
 // computeRotations() until endCollision() zeroes it, so the rotations need
 // no array of their own (32 bytes per cell less: 6.5 per particle at 5 per
 // cell).
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -82,11 +84,11 @@ class SrdCollision {
     const std::uint32_t c = cells_.cellOf(p.x[i], p.y[i], s);
     p.cell[i] = c;
     const double vx = p.vx[i], vy = p.vy[i];
+    Slot& a = slots_[k][at(c)];
     if (exact_) {
-      addExact(exactSlots_[k][at(c)], vx, vy);
+      addExact(a, vx, vy);
       return;
     }
-    Slot& a = slots_[k][at(c)];
     a.w[kN] += 1.0;
     a.w[kPx] += vx;
     a.w[kPy] += vy;
@@ -117,8 +119,8 @@ class SrdCollision {
     const double* vys = p.vy.data();
     if (exact_) {
       // The fixed-point values in sub-blocks, in a loop the compiler
-      // vectorises, then the integer sums in particle order.
-      ExactSums* exact = exactSlots_[k].data();
+      // vectorises, then the (exact) sums in particle order.
+      Slot* exact = slots_[k].data();
       const std::ptrdiff_t base = base_;
       constexpr std::size_t kSub = 256;
       alignas(64) std::int64_t fx[kSub], fy[kSub], f2[kSub];
@@ -139,11 +141,11 @@ class SrdCollision {
             addExact(exact[cell[i] - base], vxs[i], vys[i]);
             continue;
           }
-          ExactSums& a = exact[cell[i] - base];
-          a.w[kN] += 1;
-          a.w[kPx] += fx[j];
-          a.w[kPy] += fy[j];
-          a.w[kV2] += f2[j];
+          Slot& a = exact[cell[i] - base];
+          a.w[kN] += 1.0;
+          a.w[kPx] += fromFixed(fx[j]);
+          a.w[kPy] += fromFixed(fy[j]);
+          a.w[kV2] += fromFixed(f2[j]);
         }
       }
       return;
@@ -184,16 +186,21 @@ class SrdCollision {
 
   // ---- exact sums (an MPI rank's halo of wall cells) ---------------------------
   bool exact() const { return exact_; }
-  /// Cell c's exact sums over every chunk (after binning).
+  /// Cell c's exact sums over every chunk (after binning), in fixed point.
   ExactSums exactSums(std::size_t c) const {
-    return storedSums(wrapped(c));
+    const std::size_t s = wrapped(c);
+    ExactSums t{{0, 0, 0, 0}};
+    for (const auto& chunk : slots_)
+      for (int w = 0; w < 4; ++w) t.w[w] += std::llrint(chunk[s].w[w] * (w == kN ? 1.0 : kFixedUnit));
+    return t;
   }
   /// Sets cell c's sums (a cell this rank does not collide: another rank's,
   /// read by the mirror wall fill); clear them with setExactSums(c, {}).
   void setExactSums(std::size_t c, const ExactSums& sums) {
     const std::size_t s = wrapped(c);
-    for (auto& chunk : exactSlots_) chunk[s] = ExactSums{{0, 0, 0, 0}};
-    exactSlots_[0][s] = sums;
+    for (auto& chunk : slots_) chunk[s] = Slot{{0, 0, 0, 0}};
+    slots_[0][s] = Slot{{static_cast<double>(sums.w[kN]), fromFixed(sums.w[kPx]), fromFixed(sums.w[kPy]),
+                         fromFixed(sums.w[kV2])}};
   }
 
   /// Wall time spent on the virtual wall particles (the mirror references
@@ -204,9 +211,7 @@ class SrdCollision {
 
   /// Bytes held per cell.
   static constexpr std::size_t bytesPerCell() { return kChunks * sizeof(Slot); }
-  std::size_t bytes() const {
-    return keptCells() * (bytesPerCell() + (exact_ ? kChunks * sizeof(ExactSums) : 0));
-  }
+  std::size_t bytes() const { return keptCells() * bytesPerCell(); }
 
  private:
   // One chunk's slot of a cell. While binning: the sums over the chunk's
@@ -244,25 +249,16 @@ class SrdCollision {
   }
   std::vector<Slot> slots_[kChunks];
   bool exact_ = false;
-  std::vector<ExactSums> exactSlots_[kChunks];  // exact sums while binning (empty without)
-  static void addExact(ExactSums& a, double vx, double vy) {
+  /// A fixed-point value as the double it is exactly (|f| < 2^53).
+  static double fromFixed(std::int64_t f) { return static_cast<double>(f) * (1.0 / kFixedUnit); }
+  static void addExact(Slot& a, double vx, double vy) {
     const double v2 = vx * vx + vy * vy;
     const bool fast = v2 < kFastV2;
-    a.w[kN] += 1;
-    a.w[kPx] += fast ? fastFixed(vx) : toFixed(vx);
-    a.w[kPy] += fast ? fastFixed(vy) : toFixed(vy);
-    a.w[kV2] += fast ? fastFixed(v2) : toFixed(v2);
+    a.w[kN] += 1.0;
+    a.w[kPx] += fromFixed(fast ? fastFixed(vx) : toFixed(vx));
+    a.w[kPy] += fromFixed(fast ? fastFixed(vy) : toFixed(vy));
+    a.w[kV2] += fromFixed(fast ? fastFixed(v2) : toFixed(v2));
   }
-  /// The exact sums over the chunks of the cell stored at s.
-  ExactSums storedSums(std::size_t s) const {
-    ExactSums t{{0, 0, 0, 0}};
-    for (const auto& chunk : exactSlots_)
-      for (int w = 0; w < 4; ++w) t.w[w] += chunk[s].w[w];
-    return t;
-  }
-  /// The totals over the chunks of the cell stored at s, as doubles (count,
-  /// momentum / m, sum of v^2).
-  Slot cellTotals(std::size_t s) const;
   // Mirror wall fill: reference fluid of the wall cells of each row, index
   // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
   void computeWallReferences(int rowBegin, int rowEnd);
