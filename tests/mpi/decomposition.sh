@@ -173,23 +173,7 @@ long=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.bo
 sigterm_continues "${long[@]}"
 
 echo "== 3b. SIGKILL of one rank"
-"${mpi[@]}" -np 2 "$clogsim" run "${long[@]}" --set output.checkpoint_interval=200 -o killed 2> killed.err &
-pid=$!
-for _ in $(seq 1 100); do compgen -G "killed/checkpoints/checkpoint_*.h5" >/dev/null && break; sleep 0.1; done
-sleep 0.3  # a few more checkpoints: one may be being written when the rank dies
-victim=$(pgrep -f "clogsim run .* -o killed" | tail -1)
-[ -n "$victim" ] || fail "no rank to kill"
-kill -KILL "$victim"
-rc=0; timeout 60 tail --pid=$pid -f /dev/null || fail "mpirun still runs 60 s after a rank was killed"
-wait $pid || rc=$?
-[ "$rc" != 0 ] || fail "mpirun exited 0 after a rank was killed"
-"$clogsim" inspect killed > killed.inspect || { cat killed.inspect >&2; fail "the last checkpoint does not pass inspect"; }
-last=$((10#$(sed -n 's/^step: //p' killed.inspect)))
-echo "rank $victim killed; newest whole checkpoint at step $last"
-timeout 120 "${mpi[@]}" -np 2 "$clogsim" run -q --restart killed --set run.steps=$((last + 30))
-"$clogsim" run "${long[@]}" --set run.steps=$((last + 30)) "${exact[@]}" \
-  --set output.checkpoint_interval=0 -o straight2
-[ "$(digest killed)" = "$(digest straight2)" ] || fail "the run continued after SIGKILL differs from a straight one"
+sigkill_restarts "${long[@]}"
 
 echo "== 3c. an error on one rank"
 rc=0

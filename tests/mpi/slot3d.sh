@@ -12,7 +12,8 @@
 #   2. a 2-rank run continued on 3 ranks equals the straight run, with and
 #      without spheres;
 #   3. SIGTERM to mpirun stops every rank with a checkpoint that continues
-#      the run exactly; an error on one rank ends the job with its message
+#      the run exactly; SIGKILL of one rank leaves the last checkpoint whole
+#      and the run restartable; an error on one rank ends the job with its message
 #      (no hang); a full disk under a checkpoint or a field file ends
 #      the job with one full-disk line and exit 3, the last checkpoint whole;
 #   4. bad input (spheres that cannot fit, slabs too thin for the mirror
@@ -97,7 +98,10 @@ long=(-q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.body_force=
       --set output.checkpoint_interval=1000000)
 sigterm_continues "${long[@]}"
 
-echo "== 3a. an error on one rank"
+echo "== 3a. SIGKILL of one rank"
+sigkill_restarts "${long[@]}"
+
+echo "== 3b. an error on one rank"
 rc=0
 CLOGSIM_FAIL_AT=1:40 timeout 60 "${mpi[@]}" -x CLOGSIM_FAIL_AT -np 3 "$clogsim" run "${base[@]}" -o failing \
   2> failing.err || rc=$?
@@ -106,7 +110,7 @@ grep -q "clogsim: error (rank 1 of 3): failure injected by CLOGSIM_FAIL_AT=1:40 
   { cat failing.err >&2; fail "the error's message is missing"; }
 echo "rank 1 failed at step 40: job ended with exit $rc and the message"
 
-echo "== 3b. a full disk under the ranks' checkpoint, and under rank 0's field file"
+echo "== 3c. a full disk under the ranks' checkpoint, and under rank 0's field file"
 # A 1 MB tmpfs (root only; skipped with a note where it cannot be mounted):
 # the second checkpoint (550 kB each at M = 10) does not fit. The job ends
 # with the full-disk message and exit 3, and the first checkpoint stays whole.
