@@ -2,12 +2,16 @@
 # An MPI run of clogsim under Slurm: one rank per slab of the capillary, a
 # few OpenMP threads per rank. Submit from the repository's top folder:
 #   sbatch pipelines/cluster/clogsim.slurm capillary.toml
-# (any 2-D config without colloids; see README "Past one machine: MPI").
+# (a 2-D capillary or a 3-D slot such as pipelines/slot3d/experiment.toml,
+# with or without colloids; see README "Past one machine: MPI").
 #
 # Ranks x threads: the solvent is memory-bound, so a rank per NUMA domain
 # (or per 4-8 cores) with that many threads is the usual best; each rank
 # needs a slab of at least 2 rows (4 with walls and the mirror fill), so
-# box.ly / ranks >= 4. Keep the threads as --cpus-per-task.
+# box.ly / ranks >= 4; a 3-D slot with the mirror fill also needs 8 rows
+# outside each slab. Colloids are replicated on every rank (their MD is
+# serial): with many of them, fewer ranks with more threads.
+# Keep the threads as --cpus-per-task.
 #SBATCH --job-name=clogsim
 #SBATCH --nodes=2
 #SBATCH --ntasks-per-node=8
