@@ -152,16 +152,19 @@ DistributedSlot::DistributedSlot(const Config& config, double g, const SolventPa
   if (rank_ == 0) {
     if (!saved) throw std::logic_error("DistributedSlot: rank 0 needs the saved particles");
     total_ = saved->size();
-    std::vector<std::vector<double>> to(static_cast<std::size_t>(size_));
-    for (std::size_t i = 0; i < saved->size(); ++i) {
-      const double f[kFields] = {saved->x[i],  saved->y[i],  saved->z[i], saved->vx[i],
-                                 saved->vy[i], saved->vz[i], static_cast<double>(i)};
-      auto& out = to[static_cast<std::size_t>(startOwner(f[1]))];
-      out.insert(out.end(), f, f + kFields);
+    // Laid out by owner in one array (a count, then a fill): one copy of
+    // the solvent besides the saved one, at rank 0's peak.
+    std::vector<std::size_t> at(static_cast<std::size_t>(size_) + 1, 0);
+    for (std::size_t i = 0; i < saved->size(); ++i) ++at[static_cast<std::size_t>(startOwner(saved->y[i])) + 1];
+    for (std::size_t r = 0; r < static_cast<std::size_t>(size_); ++r) {
+      counts[r] = static_cast<int>(at[r + 1] * kFields);
+      at[r + 1] += at[r];
     }
-    for (std::size_t r = 0; r < to.size(); ++r) {
-      counts[r] = static_cast<int>(to[r].size());
-      all.insert(all.end(), to[r].begin(), to[r].end());
+    all.resize(saved->size() * kFields);
+    for (std::size_t i = 0; i < saved->size(); ++i) {
+      double* f = &all[at[static_cast<std::size_t>(startOwner(saved->y[i]))]++ * kFields];
+      f[0] = saved->x[i], f[1] = saved->y[i], f[2] = saved->z[i];
+      f[3] = saved->vx[i], f[4] = saved->vy[i], f[5] = saved->vz[i], f[6] = static_cast<double>(i);
     }
   }
   mpi::broadcastArray(counts);
