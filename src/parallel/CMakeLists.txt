@@ -1,7 +1,7 @@
 # MPI: the world of a run and the decomposed solvent. Built with Debian's
 # OpenMPI when CMake finds MPI (CLOGSIM_MPI=AUTO, the default; ON insists,
 # OFF builds the one-process program only).
-add_library(clogsim_parallel STATIC MpiWorld.cpp DistributedSolvent.cpp DistributedSlot.cpp)
+add_library(clogsim_parallel STATIC MpiWorld.cpp SlabDecomposition.cpp DistributedSolvent.cpp DistributedSlot.cpp)
 clogsim_layer(clogsim_parallel parallel)
 target_link_libraries(clogsim_parallel PUBLIC clogsim_sim PRIVATE OpenMP::OpenMP_CXX)
 if(CLOGSIM_HAVE_MPI)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "colloids/SphereInsertion.h"
 #include "core/Errors.h"
 #include "core/StopSignal.h"
-#include "colloids/SphereInsertion.h"
 #include "parallel/MpiWorld.h"
 #include "sim/SlotSystem.h"
 #include "solvent/WallFiller.h"
@@ -22,29 +22,10 @@ int haloRowsOf(const Config& c) {
   return mirror ? mirrorRowsUsed(c.solvent.wallMirrorRows, c.box.ly) : 0;
 }
 
-void chunkRange(int k, std::size_t n, std::size_t& b, std::size_t& e) {
-  b = n * static_cast<std::size_t>(k) / DistributedSlot::kChunks;
-  e = n * static_cast<std::size_t>(k + 1) / DistributedSlot::kChunks;
-}
-
 }  // namespace
 
 void DistributedSlot::checkDecomposition(const Config& config, int ranks) {
-  if (!config.solvent.exactSums)
-    throw ConfigError("an MPI run needs solvent.exact_sums = true (its sums must not depend on the decomposition)");
-  if (ranks < 2) return;
-  const SlabDecomposition slabs(config.box.ly, ranks);
-  const int halo = haloRowsOf(config), need = std::max(2, halo);
-  bool bandFits = true;
-  for (int r = 0; r < ranks; ++r) bandFits = bandFits && slabs.rowsOf(r) + 2 * halo <= config.box.ly;
-  if (slabs.thinnest() < need || !bandFits)
-    throw ConfigError("box.ly = " + std::to_string(config.box.ly) + " over " + std::to_string(ranks) +
-                      " MPI ranks leaves slabs of " + std::to_string(slabs.thinnest()) + " rows; each needs at least " +
-                      std::to_string(need) + " rows" +
-                      (halo > 0 ? ", and " + std::to_string(2 * halo) + " rows beyond it (the mirror wall fill's "
-                                  "solvent.wall_mirror_rows on either side)"
-                                : "") +
-                      ": use fewer ranks or a longer box");
+  checkSlabs(config, ranks, haloRowsOf(config), true);
 }
 
 DistributedSlot::DistributedSlot(const Config& config, double g, int)
@@ -206,7 +187,7 @@ void DistributedSlot::streamAndBin(const GridShift3& s) {
 #pragma omp parallel for schedule(static, 1)
   for (int k = 0; k < kChunks; ++k) {
     std::size_t b, e;
-    chunkRange(k, n, b, e);
+    Srd3dSolvent::chunkRange(k, n, b, e);
     SlotCellSums* sums = sums_[k].data();
     std::vector<std::uint32_t>& leaving = leaving_[k];
     leaving.clear();

@@ -61,7 +61,7 @@ namespace clogsim {
 
 class DistributedSlot : public SlotStepper {
  public:
-  static constexpr int kChunks = 2;
+  static constexpr int kChunks = Srd3dSolvent::kChunks;  ///< the one-process solver's chunks
 
   /// A new run: every rank makes the spheres (insertSpheres) and the
   /// initial particles of its rows (initialParticle3 by id, moved out of
@@ -93,11 +93,9 @@ class DistributedSlot : public SlotStepper {
   SolventIdBlock idBlock() const;
   const Spheres& spheres() const override { return spheres_; }
   bool hasSpheres() const override { return md_ != nullptr; }
-  const SphereDynamics* dynamics() const { return md_.get(); }
   bool writes() const override { return rank_ == 0; }
   int stopSignal() override;
 
-  std::size_t localParticles() const { return p_.size(); }
   const SlabDecomposition& slabs() const { return slabs_; }
   /// Wall time per phase of this rank's steps: (name, seconds).
   std::vector<std::pair<std::string, double>> phaseSeconds() const;

@@ -38,16 +38,7 @@ int DistributedSolvent::haloRows(const Config& c) {
 }
 
 void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
-  if (!config.solvent.exactSums)
-    throw ConfigError("an MPI run needs solvent.exact_sums = true (its sums must not depend on the decomposition)");
-  if (ranks < 2) return;
-  const SlabDecomposition slabs(config.box.ly, ranks);
-  const int halo = haloRows(config), need = std::max(2, halo);
-  if (slabs.thinnest() < need)
-    throw ConfigError("box.ly = " + std::to_string(config.box.ly) + " over " + std::to_string(ranks) +
-                      " MPI ranks leaves slabs of " + std::to_string(slabs.thinnest()) + " rows; each needs at least " +
-                      std::to_string(need) + (halo > 2 ? " (the mirror wall fill's solvent.wall_mirror_rows)" : "") +
-                      ": use fewer ranks or a longer box");
+  checkSlabs(config, ranks, haloRows(config), false);
 }
 
 std::int64_t gridGatherInterval(const Config& c, bool catalyst) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/Config.h"
+
 namespace clogsim {
 
 class SlabDecomposition {
@@ -48,5 +50,13 @@ class SlabDecomposition {
   int rows_, ranks_;
   std::vector<int> owner_;
 };
+
+/// Throws ConfigError unless `config` can run over `ranks` slabs: exact sums
+/// on (the sums must not depend on the decomposition), every slab at least
+/// max(2, halo) rows (a particle moves to a neighbour at most; the mirror
+/// fill's `halo` rows come from the neighbour alone) and, when `bandMustFit`,
+/// a slab and the halo rows on either side no longer than the box (a rank
+/// holding them as distinct rows: the 3-D slot).
+void checkSlabs(const Config& config, int ranks, int halo, bool bandMustFit);
 
 }  // namespace clogsim

@@ -15,11 +15,6 @@
 namespace clogsim {
 namespace {
 
-void chunkRange(int k, std::size_t n, std::size_t& b, std::size_t& e) {
-  b = n * static_cast<std::size_t>(k) / Srd3dSolvent::kChunks;
-  e = n * static_cast<std::size_t>(k + 1) / Srd3dSolvent::kChunks;
-}
-
 void checkBox(const SlotBox& box, const SolventParams& params) {
   if (box.lx < 3 || box.ly < 3 || box.lz < 3)
     throw ConfigError("a 3-D slot needs at least 3 cells along each axis (box " + std::to_string(box.lx) + " x " +

@@ -71,6 +71,11 @@ void rotateAndZeroSums(SolventParticles3& p, const SlotRotation* rot, std::vecto
 class Srd3dSolvent {
  public:
   static constexpr int kChunks = 2;
+  /// Particle range [b, e) of chunk k of n particles.
+  static void chunkRange(int k, std::size_t n, std::size_t& b, std::size_t& e) {
+    b = n * static_cast<std::size_t>(k) / kChunks;
+    e = n * static_cast<std::size_t>(k + 1) / kChunks;
+  }
 
   /// A slot filled with round(M V) particles uniform in it, velocities as
   /// params.initialVelocities says at kT, total momentum zero. g is the body

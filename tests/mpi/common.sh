@@ -49,3 +49,39 @@ sigkill_restarts() {
   "$clogsim" run "$@" --set run.steps=$((last + 30)) "${exact[@]}" --set output.checkpoint_interval=0 -o straight2
   [ "$(digest killed)" = "$(digest straight2)" ] || fail "the run continued after SIGKILL differs from a straight one"
 }
+
+# error_on_one_rank ARGS...: `clogsim run ARGS` on 3 ranks with rank 1 made to
+# throw at step 40 (CLOGSIM_FAIL_AT) ends the job with that rank's message,
+# not a hang.
+error_on_one_rank() {
+  local rc=0
+  CLOGSIM_FAIL_AT=1:40 timeout 60 "${mpi[@]}" -x CLOGSIM_FAIL_AT -np 3 "$clogsim" run "$@" -o failing \
+    2> failing.err || rc=$?
+  [ "$rc" != 0 ] && [ "$rc" != 124 ] || { cat failing.err >&2; fail "exit $rc (124: a hang) after an error on rank 1"; }
+  grep -q "clogsim: error (rank 1 of 3): failure injected by CLOGSIM_FAIL_AT=1:40 at step 40" failing.err ||
+    { cat failing.err >&2; fail "the error's message is missing"; }
+  echo "rank 1 failed at step 40: job ended with exit $rc and the message"
+}
+
+# full_disk SIZE NP WHERE CHECKPOINT ARGS...: `clogsim run ARGS` on NP ranks into
+# full/run, a tmpfs of SIZE, ends with exit 3 and one full-disk error line
+# whose file name ends in WHERE (a regular expression); with CHECKPOINT = yes
+# the newest checkpoint left there passes inspect. Returns 1, checking
+# nothing, where a tmpfs cannot be mounted (not root).
+full_disk() {
+  local size=$1 np=$2 where=$3 checkpoint=$4 rc=0
+  shift 4
+  mkdir -p full
+  mount -t tmpfs -o size="$size" tmpfs full 2>/dev/null || return 1
+  timeout 60 "${mpi[@]}" -np "$np" "$clogsim" run "$@" -o full/run 2> full.err || rc=$?
+  grep -q "$where': No space left on device (the disk is full" full.err && [ "$rc" = 3 ] &&
+    [ "$(grep -c 'clogsim: error' full.err)" = 1 ] ||
+    { cat full.err >&2; umount full; fail "a full disk: exit $rc, not one full-disk line naming $where"; }
+  echo "full disk ($size): exit 3, $(grep 'clogsim: error' full.err | cut -c1-100)..."
+  if [ "$checkpoint" = yes ]; then
+    "$clogsim" inspect full/run > full.inspect ||
+      { cat full.inspect >&2; umount full; fail "the checkpoint before the full disk is damaged"; }
+    echo "the checkpoint of step $(sed -n 's/^step: //p' full.inspect) is whole"
+  fi
+  umount full
+}

@@ -176,39 +176,16 @@ echo "== 3b. SIGKILL of one rank"
 sigkill_restarts "${long[@]}"
 
 echo "== 3c. an error on one rank"
-rc=0
-CLOGSIM_FAIL_AT=1:40 timeout 60 "${mpi[@]}" -x CLOGSIM_FAIL_AT -np 3 "$clogsim" run "${base[@]}" -o failing \
-  2> failing.err || rc=$?
-[ "$rc" != 0 ] && [ "$rc" != 124 ] || { cat failing.err >&2; fail "exit $rc (124: a hang) after an error on rank 1"; }
-grep -q "clogsim: error (rank 1 of 3): failure injected by CLOGSIM_FAIL_AT=1:40 at step 40" failing.err ||
-  { cat failing.err >&2; fail "the error's message is missing"; }
-echo "rank 1 failed at step 40: job ended with exit $rc and the message"
+error_on_one_rank "${base[@]}"
 echo "== 3d. a full disk under the ranks' checkpoint"
 # A 1 MB tmpfs (root only; skipped with a note where it cannot be mounted):
 # the third checkpoint of a 16 x 36 box (370 kB each) does not fit. The job must end with
 # the full-disk message and exit 3, and leave the first checkpoint whole.
-mkdir -p full
-if mount -t tmpfs -o size=1M tmpfs full 2>/dev/null; then
-  trap 'umount "$work/full" 2>/dev/null || true' EXIT
-  rc=0
-  timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set output.checkpoint_interval=50 \
-    --set output.vtk_interval=0 --set solvent.density=20 -o full/run 2> full.err || rc=$?
-  grep -q "No space left on device (the disk is full" full.err && [ "$rc" = 3 ] ||
-    { cat full.err >&2; fail "a full disk: exit $rc without the full-disk message"; }
-  [ "$(grep -c 'clogsim: error' full.err)" = 1 ] || { cat full.err >&2; fail "a full disk: not one error line"; }
-  "$clogsim" inspect full/run > full.inspect || { cat full.inspect >&2; fail "the checkpoint before the full disk is damaged"; }
-  echo "full disk: exit 3 with the message; the checkpoint of step $(sed -n 's/^step: //p' full.inspect) is whole"
-  umount full
+if full_disk 1M 2 'h5[^ ]*' yes "${base[@]}" --set output.checkpoint_interval=50 --set output.vtk_interval=0 \
+     --set solvent.density=20; then
   # The VTK pieces on a disk that fills up: every rank stops, one line says why.
-  mount -t tmpfs -o size=48k tmpfs full
-  rc=0
-  timeout 60 "${mpi[@]}" -np 3 "$clogsim" run "${base[@]}" --set output.vtk_interval=10 \
-    --set output.field_sample_interval=10 --set output.checkpoint_interval=0 -o full/run 2> full.err || rc=$?
-  grep -q "_p[0-9].vti': No space left on device (the disk is full" full.err && [ "$rc" = 3 ] &&
-    [ "$(grep -c 'clogsim: error' full.err)" = 1 ] ||
-    { cat full.err >&2; fail "a full disk under the VTK pieces: exit $rc, not one full-disk line"; }
-  echo "full disk under the VTK pieces: exit 3, $(grep 'clogsim: error' full.err | cut -c1-90)..."
-  umount full
+  full_disk 48k 3 '_p[0-9].vti' no "${base[@]}" --set output.vtk_interval=10 --set output.field_sample_interval=10 \
+    --set output.checkpoint_interval=0
 else
   echo "full disk: not checked (tmpfs cannot be mounted here)"
 fi

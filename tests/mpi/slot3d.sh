@@ -79,19 +79,21 @@ tail -1 compare.out
 awk -F, '$1 == 200 && $9 > 0 { found = 1 } END { exit !found }' c2/timeseries.csv || fail "no sphere deposited in the sphere run"
 
 echo "== 2. restart on another number of ranks"
-timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set run.steps=130 -o half
-timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart half --set run.steps=200
-d=$(digest half/$end)
-echo "2 ranks to step 130, then 3 ranks to 200: $d"
-[ "$d" = "$(digest w1/$end)" ] || fail "the continued run ends in $d, the straight run in $(digest w1/$end)"
+# continued NAME REF ARGS...: ARGS on 2 ranks to step 130, continued on 3 ranks
+# to 200, ends in the state of the straight run REF.
+continued() {
+  local name=$1 ref=$2 d
+  shift 2
+  timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "$@" --set run.steps=130 -o $name
+  timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart $name --set run.steps=200
+  d=$(digest $name/$end)
+  echo "$name: 2 ranks to step 130, then 3 ranks to 200: $d"
+  [ "$d" = "$(digest $ref/$end)" ] || fail "$name ends in $d, the straight run in $(digest $ref/$end)"
+}
+continued half w1 "${base[@]}"
 cmp -s w1/fields/fields_000000000200.vti half/fields/fields_000000000200.vti ||
   fail "the continued run's last field file differs (its sums crossed the restart)"
-
-timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${spheres[@]}" --set run.steps=130 -o chalf
-timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart chalf --set run.steps=200
-d=$(digest chalf/$end)
-echo "spheres, 2 ranks to step 130, then 3 ranks to 200: $d"
-[ "$d" = "$(digest c1/$end)" ] || fail "the continued sphere run ends in $d, the straight run in $(digest c1/$end)"
+continued chalf c1 "${spheres[@]}"
 
 echo "== 3. SIGTERM to mpirun"
 long=(-q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.body_force=0.002 --set run.steps=100000000
@@ -102,39 +104,16 @@ echo "== 3a. SIGKILL of one rank"
 sigkill_restarts "${long[@]}"
 
 echo "== 3b. an error on one rank"
-rc=0
-CLOGSIM_FAIL_AT=1:40 timeout 60 "${mpi[@]}" -x CLOGSIM_FAIL_AT -np 3 "$clogsim" run "${base[@]}" -o failing \
-  2> failing.err || rc=$?
-[ "$rc" != 0 ] && [ "$rc" != 124 ] || { cat failing.err >&2; fail "exit $rc (124: a hang) after an error on rank 1"; }
-grep -q "clogsim: error (rank 1 of 3): failure injected by CLOGSIM_FAIL_AT=1:40 at step 40" failing.err ||
-  { cat failing.err >&2; fail "the error's message is missing"; }
-echo "rank 1 failed at step 40: job ended with exit $rc and the message"
+error_on_one_rank "${base[@]}"
 
 echo "== 3c. a full disk under the ranks' checkpoint, and under rank 0's field file"
 # A 1 MB tmpfs (root only; skipped with a note where it cannot be mounted):
 # the second checkpoint (550 kB each at M = 10) does not fit. The job ends
 # with the full-disk message and exit 3, and the first checkpoint stays whole.
-mkdir -p full
-if mount -t tmpfs -o size=1M tmpfs full 2>/dev/null; then
-  trap 'umount "$work/full" 2>/dev/null || true' EXIT
-  rc=0
-  timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set solvent.density=10 --set output.vtk_interval=0 \
-    --set output.checkpoint_interval=50 -o full/run 2> full.err || rc=$?
-  grep -q "No space left on device (the disk is full" full.err && [ "$rc" = 3 ] &&
-    [ "$(grep -c 'clogsim: error' full.err)" = 1 ] ||
-    { cat full.err >&2; fail "a full disk: exit $rc, not one full-disk line"; }
-  "$clogsim" inspect full/run > full.inspect || { cat full.inspect >&2; fail "the checkpoint before the full disk is damaged"; }
-  echo "full disk: exit 3 with the message; the checkpoint of step $(sed -n 's/^step: //p' full.inspect) is whole"
-  umount full
-  mount -t tmpfs -o size=64k tmpfs full
-  rc=0
-  timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" --set output.vtk_interval=10 \
-    --set output.field_sample_interval=10 --set output.checkpoint_interval=0 -o full/run 2> full.err || rc=$?
-  grep -q "vti': No space left on device (the disk is full" full.err && [ "$rc" = 3 ] &&
-    [ "$(grep -c 'clogsim: error' full.err)" = 1 ] ||
-    { cat full.err >&2; fail "a full disk under the field files: exit $rc, not one full-disk line"; }
-  echo "full disk under the field files: exit 3, $(grep 'clogsim: error' full.err | cut -c1-90)..."
-  umount full
+if full_disk 1M 2 'h5[^ ]*' yes "${base[@]}" --set solvent.density=10 --set output.vtk_interval=0 \
+     --set output.checkpoint_interval=50; then
+  full_disk 64k 2 '[0-9].vti' no "${base[@]}" --set output.vtk_interval=10 --set output.field_sample_interval=10 \
+    --set output.checkpoint_interval=0
 else
   echo "full disk: not checked (tmpfs cannot be mounted here)"
 fi
