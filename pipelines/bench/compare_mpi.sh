@@ -19,7 +19,7 @@
 # With --3d: the 3-D fluid of in.pure3d (30 x 180 x 32 cells, 10 per cell:
 # 1,728,000 particles), periodic without thermostat as in.pure3d and with
 # walls in x and z and the MBS thermostat (the slot), the same layouts and
-# LAMMPS on in.pure3d; no colloids (the spheres do not run over MPI yet).
+# LAMMPS on in.pure3d; no colloids (the slot with spheres: see the README).
 set -euo pipefail
 shopt -s inherit_errexit
 
@@ -130,5 +130,5 @@ colloid_once() {  # LAYOUT -> "<MD steps/s>"
 }
 m1="$(best colloid_once 1x2)"; m2="$(best colloid_once 2x1)"
 printf '  %-62s %8s MD steps/s\n' "clogsim colloids (area fraction 0.04), 1 rank x 2 threads" "$m1" \
-  "clogsim colloids, 2 ranks x 1 thread (replicated MD)" "$m2"
+  "clogsim colloids, 2 ranks x 1 thread (forces reduced)" "$m2"
 echo "  colloids: 2 ranks / (1 rank x 2 threads) = $(ratio "$m2" "$m1")"

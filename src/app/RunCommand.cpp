@@ -18,6 +18,7 @@
 #include "core/SystemMemory.h"
 #include "core/Threads.h"
 #include "core/Errors.h"
+#include "core/Format.h"
 #include "io/Checkpoint.h"
 #include "io/ConfigFile.h"
 #include "io/ConfigKeys.h"
@@ -252,10 +253,14 @@ SlotRunResult runSlotOnRanks(const RunOptions& o, const Config& config, const st
   if (o.quiet || !writer || r.steps == 0) return r;
   const double steps = static_cast<double>(r.steps);
   std::printf("MPI: %d ranks, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, %.1f "
-              "particles migrated; peak memory rank 0 %.0f MB, the others at most %.0f MB\n",
+              "particles migrated",
               mpi::size(), share->slabs().thinnest(), share->slabs().rowsOf(0),
               static_cast<double>(share->messagesSent()) / steps, static_cast<double>(share->bytesSent()) / steps,
-              static_cast<double>(share->migrated()) / steps, static_cast<double>(memory0) / 1e6,
+              static_cast<double>(share->migrated()) / steps);
+  if (share->collectives() > 0)
+    std::printf(", %.1f sphere-force reductions of %.0f bytes in all", static_cast<double>(share->collectives()) / steps,
+                static_cast<double>(share->collectiveBytes()) / steps);
+  std::printf("; peak memory rank 0 %.0f MB, the others at most %.0f MB\n", static_cast<double>(memory0) / 1e6,
               static_cast<double>(memoryOthers) / 1e6);
   printPhases(share->phaseSeconds(), steps);
   return r;
@@ -371,11 +376,16 @@ void printExchanges(const DistributedSolvent& d, int threads) {
   const std::string grid = d.gridInterval() > 0 ? "; the whole grid's sums to rank 0 every " +
                                                       std::to_string(d.gridInterval()) + " steps (frames, Catalyst)"
                                                 : "";
+  const std::string reductions =
+      x.reductions > 0 ? ", " + printfNumber("%.1f", static_cast<double>(x.reductions) / steps) +
+                             " colloid-force reductions of " +
+                             printfNumber("%.0f", static_cast<double>(x.reducedBytes) / steps) + " bytes in all"
+                       : "";
   std::printf("MPI: %d ranks x %d threads, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, "
-              "%.1f particles migrated, %.3f ms exchanging; outputs' sums %.1f s%s\n",
+              "%.1f particles migrated%s, %.3f ms exchanging; outputs' sums %.1f s%s\n",
               d.slabs().ranks(), threads, d.slabs().thinnest(), d.slabs().rowsOf(0), static_cast<double>(x.messages) / steps,
-              static_cast<double>(x.bytes) / steps, static_cast<double>(x.migrated) / steps, 1e3 * x.seconds / steps,
-              x.gatherSeconds, grid.c_str());
+              static_cast<double>(x.bytes) / steps, static_cast<double>(x.migrated) / steps, reductions.c_str(),
+              1e3 * x.seconds / steps, x.gatherSeconds, grid.c_str());
   printPhases(d.phaseSeconds(), steps);
 }
 

@@ -23,7 +23,8 @@ ColloidDynamics::ColloidDynamics(const Channel& channel, const SolventParams& so
       cells_(channel),
       reach_(cells_),
       // the sub-cycling's length scale: the repulsion's, s/48
-      subcycling_(channel, cs_, h_, g_, solvent.mass, colloids.sigmaCS / 48.0) {
+      subcycling_(channel, cs_, h_, g_, solvent.mass, colloids.sigmaCS / 48.0, solvent.exactSums),
+      exact_(solvent.exactSums) {
   const double t = skinCap_ - 0.5 * std::fabs(g_) * dtc_ * dtc_;
   fastTravel2_ = t > 0.0 ? t * t : 0.0;
 }
@@ -68,6 +69,7 @@ void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vec
   fast_.compute(c, fastX_, fastY_);
   clock_.lap(kPairs);
   computeSlowForces(c);
+  if (exact_) reduceSums(c.size(), false);
   subcycling_.choose(c, reach_, near_);
   clock_.lap(kNearSolvent);
   const double hh = 0.5 * h_;
@@ -79,7 +81,8 @@ void ColloidDynamics::integrate(Colloids& c, SolventParticles& p, const std::vec
     clock_.lap(kPairs);
     advanceNearSolvent(c, near, mdStep + s);
     computeSlowForces(c);
-    if (subcycling_.any()) applyImpulseCorrections(c);
+    // With exact sums always: another process may have sub-cycled, and the slow forces are reduced there.
+    if (exact_ || subcycling_.any()) applyImpulseCorrections(c);
     clock_.lap(kNearSolvent);
     kickColloids(slowX_, slowY_, hh, c);
     binding_.captureAll(c, done);
@@ -156,6 +159,7 @@ void ColloidDynamics::advanceNearSolvent(const Colloids& c, const std::vector<st
 void ColloidDynamics::applyImpulseCorrections(Colloids& c) {
   // The other end of the sub-cycled particles' impulse correction, at the new positions.
   subcycling_.closeImpulses(c, reach_, near_);
+  if (exact_) reduceSums(c.size(), true);
   for (std::size_t i = 0; i < c.size(); ++i) {
     switch (binding_.motion(c, i)) {
       case WallBinding::Motion::Free:
@@ -178,9 +182,14 @@ void ColloidDynamics::halfKickNearSolvent() {
   }
 }
 
-void ColloidDynamics::computeSlowForces(const Colloids& c) {
-  slowX_.assign(c.size(), 0.0);
-  slowY_.assign(c.size(), 0.0);
+template <bool Exact>
+void ColloidDynamics::slowForces(const Colloids& c) {
+  if constexpr (Exact) {
+    slowExact_.assign(4 * c.size(), 0);
+  } else {
+    slowX_.assign(c.size(), 0.0);
+    slowY_.assign(c.size(), 0.0);
+  }
   const double rc2 = cs_.reach2();
   NearSolvent& s = near_;
   for (std::size_t j = 0; j < s.size(); ++j) {
@@ -193,13 +202,36 @@ void ColloidDynamics::computeSlowForces(const Colloids& c) {
       phi += en;
       fx += f * dx;
       fy += f * dy;
-      slowX_[i] -= f * dx;
-      slowY_[i] -= f * dy;
+      if constexpr (Exact) {
+        addExactTerm(&slowExact_[4 * i], -(f * dx), c.id[i]);
+        addExactTerm(&slowExact_[4 * i + 2], -(f * dy), c.id[i]);
+      } else {
+        slowX_[i] -= f * dx;
+        slowY_[i] -= f * dy;
+      }
     });
     s.fx[j] = fx;
     s.fy[j] = fy;
     s.rmin2[j] = rmin2;
     s.phi[j] = phi;
+  }
+}
+
+void ColloidDynamics::reduceSums(std::size_t n, bool corrections) {
+  if (reduce_ && !corrections) reduce_(slowExact_.data(), slowExact_.size());
+  if (reduce_ && corrections) {  // one reduction for both
+    std::vector<std::int64_t>& dp = subcycling_.exactCorrections();
+    reduced_.assign(slowExact_.begin(), slowExact_.end());
+    reduced_.insert(reduced_.end(), dp.begin(), dp.end());
+    reduce_(reduced_.data(), reduced_.size());
+    std::copy(reduced_.begin(), reduced_.begin() + static_cast<std::ptrdiff_t>(slowExact_.size()), slowExact_.begin());
+    std::copy(reduced_.begin() + static_cast<std::ptrdiff_t>(slowExact_.size()), reduced_.end(), dp.begin());
+  }
+  slowX_.resize(n);
+  slowY_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    slowX_[i] = exact::value(&slowExact_[4 * i]);
+    slowY_[i] = exact::value(&slowExact_[4 * i + 2]);
   }
 }
 

@@ -90,7 +90,10 @@
 // any point a near particle reaches, substep positions included (every
 // colloid within r_cs of it has moved at most `margin` from a start position
 // within r_cs + margin, so it is listed in that point's cell).
+#include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "colloids/ColloidParams.h"
@@ -112,6 +115,10 @@ namespace clogsim {
 
 class ColloidDynamics {
  public:
+  /// Adds n int64 values element-wise over every process that holds a share
+  /// of the near solvent (the result on every one of them).
+  using SumReduction = std::function<void(std::int64_t* values, std::size_t n)>;
+
   /// `bodyForce`: the acceleration g along +y that the near solvent feels, a0/t0^2.
   ColloidDynamics(const Channel& channel, const SolventParams& solvent, const ColloidParams& colloids,
                   double bodyForce);
@@ -166,6 +173,9 @@ class ColloidDynamics {
   /// Cap on k (default kMaxSubsteps); 1 switches sub-cycling off (for tests).
   void setMaxSubsteps(int k) { subcycling_.setMaxSubsteps(k); }
   static constexpr int kMaxSubsteps = SolventSubcycling::kMaxSubsteps;
+  /// With exact sums only: the near solvent is shared between processes,
+  /// whose per-colloid force and correction sums `r` adds (DistributedSolvent).
+  void setSumReduction(SumReduction r) { reduce_ = std::move(r); }
 
   /// Where the MD's wall time goes (accumulated over every interval):
   /// colloid-solvent forces and the near solvent's own steps (sub-cycling
@@ -183,8 +193,19 @@ class ColloidDynamics {
   void advanceNearSolvent(const Colloids& c, const std::vector<std::uint32_t>& near, std::int64_t mdStep);
   void applyImpulseCorrections(Colloids& c);
   void halfKickNearSolvent();
-  /// Colloid-solvent forces: on the near solvent (into near_) and on the colloids (slowX_, slowY_).
-  void computeSlowForces(const Colloids& c);
+  /// Colloid-solvent forces: on the near solvent (into near_) and on the
+  /// colloids (slowX_, slowY_; with exact sums into slowExact_, read by reduceSums).
+  void computeSlowForces(const Colloids& c) {
+    if (exact_)
+      slowForces<true>(c);
+    else
+      slowForces<false>(c);
+  }
+  template <bool Exact>
+  void slowForces(const Colloids& c);
+  /// Exact sums: the colloids' sums added over the processes (the sub-cycling
+  /// corrections too when `corrections`), then slowX_, slowY_ read from them.
+  void reduceSums(std::size_t n, bool corrections);
   void checkMargin(const Colloids& c);
 
   Channel channel_;
@@ -203,6 +224,9 @@ class ColloidDynamics {
   const Colloids* listed_ = nullptr;  // colloids of the reach lists
   std::vector<double> x0_, y0_;       // colloid positions at the start of the interval
   std::vector<double> fastX_, fastY_, slowX_, slowY_;  // colloid forces: pairs + walls, solvent
+  bool exact_;                                         // solvent.exact_sums: order-free force sums
+  std::vector<std::int64_t> slowExact_, reduced_;      // 4 per colloid (x, y as ExactSum pairs); the buffer
+  SumReduction reduce_;
   NearSolvent near_;
   PhaseClock clock_{kMdPhases};
   std::int64_t violations_ = 0, intervals_ = 0, nearSum_ = 0;

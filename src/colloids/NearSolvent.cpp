@@ -49,4 +49,12 @@ void reportBlowUp(const Channel& channel, const Colloids& c, std::uint32_t parti
   throw std::runtime_error(os.str());
 }
 
+void reportForceRange(std::uint32_t colloid, double t) {
+  std::ostringstream os;
+  os << "numerical blow-up: a colloid-solvent force term " << t << " on colloid " << colloid
+     << " lies beyond the range of the exact force sums (2^30). The MD step is too long for the colloid-solvent "
+        "repulsion here: raise colloids.md_steps";
+  throw std::runtime_error(os.str());
+}
+
 }  // namespace clogsim

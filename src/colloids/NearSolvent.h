@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "colloids/Colloids.h"
+#include "core/ExactSum.h"
 #include "geometry/Channel.h"
 #include "solvent/SolventParticles.h"
 
@@ -32,5 +33,16 @@ inline constexpr double kBlowUpSpeed2 = 1.0e4;
 /// core (its speed, the nearest colloid, what to change).
 [[noreturn]] void reportBlowUp(const Channel& channel, const Colloids& c, std::uint32_t particle, double x, double y,
                                double vx, double vy, std::int64_t mdStep);
+
+/// Throws std::runtime_error: a colloid-solvent force term t on colloid
+/// `colloid` beyond the exact sums' range, a numerical blow-up.
+[[noreturn]] void reportForceRange(std::uint32_t colloid, double t);
+
+/// Adds the force (or impulse) term t on colloid `colloid` to its exact sum
+/// at acc (a core/ExactSum.h pair); out of range is a blow-up.
+inline void addExactTerm(std::int64_t* acc, double t, std::uint32_t colloid) {
+  if (!exact::inRange(t)) reportForceRange(colloid, t);
+  exact::add(acc, t);
+}
 
 }  // namespace clogsim

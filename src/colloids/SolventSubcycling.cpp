@@ -7,8 +7,8 @@
 namespace clogsim {
 
 SolventSubcycling::SolventSubcycling(const Channel& channel, const SolventRepulsion& cs, double h, double g,
-                                     double mSolvent, double lengthScale)
-    : channel_(channel), cs_(cs), h_(h), g_(g), mSolvent_(mSolvent), length_(lengthScale) {
+                                     double mSolvent, double lengthScale, bool exact)
+    : channel_(channel), cs_(cs), h_(h), g_(g), mSolvent_(mSolvent), length_(lengthScale), exact_(exact) {
   gateSlack_ = 0.5 * std::fabs(g_) * h_ * h_ + length_;
 }
 
@@ -17,6 +17,7 @@ void SolventSubcycling::beginInterval(std::size_t nearCount, std::size_t colloid
   candidate_.resize(nearCount);
   dpx_.assign(colloids, 0.0);
   dpy_.assign(colloids, 0.0);
+  dpExact_.assign(exact_ ? 4 * colloids : 0, 0);
   fast_.clear();
 }
 
@@ -82,8 +83,9 @@ int SolventSubcycling::exactRule(const Colloids& c, const ReachList& reach, doub
   return want <= 1.0 ? 1 : (want >= maxSubsteps_ ? maxSubsteps_ : static_cast<int>(want));
 }
 
-void SolventSubcycling::bookImpulse(const Colloids& c, const ReachList& reach, double x, double y, double w,
-                                    double& fx, double& fy) {
+template <bool Exact>
+void SolventSubcycling::bookImpulseInto(const Colloids& c, const ReachList& reach, double x, double y, double w,
+                                        double& fx, double& fy) {
   fx = fy = 0.0;
   const double rc2 = cs_.reach2();
   reach.forEach(c, x, y, [&](std::uint32_t i, double dx, double dy, double r2) {
@@ -91,8 +93,13 @@ void SolventSubcycling::bookImpulse(const Colloids& c, const ReachList& reach, d
     const double f = cs_.forceOverR(r2);
     fx += f * dx;
     fy += f * dy;
-    dpx_[i] += w * (f * dx);
-    dpy_[i] += w * (f * dy);
+    if constexpr (Exact) {
+      addExactTerm(&dpExact_[4 * i], w * (f * dx), c.id[i]);
+      addExactTerm(&dpExact_[4 * i + 2], w * (f * dy), c.id[i]);
+    } else {
+      dpx_[i] += w * (f * dx);
+      dpy_[i] += w * (f * dy);
+    }
   });
 }
 
@@ -132,6 +139,7 @@ void SolventSubcycling::closeImpulses(const Colloids& c, const ReachList& reach,
 void SolventSubcycling::clearCorrections() {
   std::fill(dpx_.begin(), dpx_.end(), 0.0);
   std::fill(dpy_.begin(), dpy_.end(), 0.0);
+  std::fill(dpExact_.begin(), dpExact_.end(), 0);
 }
 
 void SolventSubcycling::finishStep(NearSolvent& s) {

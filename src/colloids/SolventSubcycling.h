@@ -17,6 +17,10 @@
 // only the particles whose bound (|v| + fastest colloid)^2 + 2 phi / m
 // exceeds (l/h)^2 and that lie within the gate r_cs + U h + l + |g| h^2 / 2 of
 // a colloid; only they get the exact rule.
+//
+// With exact sums (solvent.exact_sums, every MPI run) the corrections are
+// added in the order-free fixed point of core/ExactSum.h, so that MPI ranks
+// can add their shares (exactCorrections) and get the bits of one process.
 #include <cstdint>
 #include <vector>
 
@@ -37,7 +41,7 @@ class SolventSubcycling {
   /// h: the MD step dt_MD, t0; g: the body force on the solvent, a0/t0^2;
   /// mSolvent: m; lengthScale: l = s/48, a0.
   SolventSubcycling(const Channel& channel, const SolventRepulsion& cs, double h, double g, double mSolvent,
-                    double lengthScale);
+                    double lengthScale, bool exact);
 
   /// Cap on k; 1 switches sub-cycling off (for tests).
   void setMaxSubsteps(int k) { maxSubsteps_ = k < 1 ? 1 : k; }
@@ -58,8 +62,10 @@ class SolventSubcycling {
   /// after the slow forces there); then correction(i) holds colloid i's
   /// momentum correction for this MD step, m a0/t0.
   void closeImpulses(const Colloids& c, const ReachList& reach, const NearSolvent& s);
-  double correctionX(std::size_t i) const { return dpx_[i]; }
-  double correctionY(std::size_t i) const { return dpy_[i]; }
+  double correctionX(std::size_t i) const { return exact_ ? exact::value(&dpExact_[4 * i]) : dpx_[i]; }
+  double correctionY(std::size_t i) const { return exact_ ? exact::value(&dpExact_[4 * i + 2]) : dpy_[i]; }
+  /// With exact sums: the corrections' integers, 4 per colloid (x, y as hi/lo pairs).
+  std::vector<std::int64_t>& exactCorrections() { return dpExact_; }
   void clearCorrections();
   /// The last half-kick of a sub-cycled particle is half a substep, not h/2:
   /// corrects the plain half-kick just given, and resets every k to 1.
@@ -75,7 +81,15 @@ class SolventSubcycling {
                 double gate2) const;
   /// Force on a solvent particle at (x, y) from the listed colloids; books w
   /// times each pair's force on the particle into that colloid's correction.
-  void bookImpulse(const Colloids& c, const ReachList& reach, double x, double y, double w, double& fx, double& fy);
+  void bookImpulse(const Colloids& c, const ReachList& reach, double x, double y, double w, double& fx, double& fy) {
+    if (exact_)
+      bookImpulseInto<true>(c, reach, x, y, w, fx, fy);
+    else
+      bookImpulseInto<false>(c, reach, x, y, w, fx, fy);
+  }
+  template <bool Exact>
+  void bookImpulseInto(const Colloids& c, const ReachList& reach, double x, double y, double w, double& fx,
+                       double& fy);
   double subHalf(int k) const { return 0.5 * (h_ / k); }
 
   Channel channel_;
@@ -85,7 +99,9 @@ class SolventSubcycling {
   std::vector<int> k_;
   std::vector<std::uint8_t> candidate_;
   std::vector<std::uint32_t> fast_;  // near particles with k > 1 this step
+  bool exact_;
   std::vector<double> dpx_, dpy_;
+  std::vector<std::int64_t> dpExact_;
   std::int64_t particleSteps_ = 0, substeps_ = 0;
 };
 

@@ -1,5 +1,8 @@
 #include "colloids/SphereDynamics.h"
 
+#include "colloids/NearSolvent.h"
+#include "core/ExactSum.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -94,9 +97,10 @@ void SphereDynamics::integrate(Spheres& s, SolventParticles3& p, const std::vect
     q.vx[j] = p.vx[i], q.vy[j] = p.vy[i], q.vz[j] = p.vz[i];
   }
   k_.assign(nn, 1);
-  for (auto* a : {&dpx_, &dpy_, &dpz_}) a->assign(ns, 0.0);
+  sums_.assign(12 * ns, 0);
   fast_.compute(s, fastX_, fastY_, fastZ_);
   computeSlowForces(s);
+  reduceSums(ns, false);
   chooseSubsteps(s);
   const double hh = 0.5 * h_;
   for (int m = 0; m < nmd_; ++m) {
@@ -105,7 +109,9 @@ void SphereDynamics::integrate(Spheres& s, SolventParticles3& p, const std::vect
     innerSteps(s, done);
     advanceNear(s, near, mdStep + m);
     computeSlowForces(s);
-    if (!subcycled_.empty()) closeImpulses(s);
+    bookCloseImpulses(s);
+    reduceSums(ns, true);
+    applyImpulses(s);
     kick(slowX_, slowY_, slowZ_, hh, s);
     capture(s, done);
     for (std::size_t j = 0; j < nn; ++j) kickNear(j, hh);
@@ -174,7 +180,7 @@ void SphereDynamics::capture(Spheres& s, std::int64_t when) const {
 }
 
 void SphereDynamics::computeSlowForces(const Spheres& s) {
-  for (auto* a : {&slowX_, &slowY_, &slowZ_}) a->assign(s.size(), 0.0);
+  std::fill(sums_.begin(), sums_.begin() + static_cast<std::ptrdiff_t>(6 * s.size()), 0);
   const double rc2 = cs_.reach2();
   NearSolvent3& q = near_;
   for (std::size_t j = 0; j < q.size(); ++j) {
@@ -188,13 +194,28 @@ void SphereDynamics::computeSlowForces(const Spheres& s) {
       fx += f * dx;
       fy += f * dy;
       fz += f * dz;
-      slowX_[i] -= f * dx;
-      slowY_[i] -= f * dy;
-      slowZ_[i] -= f * dz;
+      addExact(&sums_[6 * i], -(f * dx), -(f * dy), -(f * dz), i);
     });
     q.fx[j] = fx, q.fy[j] = fy, q.fz[j] = fz;
     q.rmin2[j] = rmin2;
     q.phi[j] = phi;
+  }
+}
+
+void SphereDynamics::addExact(std::int64_t* acc, double tx, double ty, double tz, std::uint32_t sphere) const {
+  const std::uint32_t id = listed_->id[sphere];
+  addExactTerm(acc, tx, id);
+  addExactTerm(acc + 2, ty, id);
+  addExactTerm(acc + 4, tz, id);
+}
+
+void SphereDynamics::reduceSums(std::size_t ns, bool impulses) {
+  if (reduce_) reduce_(sums_.data(), (impulses ? 12 : 6) * ns);
+  for (auto* a : {&slowX_, &slowY_, &slowZ_}) a->resize(ns);
+  for (std::size_t i = 0; i < ns; ++i) {
+    slowX_[i] = exact::value(&sums_[6 * i]);
+    slowY_[i] = exact::value(&sums_[6 * i + 2]);
+    slowZ_[i] = exact::value(&sums_[6 * i + 4]);
   }
 }
 
@@ -258,15 +279,14 @@ int SphereDynamics::substepRule(const Spheres& s, std::size_t j, double gate2) c
 void SphereDynamics::bookImpulse(const Spheres& s, double x, double y, double z, double w, double f[3]) {
   f[0] = f[1] = f[2] = 0.0;
   const double rc2 = cs_.reach2();
+  std::int64_t* dp = &sums_[6 * s.size()];
   reach_.forEach(s, x, y, z, [&](std::uint32_t i, double dx, double dy, double dz, double r2) {
     if (r2 >= rc2) return;
     const double a = cs_.forceOverR(r2);
     f[0] += a * dx;
     f[1] += a * dy;
     f[2] += a * dz;
-    dpx_[i] += w * (a * dx);
-    dpy_[i] += w * (a * dy);
-    dpz_[i] += w * (a * dz);
+    addExact(dp + 6 * i, w * (a * dx), w * (a * dy), w * (a * dz), i);
   });
 }
 
@@ -291,20 +311,26 @@ void SphereDynamics::substep(const Spheres& s, std::size_t j, std::uint32_t part
   }
 }
 
-void SphereDynamics::closeImpulses(Spheres& s) {
-  // The end positions' share of the correction, then the spheres receive it.
+void SphereDynamics::bookCloseImpulses(const Spheres& s) {
+  // The end positions' share of the correction.
   const NearSolvent3& q = near_;
   for (const std::uint32_t j : subcycled_) {
     double f[3];
     bookImpulse(s, q.x[j], q.y[j], q.z[j], 0.5 * h_ - 0.5 * h_ / k_[j], f);
   }
-  for (std::size_t i = 0; i < s.size(); ++i) {
+}
+
+void SphereDynamics::applyImpulses(Spheres& s) {
+  // Every sphere receives its correction (summed over the processes), even
+  // where this process sub-cycled nothing: the others may have.
+  std::int64_t* dp = &sums_[6 * s.size()];
+  for (std::size_t i = 0; i < s.size(); ++i, dp += 6) {
     if (s.state[i] == ColloidState::Free) {
-      s.vx[i] += dpx_[i] / s.mass[i];
-      s.vy[i] += dpy_[i] / s.mass[i];
-      s.vz[i] += dpz_[i] / s.mass[i];
+      s.vx[i] += exact::value(dp) / s.mass[i];
+      s.vy[i] += exact::value(dp + 2) / s.mass[i];
+      s.vz[i] += exact::value(dp + 4) / s.mass[i];
     }
-    dpx_[i] = dpy_[i] = dpz_[i] = 0.0;
+    std::fill(dp, dp + 6, 0);
   }
 }
 

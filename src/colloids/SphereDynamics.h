@@ -36,8 +36,19 @@
 //   of any walled side (WallPotential::touchDistance) is immobilised for good
 //   (state Wall, attachStep the MD step, v = 0); the wall takes its momentum.
 //   Coated and repulsive walls bind nothing.
+// * Sums over the near solvent: the 48-24 forces and the sub-cycling
+//   impulses a sphere receives are added in the order-independent fixed
+//   point of core/ExactSum.h (to 2^-52 per term), so they are the same
+//   whichever order the near particles come in. That is what lets MPI ranks
+//   share the solvent (parallel/DistributedSlot.h): each rank runs this MD
+//   on its own near particles, with the spheres replicated, and the
+//   per-sphere sums are added over the ranks (setSumReduction) once per MD
+//   step; every sphere update then is the same arithmetic on every rank.
 // Everything runs on one thread in a fixed order: deterministic.
+#include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "colloids/ColloidParams.h"
@@ -65,6 +76,9 @@ struct NearSolvent3 {
 class SphereDynamics {
  public:
   static constexpr int kMaxSubsteps = 64;
+  /// Adds n int64 values element-wise over every process that holds a share
+  /// of the near solvent (the result on every one of them); none in one process.
+  using SumReduction = std::function<void(std::int64_t* values, std::size_t n)>;
 
   SphereDynamics(const Slot& slot, const SolventParams& solvent, const ColloidParams& colloids, double bodyForce);
 
@@ -92,6 +106,8 @@ class SphereDynamics {
   int maxSubstepsUsed() const { return maxK_; }
   /// Cap on k; 1 switches sub-cycling off (for tests).
   void setMaxSubsteps(int k) { maxSubsteps_ = k < 1 ? 1 : k; }
+  /// The near solvent is shared between processes: their per-sphere sums are added by `r`.
+  void setSumReduction(SumReduction r) { reduce_ = std::move(r); }
 
  private:
   bool isNearSlow(double x, double y, double z, double speed) const;
@@ -100,6 +116,11 @@ class SphereDynamics {
   void innerSteps(Spheres& s, std::int64_t done);
   void capture(Spheres& s, std::int64_t when) const;
   void computeSlowForces(const Spheres& s);
+  /// The per-sphere sums added over the processes (with the impulses when
+  /// `impulses`), then the slow forces read from them.
+  void reduceSums(std::size_t ns, bool impulses);
+  /// Adds (tx, ty, tz) to the sum at acc (three hi/lo pairs); a term out of range is a blow-up.
+  void addExact(std::int64_t* acc, double tx, double ty, double tz, std::uint32_t sphere) const;
   void advanceNear(const Spheres& s, const std::vector<std::uint32_t>& near, std::int64_t mdStep);
   /// The near particle j's velocity kick by its force and g over dt.
   void kickNear(std::size_t j, double dt) {
@@ -114,7 +135,8 @@ class SphereDynamics {
   int substepRule(const Spheres& s, std::size_t j, double vColloid) const;
   void bookImpulse(const Spheres& s, double x, double y, double z, double w, double f[3]);
   void substep(const Spheres& s, std::size_t j, std::uint32_t particle, std::int64_t mdStep);
-  void closeImpulses(Spheres& s);
+  void bookCloseImpulses(const Spheres& s);
+  void applyImpulses(Spheres& s);
   [[noreturn]] void blowUp(const Spheres& s, std::uint32_t particle, std::size_t j, std::int64_t mdStep) const;
 
   Slot slot_;
@@ -130,7 +152,11 @@ class SphereDynamics {
   double skinCap_ = 1.0, margin_ = 0.05, fastTravel2_ = 0.0, length_;
   const Spheres* listed_ = nullptr;
   std::vector<double> x0_, y0_, z0_;
-  std::vector<double> fastX_, fastY_, fastZ_, slowX_, slowY_, slowZ_, dpx_, dpy_, dpz_;
+  std::vector<double> fastX_, fastY_, fastZ_, slowX_, slowY_, slowZ_;
+  /// Per sphere i, exact sums (ExactSum.h pairs): the slow force at [6 i, 6 i + 6),
+  /// the impulse correction of the sub-cycling at [6 ns + 6 i, 6 ns + 6 i + 6).
+  std::vector<std::int64_t> sums_;
+  SumReduction reduce_;
   NearSolvent3 near_;
   std::vector<int> k_;
   std::vector<std::uint32_t> subcycled_;

@@ -58,7 +58,14 @@ DistributedSlot::DistributedSlot(const Config& config, double g, int)
   for (int iz = 0; iz < ncz_; ++iz)
     for (int ix = 0; ix < ncx_; ++ix)
       if (slot_.wallCut(ix, iz)) wallColumns_.emplace_back(ix, iz);
-  if (config.colloids.enabled()) md_ = std::make_unique<SphereDynamics>(slot_, params_, config.colloids, g);
+  if (!config.colloids.enabled()) return;
+  md_ = std::make_unique<SphereDynamics>(slot_, params_, config.colloids, g);
+  if (size_ > 1)
+    md_->setSumReduction([this](std::int64_t* values, std::size_t n) {
+      mpi::sumOverRanks(values, n);
+      ++collectives_;
+      collectiveBytes_ += n * sizeof(std::int64_t);
+    });
 }
 
 int DistributedSlot::startOwner(double y) const {
@@ -163,7 +170,6 @@ void DistributedSlot::step() {
   if (md_) sphereMd();
   clock_.lap(kSpheres);
   streamAndBin(s);
-  if (md_) sphereMdKeep(s);
   clock_.lap(kStreamBin);
   migrate();
   clock_.lap(kMigrate);
@@ -181,8 +187,9 @@ void DistributedSlot::step() {
 }
 
 void DistributedSlot::streamAndBin(const GridShift3& s) {
-  constexpr std::size_t kBlock = 256;
+  constexpr std::size_t kBlock = kSlotBlock;
   const std::size_t n = p_.size();
+  const std::uint8_t* held = md_ ? nearFlags_.data() : nullptr;  // moved by the MD already
   const double dt = params_.dt, g = g_;
 #pragma omp parallel for schedule(static, 1)
   for (int k = 0; k < kChunks; ++k) {
@@ -195,7 +202,7 @@ void DistributedSlot::streamAndBin(const GridShift3& s) {
     for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
       const std::size_t len = std::min(kBlock, e - b0);
       streamSlotBlock(slot_, p_.x.data() + b0, p_.y.data() + b0, p_.z.data() + b0, p_.vx.data() + b0,
-                      p_.vy.data() + b0, p_.vz.data() + b0, len, dt, g, flags);
+                      p_.vy.data() + b0, p_.vz.data() + b0, len, dt, g, flags, held ? held + b0 : nullptr);
       // The cells first (a loop without branches), then the sums in particle order.
       std::uint32_t* cell = p_.cell.data();
       for (std::size_t i = b0; i < b0 + len; ++i) {
@@ -264,57 +271,11 @@ void DistributedSlot::binArrived(std::size_t i, const GridShift3& s) {
 }
 
 void DistributedSlot::sphereMd() {
+  // This rank's near particles only: the spheres' sums over them are added
+  // over the ranks inside the MD (SphereDynamics::setSumReduction).
   md_->beginInterval(spheres_);
   md_->collectNear(p_, nearFlags_, nearIndex_);
-  std::vector<double> mine;
-  mine.reserve(nearIndex_.size() * kFields);
-  for (const std::uint32_t i : nearIndex_)
-    mine.insert(mine.end(), {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], static_cast<double>(id_[i])});
-  const std::vector<double> all = mpi::allGather(mine);
-  if (size_ > 1) {
-    messages_ += 1;
-    bytes_ += mine.size() * sizeof(double);
-  }
-  // In id order: the order one process (no sort) gives the MD.
-  const std::size_t n = all.size() / kFields;
-  std::vector<std::uint32_t> order(n);
-  for (std::size_t j = 0; j < n; ++j) order[j] = static_cast<std::uint32_t>(j);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return all[a * kFields + 6] < all[b * kFields + 6]; });
-  mdNear_.resize(n);
-  mdIds_.resize(n);
-  mdOrder_.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    const double* f = &all[order[j] * kFields];
-    mdNear_.x[j] = f[0], mdNear_.y[j] = f[1], mdNear_.z[j] = f[2];
-    mdNear_.vx[j] = f[3], mdNear_.vy[j] = f[4], mdNear_.vz[j] = f[5];
-    mdIds_[j] = static_cast<std::uint32_t>(f[6]);
-    mdOrder_[j] = static_cast<std::uint32_t>(j);
-  }
-  md_->integrate(spheres_, mdNear_, mdOrder_, static_cast<std::int64_t>(step_) * config_.colloids.mdSteps);
-  // This rank's near particles are replaced by the MD's copies (sphereMdKeep).
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (nearFlags_[i]) continue;
-    if (kept != i) {
-      for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz}) (*a)[kept] = (*a)[i];
-      id_[kept] = id_[i];
-    }
-    ++kept;
-  }
-  p_.resize(kept);
-  id_.resize(kept);
-}
-
-void DistributedSlot::sphereMdKeep(const GridShift3& s) {
-  for (std::size_t j = 0; j < mdNear_.size(); ++j) {
-    int ix, iy, iz;
-    slot_.shiftedCell(mdNear_.x[j], mdNear_.y[j], mdNear_.z[j], s, ix, iy, iz);
-    if (iy < rowBegin_ || iy >= rowEnd_) continue;  // another rank's
-    const double f[kFields] = {mdNear_.x[j],  mdNear_.y[j],  mdNear_.z[j], mdNear_.vx[j],
-                               mdNear_.vy[j], mdNear_.vz[j], static_cast<double>(mdIds_[j])};
-    append(f);
-    binArrived(p_.size() - 1, s);
-  }
+  md_->integrate(spheres_, p_, nearIndex_, static_cast<std::int64_t>(step_) * config_.colloids.mdSteps);
 }
 
 void DistributedSlot::exchangeHalo() {
@@ -448,7 +409,7 @@ SolventIdBlock DistributedSlot::idBlock() const {
 int DistributedSlot::stopSignal() { return mpi::maxOverRanks(StopSignal::received()); }
 
 std::vector<std::pair<std::string, double>> DistributedSlot::phaseSeconds() const {
-  return {{"spheres (near solvent gathered, MD)", clock_.seconds(kSpheres)},
+  return {{"spheres (MD on this rank's near solvent)", clock_.seconds(kSpheres)},
           {"stream + bin (one pass)", clock_.seconds(kStreamBin)},
           {"migrate", clock_.seconds(kMigrate)},
           {"wall halo", clock_.seconds(kHalo)},

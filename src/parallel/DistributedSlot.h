@@ -4,10 +4,11 @@
 // (SlabDecomposition.h): rank r owns rows [r Ly / P, (r + 1) Ly / P) of the
 // SHIFTED collision grid, every column x and layer z of them, so each
 // collision cell is summed whole on one rank. A step, on every rank:
-//   0. with spheres, their MD on the near solvent of every rank (below);
+//   0. with spheres, their MD on this rank's near solvent (below);
 //   1. stream its particles (bounce-back at the x and z walls, body force),
-//      as one process does, and bin those whose shifted cell it owns into
-//      exact cell sums (SlotCollision.h) in the same pass;
+//      as one process does, but for the near ones the MD moved, and bin
+//      those whose shifted cell it owns into exact cell sums
+//      (SlotCollision.h) in the same pass;
 //   2. migrate: a particle whose cell lies in a neighbour's rows goes there
 //      and is binned on arrival (the exact sums do not care in which order);
 //   3. mirror wall fill: the wall-cut cells of the solvent.wall_mirror_rows
@@ -33,15 +34,20 @@
 // whole-grid sums, reduced onto rank 0 when a file or a checkpoint is
 // written). The time series reduces four integers.
 //
-// Spheres are replicated, as the 2-D discs are: every rank holds every
-// sphere and runs the same MD (SphereDynamics). At the start of each step
-// the solvent near the spheres is gathered from every rank onto every rank
-// in id order (MPI_Allgatherv), so the MD sees the particles in the order
-// one process (exact sums, no sort) has them; after the MD each rank keeps
-// the near particles whose collision cell it owns and bins them where the
-// MD left them (they do not stream). The limit: the MD is serial and the
-// near solvent crosses the network every step, fine for the default slot's
-// 150 spheres, not for thousands.
+// Spheres are replicated, and their forces reduced: every rank holds every
+// sphere and runs the MD (SphereDynamics) on its own near solvent. The
+// 48-24 forces and the sub-cycling impulses on each sphere are exact
+// fixed-point sums (core/ExactSum.h), added over the ranks by one
+// MPI_Allreduce of 12 integers per sphere per MD step (and 6 at the start
+// of the interval); with those sums every rank makes the same sphere
+// update, the pair and wall forces included, bit for bit. A near particle
+// does not stream afterwards; one the MD took into a neighbour's rows
+// migrates with the streamed ones. What crosses the network grows with the
+// number of spheres, not with the near solvent; what stays serial on every
+// rank is the spheres' own MD (pair and wall forces, capture), O(spheres)
+// per inner step. The limit: the allreduce, 96 B per sphere per MD step
+// (10 MD steps and 6,000 spheres: 5.8 MB per collision step per rank), and
+// that serial part, which does not shrink with more ranks.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -103,6 +109,9 @@ class DistributedSlot : public SlotStepper {
   std::uint64_t migrated() const { return migrated_; }
   std::uint64_t bytesSent() const { return bytes_; }
   std::uint64_t messagesSent() const { return messages_; }
+  /// The spheres' force reductions (MPI_Allreduce) and the bytes each rank put into them.
+  std::uint64_t collectives() const { return collectives_; }
+  std::uint64_t collectiveBytes() const { return collectiveBytes_; }
 
  private:
   DistributedSlot(const Config& config, double g, int);  // the members both starts share
@@ -120,10 +129,8 @@ class DistributedSlot : public SlotStepper {
   void append(const double* record);
   std::vector<double> sendTo(const std::vector<double>& out, int to, int from, int tag);
   void streamAndBin(const GridShift3& s);
-  /// The sphere MD of this step on every rank, on the near solvent of all
-  /// ranks; this rank's near particles leave p_ (sphereMdKeep adds back those it owns).
+  /// The sphere MD of this step on this rank's near solvent (marked in nearFlags_; they do not stream).
   void sphereMd();
-  void sphereMdKeep(const GridShift3& s);
   /// Bins particle i (appended, not streamed) into its cell of this step's grid; it must be this rank's.
   void binArrived(std::size_t i, const GridShift3& s);
   void migrate();
@@ -160,10 +167,8 @@ class DistributedSlot : public SlotStepper {
   std::unique_ptr<SphereDynamics> md_;
   Spheres spheres_;
   std::vector<std::uint8_t> nearFlags_;
-  std::vector<std::uint32_t> nearIndex_, mdOrder_;
-  SolventParticles3 mdNear_;  ///< every rank's near solvent, in id order
-  std::vector<std::uint32_t> mdIds_;
-  std::uint64_t migrated_ = 0, bytes_ = 0, messages_ = 0;
+  std::vector<std::uint32_t> nearIndex_;
+  std::uint64_t migrated_ = 0, bytes_ = 0, messages_ = 0, collectives_ = 0, collectiveBytes_ = 0;
   enum Phase : std::size_t { kSpheres, kStreamBin, kMigrate, kHalo, kCells, kRotate, kSort, kPhases };
   PhaseClock clock_{kPhases};
 };

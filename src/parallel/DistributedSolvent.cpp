@@ -66,8 +66,15 @@ DistributedSolvent::DistributedSolvent(const Config& config, bool catalyst, Shar
   checkDecomposition(config, size_);
   halo_ = size_ > 1 ? haloRows(config) : 0;
   if (size_ > 1) collision_.keepRows(slabs_.begin(rank_), slabs_.end(rank_), halo_);  // the slab's cells only
-  if (config.colloids.enabled())  // replicated: every rank holds every colloid and runs the same MD
-    md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
+  if (!config.colloids.enabled()) return;
+  // Replicated: every rank holds every colloid; its force sums are added over the ranks.
+  md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
+  if (size_ > 1)
+    md_->setSumReduction([this](std::int64_t* values, std::size_t n) {
+      mpi::sumOverRanks(values, n);
+      ++counts_.reductions;
+      counts_.reducedBytes += n * sizeof(std::int64_t);
+    });
 }
 
 DistributedSolvent::DistributedSolvent(const Config& config, FreshStart, bool catalyst)
@@ -215,34 +222,16 @@ void DistributedSolvent::streamAndBin(const GridShift& shift) {
 }
 
 void DistributedSolvent::colloidMd(std::uint64_t step) {
-  // Every rank gathers the near solvent of all ranks, in the order of the
-  // particle ids (the order in which one process lists it), and runs the
-  // same MD on it: the colloids stay the same on every rank, bit for bit.
-  mdNear_ = SolventParticles{};
-  mdIds_.clear();
+  // The MD on this rank's near solvent only, the colloids replicated: their
+  // force sums over the near particles are exact and added over the ranks
+  // inside the MD (ColloidDynamics::setSumReduction), so every rank makes
+  // the same colloid update, bit for bit. The near particles stay in p_,
+  // moved over the interval; migrate() bins or sends them.
+  nearLocal_.clear();
   if (!md_) return;
-  std::vector<double> mine;
-  for (const auto& chunk : near_)
-    for (const std::uint32_t i : chunk) pack(i, mine);
-  std::vector<double> all = mpi::allGather(mine);
-  const std::size_t m = all.size() / kFields;
-  std::vector<std::size_t> order(m);
-  for (std::size_t j = 0; j < m; ++j) order[j] = j;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[a * kFields + 4] < all[b * kFields + 4]; });
-  mdNear_.resize(m);
-  mdIds_.resize(m);
-  std::vector<std::uint32_t> index(m);
-  for (std::size_t j = 0; j < m; ++j) {
-    const double* f = &all[order[j] * kFields];
-    mdNear_.x[j] = f[0];
-    mdNear_.y[j] = f[1];
-    mdNear_.vx[j] = f[2];
-    mdNear_.vy[j] = f[3];
-    mdIds_[j] = static_cast<std::uint32_t>(f[4]);
-    index[j] = static_cast<std::uint32_t>(j);
-  }
+  for (const auto& chunk : near_) nearLocal_.insert(nearLocal_.end(), chunk.begin(), chunk.end());  // ascending
   const auto nmd = static_cast<std::int64_t>(config_.colloids.mdSteps);
-  md_->integrate(colloids_, mdNear_, index, static_cast<std::int64_t>(step) * nmd);
+  md_->integrate(colloids_, p_, nearLocal_, static_cast<std::int64_t>(step) * nmd);
 }
 
 #ifdef CLOGSIM_HAVE_MPI
@@ -259,8 +248,22 @@ std::vector<T> swap(const std::vector<T>& out, int to, int from, int tag, Exchan
 #endif
 
 void DistributedSolvent::migrate(const GridShift& shift) {
-  std::vector<std::uint32_t> leaving, removed;
-  for (const auto& l : leaving_) leaving.insert(leaving.end(), l.begin(), l.end());  // ascending
+  std::vector<std::uint32_t> streamed, leaving;
+  for (const auto& l : leaving_) streamed.insert(streamed.end(), l.begin(), l.end());  // ascending
+  // The near solvent where the MD left it: binned here, or leaving with the streamed ones.
+  const auto [c0, c1] = ownedCells();
+  std::vector<std::uint32_t> nearLeaving;
+  for (const std::uint32_t i : nearLocal_) {
+    const std::uint32_t c = cells_.cellOf(p_.x[i], p_.y[i], shift);
+    if (c >= c0 && c < c1) {
+      collision_.bin(0, p_, i, shift);
+    } else {
+      p_.cell[i] = c;
+      nearLeaving.push_back(i);
+    }
+  }
+  leaving.resize(streamed.size() + nearLeaving.size());
+  std::merge(streamed.begin(), streamed.end(), nearLeaving.begin(), nearLeaving.end(), leaving.begin());
   std::vector<double> toLeft, toRight;
 #ifdef CLOGSIM_HAVE_MPI
   const int left = slabs_.left(rank_), right = slabs_.right(rank_);
@@ -270,15 +273,10 @@ void DistributedSolvent::migrate(const GridShift& shift) {
     pack(i, slabs_.towards(rank_, owner, toLeft, toRight, id_[i], p_.y[i]));
   }
 #endif
-  // The places of the leavers and of the near solvent (the MD's copy
-  // replaces it) are filled from the end: the order of a rank's particles
-  // does not matter (exact sums; the ids keep the order of the outputs).
-  std::vector<std::uint32_t> nearLocal;
-  for (const auto& l : near_) nearLocal.insert(nearLocal.end(), l.begin(), l.end());
-  removed.resize(leaving.size() + nearLocal.size());
-  std::merge(leaving.begin(), leaving.end(), nearLocal.begin(), nearLocal.end(), removed.begin());
+  // The leavers' places are filled from the end: the order of a rank's
+  // particles does not matter (exact sums; the ids keep the order of the outputs).
   std::size_t n = p_.size();
-  for (auto it = removed.rbegin(); it != removed.rend(); ++it) {
+  for (auto it = leaving.rbegin(); it != leaving.rend(); ++it) {
     const std::size_t i = *it, last = --n;
     p_.x[i] = p_.x[last];
     p_.y[i] = p_.y[last];
@@ -295,15 +293,9 @@ void DistributedSolvent::migrate(const GridShift& shift) {
     fromLeft = swap(toRight, right, left, 20, counts_);
   }
 #endif
-  const auto [c0, c1] = ownedCells();
-  std::vector<std::size_t> mdMine;  // the MD's near solvent whose cell this rank owns
-  for (std::size_t j = 0; j < mdNear_.size(); ++j) {
-    const std::uint32_t c = cells_.cellOf(mdNear_.x[j], mdNear_.y[j], shift);
-    if (c >= c0 && c < c1) mdMine.push_back(j);
-  }
   p_.resize(n);
   id_.resize(n);
-  // The arrivals and this rank's share of the MD's near solvent, binned as they come.
+  // The arrivals, binned as they come.
   auto append = [&](double x, double y, double vx, double vy, std::uint32_t id) {
     p_.x.push_back(x);
     p_.y.push_back(y);
@@ -318,7 +310,6 @@ void DistributedSolvent::migrate(const GridShift& shift) {
       const double* f = &(*in)[j];
       append(f[0], f[1], f[2], f[3], static_cast<std::uint32_t>(f[4]));
     }
-  for (const std::size_t j : mdMine) append(mdNear_.x[j], mdNear_.y[j], mdNear_.vx[j], mdNear_.vy[j], mdIds_[j]);
 }
 
 void DistributedSolvent::exchangeWallHalo() {
@@ -519,7 +510,7 @@ ExchangeCounts DistributedSolvent::exchanges() const {
 }
 
 std::vector<std::pair<std::string, double>> DistributedSolvent::phaseSeconds() const {
-  static const char* names[kPhases] = {"stream + cell sums", "colloid MD (near solvent gathered)", "migration", "wall-cell halo", "rotations",
+  static const char* names[kPhases] = {"stream + cell sums", "colloid MD (this rank's near solvent)", "migration", "wall-cell halo", "rotations",
                                        "sort", "stop vote", "output sums and gathers"};
   std::vector<std::pair<std::string, double>> out;
   for (std::size_t k = 0; k < kPhases; ++k) out.emplace_back(names[k], clock_.seconds(k));

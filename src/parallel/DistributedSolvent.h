@@ -1,8 +1,8 @@
 #pragma once
 // One MPI rank's share of a 2-D capillary (walls or not, colloids or not),
 // its solvent decomposed in slabs along y (SlabDecomposition.h); the
-// colloids are replicated: every rank holds all of them and runs the same
-// MD. A new run starts with every rank building its own slab of the initial
+// colloids are replicated: every rank holds all of them and makes the same
+// colloid update. A new run starts with every rank building its own slab of the initial
 // state; a restart with rank 0, which alone reads the checkpoint, scattering
 // the slabs' particles. A step, on every rank:
 //   1. stream its particles (bounce-back, body force), as on one process,
@@ -11,13 +11,15 @@
 //   2. migrate: a particle whose collision cell in this step's shifted grid
 //      lies in another rank's rows goes there (always a neighbour) and is
 //      binned on arrival;
-//   with colloids, between 1 and 2: the near solvent of every rank is
-//   gathered on every rank in id order (MPI_Allgatherv), and every rank runs
-//   the colloid MD on it (ColloidDynamics: the order and values one process
-//   would use), then keeps the near particles that end in its rows. The
-//   limit of this scheme is the serial MD and the all-gather of the near
-//   solvent (~30 particles per disc): fine for the hundreds of discs of the
-//   capillary, not for the thousands of the experiment's slot;
+//   with colloids, before 2: every rank runs the colloid MD
+//   (ColloidDynamics) on its own near solvent (which did not stream in 1);
+//   the colloid-solvent forces and the sub-cycling corrections on each disc
+//   are exact sums (core/ExactSum.h), added over the ranks by one
+//   MPI_Allreduce of 8 integers per disc per MD step, so every rank makes
+//   the same disc update; the near particles are then binned where the MD
+//   left them, or migrate. The limit: the discs' own MD (pairs, walls,
+//   capture) is serial on every rank, and the reduction is O(discs) per MD
+//   step whatever the number of ranks;
 //   3. (the sums are exact: the order of the binning does not matter);
 //   4. mirror wall fill: the wall cells' sums of the few rows next to the
 //      slab come from the neighbours (the halo), so that each rank forms the
@@ -70,6 +72,8 @@ struct ExchangeCounts {
   std::uint64_t messages = 0;      ///< point-to-point messages sent (counts and data)
   std::uint64_t bytes = 0;         ///< bytes sent point to point
   std::uint64_t migrated = 0;      ///< particles sent to a neighbour
+  std::uint64_t reductions = 0;    ///< the colloids' force reductions (MPI_Allreduce)
+  std::uint64_t reducedBytes = 0;  ///< the bytes this rank put into them
   double seconds = 0.0;            ///< wall time in the exchanges (migration, halo, stop vote)
   double gatherSeconds = 0.0;      ///< wall time in the outputs' reductions and gathers
 };
@@ -169,12 +173,11 @@ class DistributedSolvent : public Stepper {
   ExchangeCounts counts_;  ///< messages, bytes, migrants (the seconds come from clock_)
   std::vector<std::size_t> haloCells_;  ///< cells set from the neighbours this step
   std::vector<std::uint32_t> leaving_[SrdCollision::kChunks];  ///< this step's leavers, per chunk, ascending
-  // Colloids (replicated on every rank) and the MD's near solvent of this step, in id order.
+  // Colloids (replicated on every rank) and this rank's near solvent of this step.
   std::unique_ptr<ColloidDynamics> md_;
   Colloids colloids_;
   std::vector<std::uint32_t> near_[SrdCollision::kChunks];  ///< this rank's near solvent, per chunk, ascending
-  SolventParticles mdNear_;
-  std::vector<std::uint32_t> mdIds_;
+  std::vector<std::uint32_t> nearLocal_;                     ///< the same in one list
   enum Phase : std::size_t { kStreamBin, kColloids, kMigrate, kHalo, kCollide, kSort, kVote, kGather, kPhases };
   PhaseClock clock_{kPhases};
 };

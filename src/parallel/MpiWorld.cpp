@@ -250,6 +250,15 @@ void sumToRoot(std::vector<std::int64_t>& values) {
 #endif
 }
 
+void sumOverRanks(std::int64_t* values, std::size_t n) {
+#ifdef CLOGSIM_HAVE_MPI
+  if (started) MPI_Allreduce(MPI_IN_PLACE, values, static_cast<int>(n), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+#else
+  (void)values;
+  (void)n;
+#endif
+}
+
 int maxOverRanks(int value) {
 #ifdef CLOGSIM_HAVE_MPI
   if (started) {

@@ -98,6 +98,9 @@ std::vector<double> allToAll(const std::vector<double>& out, const std::vector<i
 /// multiples of 2^-32 below 2^21 are exact, so their order does not matter.
 void sumToRoot(std::vector<double>& values);
 void sumToRoot(std::vector<std::int64_t>& values);
+/// Every rank's n `values` become the element-wise sums over every rank's
+/// (MPI_Allreduce in place); collective. Integer sums: exact in any order.
+void sumOverRanks(std::int64_t* values, std::size_t n);
 /// The largest of every rank's `value`, on every rank.
 int maxOverRanks(int value);
 /// Rank r's `counts[r]` values of rank 0's `all` (laid out in rank order);

@@ -1,5 +1,7 @@
 #include "solvent/SlotCollision.h"
 
+#include <algorithm>
+
 #include "core/Units.h"
 #include "solvent/Rotation3.h"
 #include "solvent/WallFiller.h"
@@ -56,8 +58,25 @@ SlotRotation SlotCellRule::rotation(const SlotCellSums& t, const SlotCellSums& r
 }
 
 void streamSlotBlock(const Slot& slot, double* x, double* y, double* z, double* vx, double* vy, double* vz,
-                     std::size_t n, double dt, double g, std::uint8_t* scratch) {
+                     std::size_t n, double dt, double g, std::uint8_t* scratch, const std::uint8_t* held) {
+  // The held particles are saved, the block streamed (a loop without
+  // branches), and the held ones put back.
+  std::size_t kept = 0;
+  std::uint32_t keptAt[kSlotBlock];
+  double keptState[kSlotBlock][6];
+  if (held)
+    for (std::size_t i = 0; i < n; ++i)
+      if (held[i]) {
+        keptAt[kept] = static_cast<std::uint32_t>(i);
+        const double v[6] = {x[i], y[i], z[i], vx[i], vy[i], vz[i]};
+        std::copy(v, v + 6, keptState[kept++]);
+      }
   slot.streamBlock(x, y, z, vx, vy, vz, n, dt, g, scratch);
+  for (std::size_t q = 0; q < kept; ++q) {
+    const std::uint32_t i = keptAt[q];
+    const double* v = keptState[q];
+    x[i] = v[0], y[i] = v[1], z[i] = v[2], vx[i] = v[3], vy[i] = v[4], vz[i] = v[5];
+  }
 }
 
 template <bool Exact>

@@ -44,9 +44,14 @@ inline double exactValue(double v) {
   return static_cast<double>(SrdCollision::fastFixed(v)) * (1.0 / SrdCollision::kFixedUnit);
 }
 
-/// Slot::streamBlock, compiled once.
+/// The particles a solver streams at a time (streamSlotBlock's largest n).
+inline constexpr std::size_t kSlotBlock = 256;
+
+/// Slot::streamBlock over n <= kSlotBlock particles, compiled once. A
+/// particle with held[i] != 0 (held may be null) stays as it was: the MD has
+/// already moved it over the interval (colloids/SphereDynamics.h).
 void streamSlotBlock(const Slot& slot, double* x, double* y, double* z, double* vx, double* vy, double* vz,
-                     std::size_t n, double dt, double g, std::uint8_t* scratch);
+                     std::size_t n, double dt, double g, std::uint8_t* scratch, const std::uint8_t* held);
 
 /// Marks a cell index that binSlotBlock skips (a particle bound elsewhere).
 inline constexpr std::uint32_t kSkipCell = 1u << 31;

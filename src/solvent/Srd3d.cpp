@@ -113,8 +113,8 @@ void Srd3dSolvent::oneStep(const std::uint8_t* held) {
 void Srd3dSolvent::streamAndBin(const GridShift3& s, const std::uint8_t* held) {
   // Blocks of kBlock particles: stream (Slot::streamBlock), then the cells (a
   // loop the compiler vectorises), then the sums in particle order. A held
-  // particle of the block is put back where it was before the stream.
-  constexpr std::size_t kBlock = 256;
+  // particle of the block stays where the MD left it.
+  constexpr std::size_t kBlock = kSlotBlock;
   const std::size_t n = p_.size();
   const double dt = params_.dt, g = g_;
 #pragma omp parallel for schedule(static, 1)
@@ -128,22 +128,8 @@ void Srd3dSolvent::streamAndBin(const GridShift3& s, const std::uint8_t* held) {
     std::uint32_t* cell = p_.cell.data();
     for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
       const std::size_t len = std::min(kBlock, e - b0);
-      std::size_t kept = 0;
-      std::uint32_t keptAt[kBlock];
-      double keptState[kBlock][6];
-      if (held)
-        for (std::size_t i = b0; i < b0 + len; ++i)
-          if (held[i]) {
-            keptAt[kept] = static_cast<std::uint32_t>(i);
-            const double v[6] = {x[i], y[i], z[i], vx[i], vy[i], vz[i]};
-            std::copy(v, v + 6, keptState[kept++]);
-          }
-      streamSlotBlock(slot_, x + b0, y + b0, z + b0, vx + b0, vy + b0, vz + b0, len, dt, g, flags);
-      for (std::size_t q = 0; q < kept; ++q) {
-        const std::uint32_t i = keptAt[q];
-        const double* v = keptState[q];
-        x[i] = v[0], y[i] = v[1], z[i] = v[2], vx[i] = v[3], vy[i] = v[4], vz[i] = v[5];
-      }
+      streamSlotBlock(slot_, x + b0, y + b0, z + b0, vx + b0, vy + b0, vz + b0, len, dt, g, flags,
+                      held ? held + b0 : nullptr);
       for (std::size_t i = b0; i < b0 + len; ++i) cell[i] = slot_.cellOf(x[i], y[i], z[i], s);
       binSlotBlock(params_.exactSums, sums, cell + b0, vx + b0, vy + b0, vz + b0, len);
     }

@@ -84,7 +84,7 @@ mkdir -p p1 p3
 (cd p3 && timeout 120 "${mpi[@]}" -np 3 "$clogsim" run "${periodic[@]}" -o run)
 same_folder p1/run p3/run
 
-echo "== 1b. the sticky colloid system (replicated colloids, near solvent gathered)"
+echo "== 1b. the sticky colloid system (replicated colloids, force sums reduced)"
 sticky=(-q --set box.lx=20 --set box.ly=48 --set colloids.count=8 --set colloids.wall='"sticky"'
         --set solvent.body_force=0.002 --set run.steps=300 --set output.vtk_interval=100
         --set output.checkpoint_interval=150)
