@@ -41,7 +41,7 @@ const std::vector<std::string> kNasty{
 // A value for key `k`: a nasty one, its own default, an end of its range, just outside, or inside.
 std::string valueFor(const config::Key& k, Rng& rng) {
   const std::size_t kind = pick(rng, 6);
-  if (kind == 0 || k.kind == config::Kind::Bool || k.kind == config::Kind::Choice) {
+  if (kind == 0 || k.kind == config::Kind::Bool || k.kind == config::Kind::Choice || k.kind == config::Kind::Text) {
     if (kind % 2 == 1 && !k.choices.empty()) return k.choices[pick(rng, k.choices.size())];
     return kNasty[pick(rng, kNasty.size())];
   }

@@ -9,8 +9,10 @@
 # (or per 4-8 cores) with that many threads is the usual best; each rank
 # needs a slab of at least 2 rows (4 with walls and the mirror fill), so
 # box.ly / ranks >= 4; a 3-D slot with the mirror fill also needs 8 rows
-# outside each slab. Colloids are replicated on every rank (their MD is
-# serial): with many of them, fewer ranks with more threads.
+# outside each slab (past that, run.decomposition = "PyxPz" also splits the
+# slot's depth: each z slab at least 2 cell layers). Colloids are replicated
+# on every rank and their forces reduced; their own MD (pairs, walls) is
+# serial on every rank: with many of them, fewer ranks with more threads.
 # Keep the threads as --cpus-per-task.
 #SBATCH --job-name=clogsim
 #SBATCH --nodes=2

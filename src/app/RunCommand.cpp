@@ -252,9 +252,14 @@ SlotRunResult runSlotOnRanks(const RunOptions& o, const Config& config, const st
   const auto [memory0, memoryOthers] = mpi::peakMemory();
   if (o.quiet || !writer || r.steps == 0) return r;
   const double steps = static_cast<double>(r.steps);
-  std::printf("MPI: %d ranks, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, %.1f "
-              "particles migrated",
-              mpi::size(), share->slabs().thinnest(), share->slabs().rowsOf(0),
+  const std::string layers = share->layout().z > 1
+                                 ? " and " + std::to_string(share->layerSlabs().thinnest()) + "-" +
+                                       std::to_string(share->layerSlabs().rowsOf(0)) + " layers along z"
+                                 : "";
+  std::printf("MPI: %d ranks (%d along y x %d along z), slabs of %d-%d rows along y%s; rank 0 per step: %.1f "
+              "messages, %.0f bytes, %.1f particles migrated",
+              mpi::size(), share->layout().y, share->layout().z, share->slabs().thinnest(), share->slabs().rowsOf(0),
+              layers.c_str(),
               static_cast<double>(share->messagesSent()) / steps, static_cast<double>(share->bytesSent()) / steps,
               static_cast<double>(share->migrated()) / steps);
   if (share->collectives() > 0)

@@ -31,7 +31,9 @@ std::string nodeText(const toml::node& n, const config::Key& key) {
                     : key.kind == Kind::Bool                                 ? n.is_boolean()
                                                                              : n.is_string();
   if (!fits) {
-    const char* want = key.kind == Kind::Bool ? "true or false" : key.kind == Kind::Choice ? "a quoted string" : "a number";
+    const char* want = key.kind == Kind::Bool                                ? "true or false"
+                       : key.kind == Kind::Choice || key.kind == Kind::Text ? "a quoted string"
+                                                                             : "a number";
     throw ConfigError("'" + key.name + "' must be " + want + ", not " + tomlType(n));
   }
   if (auto v = n.as_string()) return v->get();

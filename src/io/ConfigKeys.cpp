@@ -159,6 +159,38 @@ Key choice(std::string name, S Config::*sec, E S::*field, const Choices<E>& tabl
   return k;
 }
 
+// run.decomposition: "auto", or "<ranks along y>x<ranks along z>" such as "4x2".
+Key decompositionKey() {
+  const std::string name = "run.decomposition";
+  Key k{name, Kind::Text, "", "MPI layout: \"auto\", or ranks along y x ranks along z such as \"4x2\" (z only in the "
+                              "3-D slot; their product is the number of ranks)",
+        Range{0, 0}, {}, true, {}, {}, {}};
+  k.set = [name](Config& c, const std::string& text) {
+    if (text == "auto") {
+      c.run.ranksY = c.run.ranksZ = 0;
+      return;
+    }
+    const std::size_t x = text.find('x');
+    auto whole = [&](const std::string& part, int& out) {
+      if (part.empty() || part.size() > 4 || part.find_first_not_of("0123456789") != std::string::npos) return false;
+      out = std::stoi(part);
+      return out >= 1 && out <= 4096;
+    };
+    int y = 0, z = 0;
+    if (x == std::string::npos || !whole(text.substr(0, x), y) || !whole(text.substr(x + 1), z))
+      throw ConfigError("'" + name + "' must be \"auto\" or ranks along y x ranks along z such as \"4x2\" (1 to 4096 "
+                        "each), got '" + text + "'");
+    c.run.ranksY = y;
+    c.run.ranksZ = z;
+  };
+  k.get = [](const Config& c) {
+    return c.run.ranksY == 0 ? std::string("\"auto\"")
+                             : "\"" + std::to_string(c.run.ranksY) + "x" + std::to_string(c.run.ranksZ) + "\"";
+  };
+  k.value = [](const Config&) { return 0.0; };
+  return k;
+}
+
 Key restartable(Key k) {
   k.restartMayChange = true;
   return k;
@@ -215,6 +247,7 @@ std::vector<Key> makeKeys() {
                           "OpenMP threads (0 = OMP_NUM_THREADS or all cores)")),
       integer("run.warmup", &C::run, &RunParams::warmup, "steps", closed(0, kHuge),
               "steps before the velocity profile is averaged (below run.steps)"),
+      decompositionKey(),
       restartable(choice("run.progress", &C::run, &RunParams::progress, kProgress,
                          "progress on stderr: auto (only on a terminal), always, never")),
       boolean("run.stop_when_settled", &RunParams::stopWhenSettled, &C::run,
@@ -353,6 +386,7 @@ std::string allowed(const Key& k) {
       for (const std::string& c : k.choices) s += (s.empty() ? "" : ", ") + c;
       return s;
     }
+    case Kind::Text: return "text (see its description)";
   }
   return "";
 }

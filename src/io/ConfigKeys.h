@@ -14,7 +14,7 @@
 
 namespace clogsim::config {
 
-enum class Kind { Number, Integer, Bool, Choice };
+enum class Kind { Number, Integer, Bool, Choice, Text };  // Text: a string its key parses
 
 /// The interval a number or integer key must lie in.
 struct Range {

@@ -14,7 +14,8 @@ namespace clogsim {
 namespace {
 
 constexpr std::size_t kFields = 7;  // a particle on the wire: x, y, z, vx, vy, vz, id
-constexpr std::uint32_t kLeaving = kSkipCell;  // in p_.cell: the particle leaves for the row in the low bits
+// In p_.cell: the particle leaves for the cell of row iy and layer iz, iy * layers + iz in the low bits.
+constexpr std::uint32_t kLeaving = kSkipCell;
 
 int haloRowsOf(const Config& c) {
   const bool walls = c.box.walls() || c.box.zBoundary == XBoundary::Walls;
@@ -22,10 +23,12 @@ int haloRowsOf(const Config& c) {
   return mirror ? mirrorRowsUsed(c.solvent.wallMirrorRows, c.box.ly) : 0;
 }
 
+int layersOf(const Config& c) { return Slot(slotBoxOf(c)).layers(); }
+
 }  // namespace
 
 void DistributedSlot::checkDecomposition(const Config& config, int ranks) {
-  checkSlabs(config, ranks, haloRowsOf(config), true);
+  chooseLayout(config, ranks, haloRowsOf(config), true, layersOf(config));
 }
 
 DistributedSlot::DistributedSlot(const Config& config, double g, int)
@@ -35,16 +38,25 @@ DistributedSlot::DistributedSlot(const Config& config, double g, int)
       g_(g),
       seed_(config.run.seed),
       rule_(slot_, config.solvent, config.run.seed),
-      slabs_(config.box.ly, mpi::size()),
+      layout_(chooseLayout(config, mpi::size(), haloRowsOf(config), true, slot_.layers())),
+      slabs_(config.box.ly, layout_.y),
+      layers_(slot_.layers(), layout_.z),
       rank_(mpi::rank()),
       size_(mpi::size()),
       ly_(config.box.ly),
       ncx_(slot_.columns()),
       ncz_(slot_.layers()) {
-  checkDecomposition(config, size_);
-  rowBegin_ = slabs_.begin(rank_);
-  rowEnd_ = slabs_.end(rank_);
-  if (size_ > 1) {
+  ry_ = rank_ / layout_.z;
+  rz_ = rank_ % layout_.z;
+  yLower_ = rankAt(slabs_.left(ry_), rz_);
+  yUpper_ = rankAt(slabs_.right(ry_), rz_);
+  zLower_ = rankAt(ry_, layers_.left(rz_));
+  zUpper_ = rankAt(ry_, layers_.right(rz_));
+  rowBegin_ = slabs_.begin(ry_);
+  rowEnd_ = slabs_.end(ry_);
+  layerBegin_ = layers_.begin(rz_);
+  layerEnd_ = layers_.end(rz_);
+  if (layout_.y > 1) {
     halo_ = haloRowsOf(config);
     band0_ = rowBegin_ - halo_;
     bandRows_ = rowEnd_ - rowBegin_ + 2 * halo_;
@@ -52,10 +64,11 @@ DistributedSlot::DistributedSlot(const Config& config, double g, int)
     band0_ = 0;
     bandRows_ = ly_;
   }
-  const std::size_t cells = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(bandRows_) * ncz_;
+  const std::size_t cells = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(bandRows_) *
+                            static_cast<std::size_t>(layerEnd_ - layerBegin_);
   for (auto& s : sums_) s.assign(cells, SlotCellSums{0, 0, 0, 0, 0});
   rot_.resize(cells);
-  for (int iz = 0; iz < ncz_; ++iz)
+  for (int iz = layerBegin_; iz < layerEnd_; ++iz)
     for (int ix = 0; ix < ncx_; ++ix)
       if (slot_.wallCut(ix, iz)) wallColumns_.emplace_back(ix, iz);
   if (!config.colloids.enabled()) return;
@@ -68,9 +81,11 @@ DistributedSlot::DistributedSlot(const Config& config, double g, int)
     });
 }
 
-int DistributedSlot::startOwner(double y) const {
+int DistributedSlot::startOwner(double y, double z) const {
+  // The shifted cell of a fixed row (layer) is that row (layer) or the next: a neighbour's at most.
   const int row = std::clamp(static_cast<int>(y), 0, ly_ - 1);
-  return slabs_.ownerOfRow(row);
+  const int layer = std::clamp(static_cast<int>(z), 0, ncz_ - 1);
+  return rankAt(slabs_.ownerOfRow(row), layers_.ownerOfRow(layer));
 }
 
 void DistributedSlot::append(const double* f) {
@@ -105,7 +120,7 @@ DistributedSlot::DistributedSlot(const Config& config, double g) : DistributedSl
     const auto id = static_cast<std::uint32_t>(i);
     initialParticle3(slot_, params_, seed_, id, r, v);
     if (relocation) relocation->place(id, r[0], r[1], r[2]);
-    if (startOwner(r[1]) != rank_) continue;
+    if (startOwner(r[1], r[2]) != rank_) continue;
     double f[kFields] = {r[0], r[1], r[2], v[0] - m[0] / n, v[1] - m[1] / n, v[2] - m[2] / n, static_cast<double>(i)};
     if (clean) f[4] += SlotSystem::cleanFlowVelocity(slot_, f[0], f[2], g_, nu);  // SlotSystem::startOnCleanFlow's
     append(f);
@@ -143,14 +158,15 @@ DistributedSlot::DistributedSlot(const Config& config, double g, const SolventPa
     // Laid out by owner in one array (a count, then a fill): one copy of
     // the solvent besides the saved one, at rank 0's peak.
     std::vector<std::size_t> at(static_cast<std::size_t>(size_) + 1, 0);
-    for (std::size_t i = 0; i < saved->size(); ++i) ++at[static_cast<std::size_t>(startOwner(saved->y[i])) + 1];
+    for (std::size_t i = 0; i < saved->size(); ++i)
+      ++at[static_cast<std::size_t>(startOwner(saved->y[i], saved->z[i])) + 1];
     for (std::size_t r = 0; r < static_cast<std::size_t>(size_); ++r) {
       counts[r] = static_cast<int>(at[r + 1] * kFields);
       at[r + 1] += at[r];
     }
     all.resize(saved->size() * kFields);
     for (std::size_t i = 0; i < saved->size(); ++i) {
-      double* f = &all[at[static_cast<std::size_t>(startOwner(saved->y[i]))]++ * kFields];
+      double* f = &all[at[static_cast<std::size_t>(startOwner(saved->y[i], saved->z[i]))]++ * kFields];
       f[0] = saved->x[i], f[1] = saved->y[i], f[2] = saved->z[i];
       f[3] = saved->vx[i], f[4] = saved->vy[i], f[5] = saved->vz[i], f[6] = static_cast<double>(i);
     }
@@ -208,9 +224,10 @@ void DistributedSlot::streamAndBin(const GridShift3& s) {
       for (std::size_t i = b0; i < b0 + len; ++i) {
         int ix, iy, iz;
         slot_.shiftedCell(p_.x[i], p_.y[i], p_.z[i], s, ix, iy, iz);
-        const bool mine = iy >= rowBegin_ && iy < rowEnd_;
-        // A leaver keeps its row, for migrate().
-        cell[i] = mine ? static_cast<std::uint32_t>(bandCell(ix, iy, iz)) : kLeaving | static_cast<std::uint32_t>(iy);
+        const bool mine = iy >= rowBegin_ && iy < rowEnd_ && ownsLayer(iz);
+        // A leaver keeps its row and layer, for migrate().
+        cell[i] = mine ? static_cast<std::uint32_t>(bandCell(ix, iy, iz))
+                       : kLeaving | static_cast<std::uint32_t>(iy * ncz_ + iz);
       }
       for (std::size_t i = b0; i < b0 + len; ++i)
         if (cell[i] & kLeaving) leaving.push_back(static_cast<std::uint32_t>(i));
@@ -229,12 +246,16 @@ void DistributedSlot::migrate() {
   std::vector<std::uint32_t> leaving;
   for (const auto& l : leaving_) leaving.insert(leaving.end(), l.begin(), l.end());  // ascending
   if (leaving.empty() && size_ == 1) return;
-  const int left = slabs_.left(rank_), right = slabs_.right(rank_);
-  std::vector<double> toLeft, toRight;
+  // Along y first (to the row slab's owner, in this layer slab); a particle
+  // only changing layer slabs goes along z at once.
+  std::vector<double> yLower, yUpper, zLower, zUpper;
   for (const std::uint32_t i : leaving) {
-    const int owner = slabs_.ownerOfRow(static_cast<int>(p_.cell[i] & ~kLeaving));
-    std::vector<double>& out = slabs_.towards(rank_, owner, toLeft, toRight, id_[i], p_.y[i]);
-    out.insert(out.end(), {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], static_cast<double>(id_[i])});
+    const auto code = static_cast<int>(p_.cell[i] & ~kLeaving);
+    const int ry = slabs_.ownerOfRow(code / ncz_), rz = layers_.ownerOfRow(code % ncz_);
+    const double f[kFields] = {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], static_cast<double>(id_[i])};
+    std::vector<double>& out = ry != ry_ ? slabs_.towards(ry_, ry, yLower, yUpper, id_[i], p_.y[i])
+                                         : layers_.towards(rz_, rz, zLower, zUpper, id_[i], p_.z[i], 'z');
+    out.insert(out.end(), f, f + kFields);
   }
   // The leavers' places are filled from the end: the order of a rank's
   // particles does not matter (exact sums; the ids keep the outputs' order).
@@ -249,23 +270,52 @@ void DistributedSlot::migrate() {
   id_.resize(n);
   migrated_ += leaving.size();
   if (size_ == 1) return;
-  const std::vector<double> fromRight = sendTo(toLeft, left, right, 110);
-  const std::vector<double> fromLeft = sendTo(toRight, right, left, 120);
   const GridShift3 s = slotGridShift(params_, seed_, step_);
-  p_.x.reserve(n + (fromLeft.size() + fromRight.size()) / kFields);
-  for (const std::vector<double>* in : {&fromLeft, &fromRight})
+  if (layout_.y > 1) {
+    const std::vector<double> onward = exchangeAlong(true, yLower, yUpper, s);
+    for (std::size_t j = 0; j < onward.size(); j += kFields) {
+      const double z = onward[j + 2];
+      int ix, iy, iz;
+      slot_.shiftedCell(onward[j], onward[j + 1], z, s, ix, iy, iz);
+      std::vector<double>& out = layers_.towards(rz_, layers_.ownerOfRow(iz), zLower, zUpper,
+                                                 static_cast<std::uint32_t>(onward[j + 6]), z, 'z');
+      out.insert(out.end(), onward.begin() + static_cast<std::ptrdiff_t>(j),
+                 onward.begin() + static_cast<std::ptrdiff_t>(j + kFields));
+    }
+  }
+  if (layout_.z > 1 && !exchangeAlong(false, zLower, zUpper, s).empty())
+    throw std::logic_error("DistributedSlot: a particle arrived along z for another rank's layers");
+}
+
+std::vector<double> DistributedSlot::exchangeAlong(bool alongY, const std::vector<double>& toLower,
+                                                   const std::vector<double>& toUpper, const GridShift3& s) {
+  const int lower = alongY ? yLower_ : zLower_, upper = alongY ? yUpper_ : zUpper_;
+  const int tag = alongY ? 110 : 150;
+  const std::vector<double> fromUpper = sendTo(toLower, lower, upper, tag);
+  const std::vector<double> fromLower = sendTo(toUpper, upper, lower, tag + 10);
+  std::vector<double> onward;
+  p_.x.reserve(p_.size() + (fromLower.size() + fromUpper.size()) / kFields);
+  for (const std::vector<double>* in : {&fromLower, &fromUpper})
     for (std::size_t j = 0; j < in->size(); j += kFields) {
-      append(&(*in)[j]);
+      const double* f = &(*in)[j];
+      int ix, iy, iz;
+      slot_.shiftedCell(f[0], f[1], f[2], s, ix, iy, iz);
+      if (!ownsLayer(iz)) {  // arrived in its row slab, bound for another layer slab
+        onward.insert(onward.end(), f, f + kFields);
+        continue;
+      }
+      append(f);
       binArrived(p_.size() - 1, s);
     }
+  return onward;
 }
 
 void DistributedSlot::binArrived(std::size_t i, const GridShift3& s) {
   int ix, iy, iz;
   slot_.shiftedCell(p_.x[i], p_.y[i], p_.z[i], s, ix, iy, iz);
-  if (iy < rowBegin_ || iy >= rowEnd_)
+  if (iy < rowBegin_ || iy >= rowEnd_ || !ownsLayer(iz))
     throw std::logic_error("DistributedSlot: a particle arrived on rank " + std::to_string(rank_) +
-                           " for another rank's row " + std::to_string(iy));
+                           " for another rank's cell (row " + std::to_string(iy) + ", layer " + std::to_string(iz) + ")");
   p_.cell[i] = static_cast<std::uint32_t>(bandCell(ix, iy, iz));
   binSlotBlock(true, sums_[0].data(), &p_.cell[i], &p_.vx[i], &p_.vy[i], &p_.vz[i], 1);
 }
@@ -279,7 +329,7 @@ void DistributedSlot::sphereMd() {
 }
 
 void DistributedSlot::exchangeHalo() {
-  if (halo_ == 0 || wallColumns_.empty()) return;
+  if (halo_ == 0 || wallColumns_.empty() || layout_.y == 1) return;
   // The wall-cut cells of this rank's first halo_ rows go down (they are the
   // left neighbour's upper halo), those of its last halo_ rows up.
   auto pack = [&](int row0) {
@@ -303,9 +353,8 @@ void DistributedSlot::exchangeHalo() {
         j += 5;
       }
   };
-  const int left = slabs_.left(rank_), right = slabs_.right(rank_);
-  const std::vector<double> fromRight = sendTo(pack(rowBegin_), left, right, 130);
-  const std::vector<double> fromLeft = sendTo(pack(rowEnd_ - halo_), right, left, 140);
+  const std::vector<double> fromRight = sendTo(pack(rowBegin_), yLower_, yUpper_, 130);
+  const std::vector<double> fromLeft = sendTo(pack(rowEnd_ - halo_), yUpper_, yLower_, 140);
   unpack(fromRight, rowEnd_);
   unpack(fromLeft, rowBegin_ - halo_);
 }
@@ -313,10 +362,10 @@ void DistributedSlot::exchangeHalo() {
 void DistributedSlot::cellRotations() {
   rule_.beginStep(step_);
   const int rows = rowEnd_ - rowBegin_, w = mirrorRowsUsed(params_.wallMirrorRows, ly_);
-  const auto lines = static_cast<std::ptrdiff_t>(rows) * ncz_;
+  const auto lines = static_cast<std::ptrdiff_t>(rows) * (layerEnd_ - layerBegin_);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t line = 0; line < lines; ++line) {
-    const int iy = rowBegin_ + static_cast<int>(line % rows), iz = static_cast<int>(line / rows);
+    const int iy = rowBegin_ + static_cast<int>(line % rows), iz = layerBegin_ + static_cast<int>(line / rows);
     for (int ix = 0; ix < ncx_; ++ix) {
       const std::size_t c = bandCell(ix, iy, iz);
       const SlotCellSums t = cellTotal(c);

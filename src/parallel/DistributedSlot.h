@@ -1,19 +1,26 @@
 #pragma once
 // One MPI rank's share of the 3-D slot's solvent (solver: solvent/Srd3d.h),
 // decomposed like the 2-D capillary in slabs along the flow direction y
-// (SlabDecomposition.h): rank r owns rows [r Ly / P, (r + 1) Ly / P) of the
-// SHIFTED collision grid, every column x and layer z of them, so each
-// collision cell is summed whole on one rank. A step, on every rank:
+// (SlabDecomposition.h) and, when the layout asks for it (RankLayout,
+// run.decomposition), each slab again in slabs of layers along z: rank
+// (ry, rz) of Py x Pz owns rows [ry Ly / Py, (ry + 1) Ly / Py) and layers
+// [rz Nz / Pz, (rz + 1) Nz / Pz) of the SHIFTED collision grid (Nz its
+// layers), every column x of them, so each collision cell is summed whole
+// on one rank. A step, on every rank:
 //   0. with spheres, their MD on this rank's near solvent (below);
 //   1. stream its particles (bounce-back at the x and z walls, body force),
 //      as one process does, but for the near ones the MD moved, and bin
 //      those whose shifted cell it owns into exact cell sums
 //      (SlotCollision.h) in the same pass;
-//   2. migrate: a particle whose cell lies in a neighbour's rows goes there
+//   2. migrate: a particle whose cell lies in another rank's rows goes to
+//      the neighbour along y, then one whose cell lies in another rank's
+//      layers to the neighbour along z (a diagonal move takes both hops),
 //      and is binned on arrival (the exact sums do not care in which order);
 //   3. mirror wall fill: the wall-cut cells of the solvent.wall_mirror_rows
 //      rows beyond either edge of the slab, whose sums give the virtual
-//      particles their reference velocity, come from the neighbours;
+//      particles their reference velocity, come from the neighbours along y
+//      (the reference lies along y, in the same column and layer, so the
+//      layers need no halo);
 //   4. per owned cell the rotation and thermostat of SlotCellRule (random
 //      numbers keyed by the global cell), then every particle rotated
 //      (the sums zeroed in the same pass);
@@ -103,6 +110,8 @@ class DistributedSlot : public SlotStepper {
   int stopSignal() override;
 
   const SlabDecomposition& slabs() const { return slabs_; }
+  const SlabDecomposition& layerSlabs() const { return layers_; }
+  const RankLayout& layout() const { return layout_; }
   /// Wall time per phase of this rank's steps: (name, seconds).
   std::vector<std::pair<std::string, double>> phaseSeconds() const;
   /// Particles this rank sent to a neighbour, and the bytes and messages it sent point to point.
@@ -115,17 +124,27 @@ class DistributedSlot : public SlotStepper {
 
  private:
   DistributedSlot(const Config& config, double g, int);  // the members both starts share
-  /// The band index of cell (ix, iy, iz) (iy global, in the band).
+  /// The band index of cell (ix, iy, iz) (iy global, in the band; iz global, one of this rank's layers).
   std::size_t bandCell(int ix, int iy, int iz) const {
     int row = iy - band0_;  // iy and band0_ both in (-ly, ly)
     row += row < 0 ? ly_ : 0;
     row -= row >= ly_ ? ly_ : 0;
-    return (static_cast<std::size_t>(iz) * static_cast<std::size_t>(bandRows_) + static_cast<std::size_t>(row)) *
+    return (static_cast<std::size_t>(iz - layerBegin_) * static_cast<std::size_t>(bandRows_) +
+            static_cast<std::size_t>(row)) *
                static_cast<std::size_t>(ncx_) +
            static_cast<std::size_t>(ix);
   }
-  /// The owner of a particle at (x, y, z) before its first step here: its fixed row's.
-  int startOwner(double y) const;
+  bool ownsLayer(int iz) const { return iz >= layerBegin_ && iz < layerEnd_; }
+  /// The rank at (row slab ry, layer slab rz).
+  int rankAt(int ry, int rz) const { return ry * layout_.z + rz; }
+  /// The owner of a particle at (x, y, z) before its first step here: its fixed row's and layer's.
+  int startOwner(double y, double z) const;
+  /// Sends particle records to this rank's lower and upper neighbours along
+  /// y or z, and takes theirs: an arrival whose cell this rank owns is
+  /// appended and binned, one bound for another layer slab is returned (as
+  /// records, for the hop along z).
+  std::vector<double> exchangeAlong(bool alongY, const std::vector<double>& toLower,
+                                    const std::vector<double>& toUpper, const GridShift3& s);
   void append(const double* record);
   std::vector<double> sendTo(const std::vector<double>& out, int to, int from, int tag);
   void streamAndBin(const GridShift3& s);
@@ -150,8 +169,12 @@ class DistributedSlot : public SlotStepper {
   double g_;
   std::uint64_t seed_;
   SlotCellRule rule_;
-  SlabDecomposition slabs_;
+  RankLayout layout_;
+  SlabDecomposition slabs_, layers_;  ///< rows along y over layout_.y, layers along z over layout_.z
   int rank_, size_;
+  int ry_ = 0, rz_ = 0;                     ///< this rank's place in the layout
+  int yLower_ = 0, yUpper_ = 0, zLower_ = 0, zUpper_ = 0;  ///< its neighbours (periodic)
+  int layerBegin_ = 0, layerEnd_ = 0;       ///< its layers of the shifted grid
   int ly_, ncx_, ncz_;
   int rowBegin_, rowEnd_;  ///< this rank's rows of the shifted grid
   int halo_ = 0;           ///< rows of wall-cut sums taken from each neighbour (mirror fill)

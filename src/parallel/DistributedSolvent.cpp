@@ -38,7 +38,7 @@ int DistributedSolvent::haloRows(const Config& c) {
 }
 
 void DistributedSolvent::checkDecomposition(const Config& config, int ranks) {
-  checkSlabs(config, ranks, haloRows(config), false);
+  chooseLayout(config, ranks, haloRows(config), false, 1);  // slabs along y only
 }
 
 std::int64_t gridGatherInterval(const Config& c, bool catalyst) {

@@ -26,4 +26,53 @@ void checkSlabs(const Config& config, int ranks, int halo, bool bandMustFit) {
   throw ConfigError(why + ": use fewer ranks or a longer box");
 }
 
+namespace {
+
+bool slabsFit(const Config& config, int ranks, int halo, bool bandMustFit) {
+  try {
+    checkSlabs(config, ranks, halo, bandMustFit);
+    return true;
+  } catch (const ConfigError&) {
+    return false;
+  }
+}
+
+void checkLayers(int ranksZ, int layers) {
+  if (ranksZ < 2) return;
+  const SlabDecomposition z(layers, ranksZ);
+  if (z.thinnest() < 2)
+    throw ConfigError("run.decomposition: " + std::to_string(layers) + " cell layers along z over " +
+                      std::to_string(ranksZ) + " ranks leaves slabs of " + std::to_string(z.thinnest()) +
+                      " layers; each needs at least 2: fewer ranks along z");
+}
+
+}  // namespace
+
+RankLayout chooseLayout(const Config& config, int ranks, int halo, bool slot, int layers) {
+  if (config.run.ranksY > 0) {  // forced
+    const RankLayout l{config.run.ranksY, config.run.ranksZ};
+    if (l.ranks() != ranks)
+      throw ConfigError("run.decomposition = \"" + l.text() + "\" needs " + std::to_string(l.ranks()) +
+                        " MPI ranks, this run has " + std::to_string(ranks) +
+                        " (set run.decomposition = \"auto\", or start that many)");
+    if (l.z > 1 && !slot)
+      throw ConfigError("run.decomposition = \"" + l.text() +
+                        "\": the 2-D capillary is split along y only (ranks along z need the 3-D slot)");
+    checkSlabs(config, l.y, halo, slot);
+    checkLayers(l.z, layers);
+    return l;
+  }
+  if (!slot || slabsFit(config, ranks, halo, true)) {
+    checkSlabs(config, ranks, halo, slot);  // the message, when the slabs do not fit
+    return {ranks, 1};
+  }
+  for (int y = ranks - 1; y >= 1; --y) {
+    if (ranks % y != 0 || !slabsFit(config, y, halo, true)) continue;
+    const int z = ranks / y;
+    if (SlabDecomposition(layers, z).thinnest() >= 2) return {y, z};
+  }
+  checkSlabs(config, ranks, halo, true);  // throws: say why the slabs along y do not fit
+  return {ranks, 1};
+}
+
 }  // namespace clogsim

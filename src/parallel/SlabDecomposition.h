@@ -33,17 +33,18 @@ class SlabDecomposition {
   int ownerOfRow(int row) const { return owner_[static_cast<std::size_t>(row)]; }
   int left(int r) const { return (r + ranks_ - 1) % ranks_; }   ///< the slab below in y (periodic)
   int right(int r) const { return (r + 1) % ranks_; }           ///< the slab above in y (periodic)
-  /// Of the two messages `toLeft` and `toRight` of rank r, the one to rank
-  /// `owner`; throws std::runtime_error, naming particle `id` at y, when
-  /// owner is no neighbour of r (it moved past them in one step).
+  /// Of the two messages `toLeft` and `toRight` of slab r, the one to slab
+  /// `owner`; throws std::runtime_error, naming particle `id` at `at` along
+  /// `axis` ('y': rows, 'z': layers), when owner is no neighbour of r (it
+  /// moved past them in one step).
   std::vector<double>& towards(int r, int owner, std::vector<double>& toLeft, std::vector<double>& toRight,
-                               std::uint32_t id, double y) const {
+                               std::uint32_t id, double at, char axis = 'y') const {
     if (owner == left(r)) return toLeft;
     if (owner == right(r)) return toRight;
-    throw std::runtime_error("solvent particle " + std::to_string(id) + " at y = " + std::to_string(y) +
-                             " moved past the neighbouring slabs of rank " + std::to_string(r) +
+    throw std::runtime_error("solvent particle " + std::to_string(id) + " at " + std::string(1, axis) + " = " +
+                             std::to_string(at) + " moved past the neighbouring slabs of slab " + std::to_string(r) +
                              " in one step (is the flow far too fast for the slabs of " + std::to_string(thinnest()) +
-                             " rows?)");
+                             (axis == 'y' ? " rows?)" : " layers?)"));
   }
 
  private:
@@ -58,5 +59,21 @@ class SlabDecomposition {
 /// a slab and the halo rows on either side no longer than the box (a rank
 /// holding them as distinct rows: the 3-D slot).
 void checkSlabs(const Config& config, int ranks, int halo, bool bandMustFit);
+
+/// An MPI run's ranks along y (slabs of rows) and along z (slabs of layers
+/// within a row slab: the 3-D slot only). Rank r sits at (r / z, r % z).
+struct RankLayout {
+  int y = 1, z = 1;
+  int ranks() const { return y * z; }
+  std::string text() const { return std::to_string(y) + "x" + std::to_string(z); }
+};
+
+/// The layout of `ranks` ranks: run.decomposition when it is given (its
+/// product must be `ranks`, z > 1 only when `slot`), else every rank along
+/// y when the slabs allow it (checkSlabs), else, in the slot, the most ranks
+/// along y that do, the rest along z. Every z slab needs at least 2 of the
+/// `layers` cell layers. Throws ConfigError naming the problem when no
+/// layout can run.
+RankLayout chooseLayout(const Config& config, int ranks, int halo, bool slot, int layers);
 
 }  // namespace clogsim

@@ -20,6 +20,9 @@ struct RunParams {
   std::int64_t steps = 2000;   ///< SRD collision steps to run
   std::uint64_t seed = 1;      ///< key of all random numbers
   int threads = 0;             ///< OpenMP threads; 0 = OMP_NUM_THREADS or all cores
+  /// An MPI run's layout, ranks along y x ranks along z (run.decomposition);
+  /// 0 x 0 = auto (parallel/SlabDecomposition.h, chooseLayout).
+  int ranksY = 0, ranksZ = 0;
   std::int64_t warmup = 0;     ///< steps before profile averaging starts
   ProgressMode progress = ProgressMode::Auto;  ///< auto: only when stderr is a terminal
   bool stopWhenSettled = false;  ///< stop before run.steps once settled (sim/SettleDetector.h)

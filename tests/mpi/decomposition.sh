@@ -119,7 +119,8 @@ done
 echo "settled at step $sstep on 1, 2 and 3 ranks, in state $(digest ss/run)"
 
 echo "== bad input: one line, a non-zero exit, nothing written"
-for bad in "--set solvent.density=-1" "--set box.ly=6" "--set box.lz=8 --set output.frame_interval=100"; do
+for bad in "--set solvent.density=-1" "--set box.ly=6" "--set box.lz=8 --set output.frame_interval=100" \
+           "--set run.decomposition=\"2x2\"" "--set run.decomposition=\"5x1\""; do
   rc=0
   timeout 60 "${mpi[@]}" -np 4 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)

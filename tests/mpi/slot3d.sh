@@ -7,17 +7,21 @@
 #      included; ParaView reads the one process's and the 2 ranks' fields as
 #      the same grids with the same values; a periodic box, a run started on
 #      the clean duct flow with the rest fill likewise;
-#      the slot with spheres on sticky walls (replicated MD) likewise, its
-#      spheres' series too;
+#      the slot with spheres on sticky walls (replicated, forces reduced)
+#      likewise, its spheres' series too;
+#   1b. ranks along z too (run.decomposition 1x2, 2x2, 1x3; walls, periodic,
+#      spheres): the same state and time series; a slot too short for slabs
+#      along y alone is split along z by the auto layout;
 #   2. a 2-rank run continued on 3 ranks equals the straight run, with and
-#      without spheres;
+#      without spheres; so does a 2 x 2 run continued on 3 ranks along y;
 #   3. SIGTERM to mpirun stops every rank with a checkpoint that continues
 #      the run exactly; SIGKILL of one rank leaves the last checkpoint whole
 #      and the run restartable; an error on one rank ends the job with its message
 #      (no hang); a full disk under a checkpoint or a field file ends
 #      the job with one full-disk line and exit 3, the last checkpoint whole;
 #   4. bad input (spheres that cannot fit, slabs too thin for the mirror
-#      rows): one line, a non-zero exit, nothing written.
+#      rows, a layout for another number of ranks, too few layers per z
+#      slab, a malformed layout): one line, a non-zero exit, nothing written.
 # Usage: tests/mpi/slot3d.sh CLOGSIM MPIRUN WORKDIR PVPYTHON
 set -euo pipefail
 [ $# = 4 ] || { echo "usage: $0 CLOGSIM MPIRUN WORKDIR PVPYTHON" >&2; exit 2; }
@@ -78,6 +82,37 @@ on_ranks c "1 2 3" "${spheres[@]}"
 tail -1 compare.out
 awk -F, '$1 == 200 && $9 > 0 { found = 1 } END { exit !found }' c2/timeseries.csv || fail "no sphere deposited in the sphere run"
 
+# on_layouts NAME "LAYOUTS" ARGS...: ARGS on each layout of run.decomposition
+# (ranks along y x along z, on that many ranks) into NAME<layout>; each ends
+# in the state and the time series of the one-process run NAMEs (on_ranks
+# made it). The folders are not compared: their config records the layout.
+on_layouts() {
+  local name=$1 layouts=$2 l d ref
+  shift 2
+  ref=$(digest ${name}s/$end)
+  for l in $layouts; do
+    timeout 120 "${mpi[@]}" -np $(( ${l%x*} * ${l#*x} )) "$clogsim" run "$@" --set "run.decomposition=\"$l\"" \
+      -o $name$l
+    d=$(digest $name$l/$end)
+    echo "$name, layout $l: $d (one process: $ref)"
+    [ "$d" = "$ref" ] || fail "$name: layout $l ends in state $d, one process in $ref"
+    cmp -s ${name}s/timeseries.csv $name$l/timeseries.csv || fail "$name: the time series of layout $l differs"
+  done
+}
+
+echo "== 1b. ranks along z too (run.decomposition)"
+on_layouts w "1x2 2x2 1x3" "${base[@]}"
+on_layouts p "1x2 2x2" "${base[@]}" --set box.x_boundary='"periodic"' --set box.z_boundary='"periodic"' \
+  --set solvent.body_force=0
+on_layouts c "2x2 1x2" "${spheres[@]}"
+# A slot too short for slabs along y alone: auto splits it along z.
+short=("${base[@]:1}" --set box.ly=12)  # without -q: the MPI line names the layout
+"$clogsim" run "${short[@]}" "${exact[@]}" -o shorts > /dev/null
+timeout 120 "${mpi[@]}" -np 2 "$clogsim" run "${short[@]}" -o short2 > short2.out
+grep -q "MPI: 2 ranks (1 along y x 2 along z)" short2.out || { cat short2.out >&2; fail "auto did not split the short slot along z"; }
+[ "$(digest short2/$end)" = "$(digest shorts/$end)" ] || fail "the short slot on 1x2 ends in another state"
+echo "short slot (box.ly = 12), 2 ranks: auto layout 1x2, $(digest short2/$end)"
+
 echo "== 2. restart on another number of ranks"
 # continued NAME REF ARGS...: ARGS on 2 ranks to step 130, continued on 3 ranks
 # to 200, ends in the state of the straight run REF.
@@ -94,6 +129,11 @@ continued half w1 "${base[@]}"
 cmp -s w1/fields/fields_000000000200.vti half/fields/fields_000000000200.vti ||
   fail "the continued run's last field file differs (its sums crossed the restart)"
 continued chalf c1 "${spheres[@]}"
+# From 2 x 2 ranks to 3 along y.
+timeout 120 "${mpi[@]}" -np 4 "$clogsim" run "${spheres[@]}" --set run.decomposition='"2x2"' --set run.steps=130 -o lhalf
+timeout 120 "${mpi[@]}" -np 3 "$clogsim" run -q --restart lhalf --set run.decomposition='"auto"' --set run.steps=200
+[ "$(digest lhalf/$end)" = "$(digest c1/$end)" ] || fail "the run continued from layout 2x2 on 3 ranks ends elsewhere"
+echo "lhalf: layout 2x2 to step 130, then 3 ranks to 200: $(digest lhalf/$end)"
 
 echo "== 3. SIGTERM to mpirun"
 long=(-q --set box.lx=8 --set box.ly=24 --set box.lz=6 --set solvent.body_force=0.002 --set run.steps=100000000
@@ -119,7 +159,9 @@ else
 fi
 
 echo "== 4. bad input: one line, a non-zero exit, nothing written"
-for bad in "--set colloids.count=3000" "--set box.ly=12"; do
+for bad in "--set colloids.count=3000" "--set run.decomposition=\"2x1\" --set box.ly=12" \
+           "--set run.decomposition=\"3x1\"" "--set run.decomposition=\"1x2\" --set box.z_boundary=\"periodic\" --set box.lz=3" \
+           "--set run.decomposition=\"2by1\""; do
   rc=0
   timeout 60 "${mpi[@]}" -np 2 "$clogsim" run "${base[@]}" $bad -o refused 2> refused.err || rc=$?
   lines=$(grep -c "clogsim: error" refused.err || true)
