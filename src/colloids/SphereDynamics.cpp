@@ -1,7 +1,12 @@
 #include "colloids/SphereDynamics.h"
 
+#include <omp.h>
+
+#include <exception>
+
 #include "colloids/NearSolvent.h"
 #include "core/ExactSum.h"
+#include "core/ParallelErrors.h"
 
 #include <algorithm>
 #include <cmath>
@@ -98,6 +103,9 @@ void SphereDynamics::integrate(Spheres& s, SolventParticles3& p, const std::vect
   }
   k_.assign(nn, 1);
   sums_.assign(12 * ns, 0);
+  parts_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  for (auto& part : parts_) part.assign(12 * ns, 0);
+  subLists_.resize(parts_.size());
   fast_.compute(s, fastX_, fastY_, fastZ_);
   computeSlowForces(s);
   reduceSums(ns, false);
@@ -114,7 +122,9 @@ void SphereDynamics::integrate(Spheres& s, SolventParticles3& p, const std::vect
     applyImpulses(s);
     kick(slowX_, slowY_, slowZ_, hh, s);
     capture(s, done);
-    for (std::size_t j = 0; j < nn; ++j) kickNear(j, hh);
+    const auto snn = static_cast<std::ptrdiff_t>(nn);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t j = 0; j < snn; ++j) kickNear(static_cast<std::size_t>(j), hh);
     for (const std::uint32_t j : subcycled_) {  // their last half-kick is half a substep, not h/2
       kickNear(j, 0.5 * h_ / k_[j] - hh);
       k_[j] = 1;
@@ -179,11 +189,30 @@ void SphereDynamics::capture(Spheres& s, std::int64_t when) const {
   }
 }
 
+template <class F>
+void SphereDynamics::onThreads(std::size_t n, F&& f) {
+  // Each thread's particles book into its own exact sums (parts_), which
+  // reduceSums adds up: the same bits on any number of threads.
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+  ParallelErrors errors;
+#pragma omp parallel
+  {
+    std::int64_t* acc = parts_[static_cast<std::size_t>(omp_get_thread_num())].data();
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t j = 0; j < sn; ++j) errors.run(j, [&] { f(static_cast<std::size_t>(j), acc); });
+  }
+  errors.rethrow();
+}
+
 void SphereDynamics::computeSlowForces(const Spheres& s) {
-  std::fill(sums_.begin(), sums_.begin() + static_cast<std::ptrdiff_t>(6 * s.size()), 0);
+  for (auto& part : parts_) std::fill(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(6 * s.size()), 0);
   const double rc2 = cs_.reach2();
+  onThreads(near_.size(), [&](std::size_t j, std::int64_t* acc) { slowForcesOn(s, j, rc2, acc); });
+}
+
+void SphereDynamics::slowForcesOn(const Spheres& s, std::size_t j, double rc2, std::int64_t* acc) {
   NearSolvent3& q = near_;
-  for (std::size_t j = 0; j < q.size(); ++j) {
+  {
     double fx = 0.0, fy = 0.0, fz = 0.0, rmin2 = 1e300, phi = 0.0;
     reach_.forEach(s, q.x[j], q.y[j], q.z[j], [&](std::uint32_t i, double dx, double dy, double dz, double r2) {
       rmin2 = std::min(rmin2, r2);
@@ -194,7 +223,7 @@ void SphereDynamics::computeSlowForces(const Spheres& s) {
       fx += f * dx;
       fy += f * dy;
       fz += f * dz;
-      addExact(&sums_[6 * i], -(f * dx), -(f * dy), -(f * dz), i);
+      addExact(acc + 6 * i, -(f * dx), -(f * dy), -(f * dz), i);
     });
     q.fx[j] = fx, q.fy[j] = fy, q.fz[j] = fz;
     q.rmin2[j] = rmin2;
@@ -210,7 +239,16 @@ void SphereDynamics::addExact(std::int64_t* acc, double tx, double ty, double tz
 }
 
 void SphereDynamics::reduceSums(std::size_t ns, bool impulses) {
-  if (reduce_) reduce_(sums_.data(), (impulses ? 12 : 6) * ns);
+  // The threads' sums, then the processes'; the threads' impulses start again from zero.
+  const std::size_t n = (impulses ? 12 : 6) * ns;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::int64_t t = 0;
+    for (const auto& part : parts_) t += part[k];
+    sums_[k] = t;
+  }
+  if (impulses)
+    for (auto& part : parts_) std::fill(part.begin() + static_cast<std::ptrdiff_t>(6 * ns), part.end(), 0);
+  if (reduce_) reduce_(sums_.data(), n);
   for (auto* a : {&slowX_, &slowY_, &slowZ_}) a->resize(ns);
   for (std::size_t i = 0; i < ns; ++i) {
     slowX_[i] = exact::value(&sums_[6 * i]);
@@ -222,15 +260,15 @@ void SphereDynamics::reduceSums(std::size_t ns, bool impulses) {
 void SphereDynamics::advanceNear(const Spheres& s, const std::vector<std::uint32_t>& near, std::int64_t mdStep) {
   // Half-kick and drift of velocity Verlet, or the k substeps of a sub-cycled particle.
   NearSolvent3& q = near_;
-  for (std::size_t j = 0; j < q.size(); ++j) {
+  onThreads(q.size(), [&](std::size_t j, std::int64_t* acc) {
     if (k_[j] > 1) {
-      substep(s, j, near[j], mdStep);
-      continue;
+      substep(s, j, near[j], mdStep, acc);
+      return;
     }
     kickNear(j, 0.5 * h_);
     if (!(q.vx[j] * q.vx[j] + q.vy[j] * q.vy[j] + q.vz[j] * q.vz[j] < kBlowUp2)) blowUp(s, near[j], j, mdStep);
     slot_.stream(q.x[j], q.y[j], q.z[j], q.vx[j], q.vy[j], q.vz[j], h_, 0.0);
-  }
+  });
 }
 
 void SphereDynamics::checkMargin(const Spheres& s) {
@@ -246,19 +284,25 @@ void SphereDynamics::chooseSubsteps(const Spheres& s) {
     vmax2 = std::max(vmax2, s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
   const double vc = std::sqrt(vmax2), us = length_ / h_, slack = 0.5 * std::fabs(g_) * h_ * h_ + length_;
   const NearSolvent3& q = near_;
-  for (std::size_t j = 0; j < q.size(); ++j) {
+  for (auto& list : subLists_) list.clear();
+  onThreads(q.size(), [&](std::size_t j, std::int64_t* acc) {
     // A bound first: (|v| + fastest sphere)^2 + 2 phi / m against (l / h)^2, and a distance gate.
     const double v = std::sqrt(q.vx[j] * q.vx[j] + q.vy[j] * q.vy[j] + q.vz[j] * q.vz[j]);
     const double gate = cs_.reach() + (v + vc) * h_ + slack;
-    if ((v + vc) * (v + vc) + 2.0 * q.phi[j] / mSolvent_ <= us * us || q.rmin2[j] >= gate * gate) continue;
+    if ((v + vc) * (v + vc) + 2.0 * q.phi[j] / mSolvent_ <= us * us || q.rmin2[j] >= gate * gate) return;
     const int k = substepRule(s, j, gate * gate);
-    if (k == 1) continue;
+    if (k == 1) return;
     k_[j] = k;
-    subcycled_.push_back(static_cast<std::uint32_t>(j));
+    subLists_[static_cast<std::size_t>(omp_get_thread_num())].push_back(static_cast<std::uint32_t>(j));
     double f[3];
-    bookImpulse(s, q.x[j], q.y[j], q.z[j], 0.5 * h_ - 0.5 * h_ / k, f);
-    ++subParticles_;
-    maxK_ = std::max(maxK_, k);
+    bookImpulse(s, q.x[j], q.y[j], q.z[j], 0.5 * h_ - 0.5 * h_ / k, f, acc);
+  });
+  // In thread order, which is particle order (a static schedule): the order
+  // matters for nothing but the counters.
+  for (const auto& list : subLists_) {
+    for (const std::uint32_t j : list) maxK_ = std::max(maxK_, k_[j]);
+    subParticles_ += static_cast<std::int64_t>(list.size());
+    subcycled_.insert(subcycled_.end(), list.begin(), list.end());
   }
 }
 
@@ -276,10 +320,11 @@ int SphereDynamics::substepRule(const Spheres& s, std::size_t j, double gate2) c
   return want <= 1.0 ? 1 : (want >= maxSubsteps_ ? maxSubsteps_ : static_cast<int>(want));
 }
 
-void SphereDynamics::bookImpulse(const Spheres& s, double x, double y, double z, double w, double f[3]) {
+void SphereDynamics::bookImpulse(const Spheres& s, double x, double y, double z, double w, double f[3],
+                                 std::int64_t* acc) const {
   f[0] = f[1] = f[2] = 0.0;
   const double rc2 = cs_.reach2();
-  std::int64_t* dp = &sums_[6 * s.size()];
+  std::int64_t* dp = acc + 6 * s.size();
   reach_.forEach(s, x, y, z, [&](std::uint32_t i, double dx, double dy, double dz, double r2) {
     if (r2 >= rc2) return;
     const double a = cs_.forceOverR(r2);
@@ -290,7 +335,8 @@ void SphereDynamics::bookImpulse(const Spheres& s, double x, double y, double z,
   });
 }
 
-void SphereDynamics::substep(const Spheres& s, std::size_t j, std::uint32_t particle, std::int64_t mdStep) {
+void SphereDynamics::substep(const Spheres& s, std::size_t j, std::uint32_t particle, std::int64_t mdStep,
+                             std::int64_t* acc) {
   // k velocity-Verlet substeps of d = h/k: the first half-kick with the step
   // start's force, the interior kicks booked with opposite sign on the
   // spheres, the last half-kick given by the caller at the end positions.
@@ -303,7 +349,7 @@ void SphereDynamics::substep(const Spheres& s, std::size_t j, std::uint32_t part
     slot_.stream(q.x[j], q.y[j], q.z[j], q.vx[j], q.vy[j], q.vz[j], d, 0.0);
     if (m == k) break;
     double f[3];
-    bookImpulse(s, q.x[j], q.y[j], q.z[j], -d, f);
+    bookImpulse(s, q.x[j], q.y[j], q.z[j], -d, f, acc);
     const double a = d / mSolvent_;
     q.vx[j] += a * f[0];
     q.vy[j] += a * f[1] + g_ * d;
@@ -314,10 +360,11 @@ void SphereDynamics::substep(const Spheres& s, std::size_t j, std::uint32_t part
 void SphereDynamics::bookCloseImpulses(const Spheres& s) {
   // The end positions' share of the correction.
   const NearSolvent3& q = near_;
-  for (const std::uint32_t j : subcycled_) {
+  onThreads(subcycled_.size(), [&](std::size_t n, std::int64_t* acc) {
+    const std::uint32_t j = subcycled_[n];
     double f[3];
-    bookImpulse(s, q.x[j], q.y[j], q.z[j], 0.5 * h_ - 0.5 * h_ / k_[j], f);
-  }
+    bookImpulse(s, q.x[j], q.y[j], q.z[j], 0.5 * h_ - 0.5 * h_ / k_[j], f, acc);
+  });
 }
 
 void SphereDynamics::applyImpulses(Spheres& s) {

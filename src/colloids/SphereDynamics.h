@@ -44,7 +44,9 @@
 //   on its own near particles, with the spheres replicated, and the
 //   per-sphere sums are added over the ranks (setSumReduction) once per MD
 //   step; every sphere update then is the same arithmetic on every rank.
-// Everything runs on one thread in a fixed order: deterministic.
+// The near solvent's part of the MD runs on every thread (each particle on
+// one, its sums into that thread's exact sums); the spheres' own steps run
+// on one. The result is the same on any number of threads: deterministic.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -116,6 +118,11 @@ class SphereDynamics {
   void innerSteps(Spheres& s, std::int64_t done);
   void capture(Spheres& s, std::int64_t when) const;
   void computeSlowForces(const Spheres& s);
+  /// f(j, acc) for j in [0, n) over the threads, acc the thread's exact sums (parts_); rethrows the first error.
+  template <class F>
+  void onThreads(std::size_t n, F&& f);
+  /// The slow force on near particle j (into near_) and its share of the spheres' (into the thread's acc).
+  void slowForcesOn(const Spheres& s, std::size_t j, double rc2, std::int64_t* acc);
   /// The per-sphere sums added over the processes (with the impulses when
   /// `impulses`), then the slow forces read from them.
   void reduceSums(std::size_t ns, bool impulses);
@@ -133,8 +140,9 @@ class SphereDynamics {
   // Sub-cycling.
   void chooseSubsteps(const Spheres& s);
   int substepRule(const Spheres& s, std::size_t j, double vColloid) const;
-  void bookImpulse(const Spheres& s, double x, double y, double z, double w, double f[3]);
-  void substep(const Spheres& s, std::size_t j, std::uint32_t particle, std::int64_t mdStep);
+  /// The force at (x, y, z) into f; books w times each pair's into the spheres' impulses of acc.
+  void bookImpulse(const Spheres& s, double x, double y, double z, double w, double f[3], std::int64_t* acc) const;
+  void substep(const Spheres& s, std::size_t j, std::uint32_t particle, std::int64_t mdStep, std::int64_t* acc);
   void bookCloseImpulses(const Spheres& s);
   void applyImpulses(Spheres& s);
   [[noreturn]] void blowUp(const Spheres& s, std::uint32_t particle, std::size_t j, std::int64_t mdStep) const;
@@ -156,6 +164,8 @@ class SphereDynamics {
   /// Per sphere i, exact sums (ExactSum.h pairs): the slow force at [6 i, 6 i + 6),
   /// the impulse correction of the sub-cycling at [6 ns + 6 i, 6 ns + 6 i + 6).
   std::vector<std::int64_t> sums_;
+  std::vector<std::vector<std::int64_t>> parts_;      ///< each thread's share of sums_, the same layout
+  std::vector<std::vector<std::uint32_t>> subLists_;  ///< each thread's sub-cycled particles of this MD step
   SumReduction reduce_;
   NearSolvent3 near_;
   std::vector<int> k_;
