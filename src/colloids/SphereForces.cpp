@@ -4,6 +4,10 @@
 #include <cmath>
 
 namespace clogsim {
+namespace {
+/// Spheres from which the pair forces split over the threads (below, a team costs more than it saves).
+constexpr std::ptrdiff_t kThreadedFrom = 512;
+}  // namespace
 
 SphereForces::SphereForces(const Slot& slot, const DoubleYukawa& pair, const WallPotential& wall,
                            double externalForce)
@@ -74,10 +78,14 @@ void SphereForces::pairs(const Spheres& s, std::vector<double>& fx, std::vector<
     fy[i] += f * dy;
     fz[i] += f * dz;
   };
+  // Each sphere's force is its own sum over its neighbours in a fixed order
+  // (no pair is shared): the spheres split over the threads with the same bits.
+  const auto sn = static_cast<std::ptrdiff_t>(n);
   if (brute_) {
-    for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static) if (sn >= kThreadedFrom)
+    for (std::ptrdiff_t i = 0; i < sn; ++i)
       for (std::size_t j = 0; j < n; ++j)
-        if (j != i) pairForce(i, j);
+        if (j != static_cast<std::size_t>(i)) pairForce(static_cast<std::size_t>(i), j);
     return;
   }
   const double w[3] = {slot_.lx() / nc_[0], slot_.ly() / nc_[1], slot_.lz() / nc_[2]};
@@ -94,7 +102,9 @@ void SphereForces::pairs(const Spheres& s, std::vector<double>& fx, std::vector<
     next_[i] = head_[k];
     head_[k] = static_cast<int>(i);
   }
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) if (sn >= kThreadedFrom)
+  for (std::ptrdiff_t si = 0; si < sn; ++si) {
+    const auto i = static_cast<std::size_t>(si);
     int c[3];
     cellOf(i, c);
     forEachNeighbourCell(c[0], c[1], c[2], [&](std::size_t k) {
