@@ -19,7 +19,8 @@
 # With --3d: the 3-D fluid of in.pure3d (30 x 180 x 32 cells, 10 per cell:
 # 1,728,000 particles), periodic without thermostat as in.pure3d and with
 # walls in x and z and the MBS thermostat (the slot), the same layouts and
-# LAMMPS on in.pure3d; no colloids (the slot with spheres: see the README).
+# LAMMPS on in.pure3d; then the default slot with its 150 spheres
+# (pipelines/slot3d/slot.toml), MD steps/s on 1 rank x 2 threads and 2 ranks.
 set -euo pipefail
 shopt -s inherit_errexit
 
@@ -113,7 +114,28 @@ for mode in bulk walls; do
   echo "  $label: 2 ranks / (1 rank x 2 threads) = $(ratio "$c" "$a")  (target >= 0.87); 2 ranks / exact-sum 1 rank = $(ratio "$c" "$b")"
   [[ "$mode" == bulk ]] && echo "  periodic, no thermostat: clogsim 2 ranks / LAMMPS 2 ranks = $(ratio "$c" "$lmp2")  (target >= 4)"
 done
-[[ "$input" == in.pure3d ]] && exit 0
+if [[ "$input" == in.pure3d ]]; then
+  # The default slot with its 150 spheres (pipelines/slot3d/slot.toml: 30 x 180 x 12, sticky walls).
+  slot_once() {  # LAYOUT -> "<MD steps/s>"
+    local layout="$1" out="$work/slot.$1.txt" cmd
+    cmd=("$clogsim" run -c "$repo_root/pipelines/slot3d/slot.toml" --set run.steps="$nsteps" --set output.vtk_interval=0
+         --set output.checkpoint_interval=0 --overwrite -o "$work/slot.$1")
+    case "$layout" in
+      1x2) cmd+=(--set run.threads=2) ;;
+      2x1) cmd=("$mpirun" "${mpi_flags[@]}" -np 2 "${cmd[@]}" --set run.threads=1) ;;
+    esac
+    (cd "$work" && "${cmd[@]}") >"$out" 2>&1 </dev/null || { echo "command: ${cmd[*]}" >&2; fail_run "clogsim slot $layout" "$out"; }
+    # summary.txt: "... N steps in T s (...)"; 10 MD steps per collision step
+    sed -n 's/.* \([0-9][0-9]*\) steps in \([0-9.]*\) s .*/\1 \2/p' "$work/slot.$1/summary.txt" |
+      awk '$2 > 0 { printf "%.0f\n", $1 * 10 / $2; ok = 1 } END { exit !ok }' ||
+      fail_run "clogsim slot $layout" "$out" "no timing in its summary.txt"
+  }
+  s1="$(best slot_once 1x2)"; s2="$(best slot_once 2x1)"
+  printf '  %-62s %8s MD steps/s\n' "clogsim default slot, 150 spheres, 1 rank x 2 threads" "$s1" \
+    "clogsim default slot, 150 spheres, 2 ranks x 1 thread" "$s2"
+  echo "  slot with spheres: 2 ranks / (1 rank x 2 threads) = $(ratio "$s2" "$s1")"
+  exit 0
+fi
 # The default colloid system (clogsim bench colloids'): area fraction 0.04, sticky walls, 10 MD steps per collision.
 colloid_once() {  # LAYOUT -> "<MD steps/s>"
   local layout="$1" out="$work/colloids.$1.txt" cmd
