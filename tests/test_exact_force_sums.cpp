@@ -2,7 +2,8 @@
 // the force and correction sums on a disc or sphere do not depend on the
 // order of the near solvent, which is what lets MPI ranks each integrate
 // their own near particles and add the colloids' sums (tests/mpi/ check the
-// ranks themselves).
+// ranks themselves); and core/ParallelErrors.h, which carries an error out
+// of the threaded MD loops.
 #include <omp.h>
 
 #include <catch2/catch.hpp>
@@ -10,12 +11,15 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "TestSupport.h"
 #include "colloids/ColloidDynamics.h"
 #include "colloids/SphereDynamics.h"
 #include "core/ExactSum.h"
+#include "core/ParallelErrors.h"
 #include "io/ConfigValidation.h"
 #include "sim/SlotSystem.h"
 #include "sim/State.h"
@@ -182,4 +186,27 @@ TEST_CASE("3-D sphere MD: the spheres do not depend on the order of the near sol
   CHECK(a.z == b.z);
   CHECK(a.vx == b.vx);
   CHECK(a.vz == b.vz);
+}
+
+TEST_CASE("ParallelErrors: an error inside a threaded loop is rethrown after it, the lowest index's",
+          "[unit][threads]") {
+  for (const int threads : {1, 2}) {
+    ParallelErrors errors;
+    int ran = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : ran)
+    for (std::ptrdiff_t i = 0; i < 1000; ++i)
+      errors.run(i, [&] {
+        ++ran;
+        if (i == 700 || i == 300) throw std::runtime_error("particle " + std::to_string(i));
+      });
+    CHECK(ran == 1000);  // every index ran: the rest of the loop is not cut short
+    try {
+      errors.rethrow();
+      FAIL("nothing was rethrown");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()) == "particle 300");
+    }
+  }
+  ParallelErrors none;
+  CHECK_NOTHROW(none.rethrow());
 }
