@@ -367,38 +367,61 @@ std::string hdf5Image(const State& s, const SolventArrays& solvent, const NamedA
   return image;
 }
 
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot read: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) fail(path, "cannot read");
-  return ss.str();
+// The XXH3 checksum and the length of every byte of `path` after the header,
+// read in blocks of 8 MB (never whole); ok false when it cannot be read.
+struct TailDigest {
+  std::uint64_t digest = 0, length = 0;
+  bool ok = false;
+};
+TailDigest digestAfterHeader(const std::string& path) {
+  TailDigest t;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return t;
+  if (std::fseek(f, static_cast<long>(Checkpoint::kHeaderBytes), SEEK_SET) == 0) {
+    XXH3_state_t* state = XXH3_createState();
+    XXH3_64bits_reset(state);
+    std::vector<char> block(std::size_t{8} << 20);
+    for (std::size_t got; (got = std::fread(block.data(), 1, block.size(), f)) > 0; t.length += got)
+      XXH3_64bits_update(state, block.data(), got);
+    t.ok = std::ferror(f) == 0;
+    t.digest = XXH3_64bits_digest(state);
+    XXH3_freeState(state);
+  }
+  std::fclose(f);
+  return t;
 }
 
-// The HDF5 part of a checkpoint's bytes, after checking the header's length
-// and checksum. Throws IoError; `legacy` is set for a version-2 file (no header).
-std::string_view verifiedImage(const std::string& bytes, const std::string& path, bool& legacy) {
-  legacy = bytes.compare(0, 8, kHdf5Signature, 8) == 0;
-  if (legacy) return bytes;
-  if (bytes.empty()) fail(path, "empty file");
+// Checks a checkpoint on disk before HDF5 opens it: its header, its length
+// and the checksum of every byte after the header. Throws IoError; `legacy`
+// is set for a version-2 file (no header, nothing to check).
+void verifyOnDisk(const std::string& path, bool& legacy) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) fail(path, "cannot read: " + ec.message());
+  std::string head(static_cast<std::size_t>(std::min<std::uintmax_t>(size, Checkpoint::kHeaderBytes)), '\0');
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in || !in.read(head.data(), static_cast<std::streamsize>(head.size())))
+      fail(path, std::string("cannot read: ") + std::strerror(errno));
+  }
+  legacy = head.compare(0, 8, kHdf5Signature, 8) == 0;
+  if (legacy) return;
+  if (size == 0) fail(path, "empty file");
   const std::string magic = std::string(kFormatName) + "\n";
-  if (bytes.size() < Checkpoint::kHeaderBytes || bytes.compare(0, magic.size(), magic) != 0)
-    fail(path, bytes.compare(0, magic.size(), magic) == 0 ? "truncated: shorter than its header"
-                                                           : "not a clogsim checkpoint (nor an HDF5 file)");
+  if (head.size() < Checkpoint::kHeaderBytes || head.compare(0, magic.size(), magic) != 0)
+    fail(path, head.compare(0, magic.size(), magic) == 0 ? "truncated: shorter than its header"
+                                                          : "not a clogsim checkpoint (nor an HDF5 file)");
   unsigned long long digest = 0, length = 0;
-  const std::string head = bytes.substr(0, Checkpoint::kHeaderBytes);
   if (std::sscanf(head.c_str() + magic.size(), "format_version %*d\nxxh3_64 %16llx\nhdf5_bytes %llu", &digest,
                   &length) != 2)
     fail(path, "damaged: its header cannot be read");
-  const std::size_t have = bytes.size() - Checkpoint::kHeaderBytes;
+  const std::uintmax_t have = size - Checkpoint::kHeaderBytes;
   if (have != length)
     fail(path, (have < length ? "truncated: " : "damaged: ") + std::to_string(have) + " bytes of HDF5 data, its header says " +
                    std::to_string(length));
-  const std::string_view image(bytes.data() + Checkpoint::kHeaderBytes, have);
-  if (XXH3_64bits(image.data(), image.size()) != digest)
-    fail(path, "damaged: its checksum does not match its content (a changed or corrupted byte)");
-  return image;
+  const TailDigest t = digestAfterHeader(path);
+  if (!t.ok || t.length != have) fail(path, "cannot read");
+  if (t.digest != digest) fail(path, "damaged: its checksum does not match its content (a changed or corrupted byte)");
 }
 
 }  // namespace
@@ -457,23 +480,9 @@ namespace {
 // The header of a checkpoint the ranks wrote in place: the checksum of every
 // byte after the header, read back in blocks (rank 0 only).
 std::string headerAfterTheFact(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f || std::fseek(f, static_cast<long>(Checkpoint::kHeaderBytes), SEEK_SET) != 0) {
-    if (f) std::fclose(f);
-    fail(path, std::string("cannot read back: ") + std::strerror(errno));
-  }
-  XXH3_state_t* state = XXH3_createState();
-  XXH3_64bits_reset(state);
-  std::vector<char> block(std::size_t{8} << 20);
-  std::uint64_t length = 0;
-  for (std::size_t got; (got = std::fread(block.data(), 1, block.size(), f)) > 0; length += got)
-    XXH3_64bits_update(state, block.data(), got);
-  const bool bad = std::ferror(f) != 0;
-  std::fclose(f);
-  const std::uint64_t digest = XXH3_64bits_digest(state);
-  XXH3_freeState(state);
-  if (bad) fail(path, "cannot read back");
-  return headerOf(digest, length);
+  const TailDigest t = digestAfterHeader(path);
+  if (!t.ok) fail(path, std::string("cannot read back: ") + std::strerror(errno));
+  return headerOf(t.digest, t.length);
 }
 
 // Writes `data` (n elements from `offset` of the whole array) into dataset
@@ -566,15 +575,10 @@ void Checkpoint::writeCollective(const std::string& path, const State& s, const 
 CheckpointData Checkpoint::read(const std::string& path) {
   silenceHdf5();
   if (!fs::is_regular_file(path)) fail(path, "no such file");
-  const std::string bytes = readWholeFile(path);
   bool legacy = false;
-  const std::string_view image = verifiedImage(bytes, path, legacy);
-  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  if (!fapl.ok() || H5Pset_fapl_core(fapl, 1 << 20, 0) < 0 ||
-      H5Pset_file_image(fapl, const_cast<char*>(image.data()), image.size()) < 0)
-    fail(path, "cannot hand the file to HDF5");
-  // The name must not be an existing file: HDF5 would read that instead of the image.
-  Hid file(H5Fopen("/proc/clogsim-checkpoint-in-memory", H5F_ACC_RDONLY, fapl), H5Fclose);
+  verifyOnDisk(path, legacy);
+  // HDF5 finds its superblock after our header (a user block) by itself.
+  Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.ok()) fail(path, legacy ? "cannot open as HDF5 (truncated or damaged file?)" : "not an HDF5 file");
   CheckpointData d = readContent(file, path);
   if (legacy != (d.formatVersion == 2)) fail(path, "damaged: header and format version disagree");

@@ -8,9 +8,10 @@
 //   format_version 3
 //   xxh3_64 <16 hex digits>      the XXH3 checksum of every byte after the header
 //   hdf5_bytes <N>               how many bytes follow the header
-// A checkpoint is read whole into memory and its checksum checked before
-// HDF5 sees a byte of it, so a damaged or truncated file is refused with its
-// name, and never reaches the HDF5 parser. HDF5 looks for its superblock at
+// A checkpoint's header, length and checksum are checked before HDF5 sees a
+// byte of it (the checksum over the file read in blocks, never held whole),
+// so a damaged or truncated file is refused with its name, and never reaches
+// the HDF5 parser; HDF5 then reads the arrays from the file itself. HDF5 looks for its superblock at
 // offsets 0, 512, 1024, ..., so h5dump and h5py open the file as it is (the
 // header is what HDF5 calls a user block).
 //

@@ -150,32 +150,19 @@ DistributedSlot::DistributedSlot(const Config& config, double g, const SolventPa
       throw ConfigError("the saved slot holds " + std::to_string(spheres_.size()) + " spheres, its config " +
                         std::to_string(config.colloids.count));
   }
-  std::vector<double> all;
-  std::vector<int> counts(static_cast<std::size_t>(size_), 0);
-  if (rank_ == 0) {
-    if (!saved) throw std::logic_error("DistributedSlot: rank 0 needs the saved particles");
-    total_ = saved->size();
-    // Laid out by owner in one array (a count, then a fill): one copy of
-    // the solvent besides the saved one, at rank 0's peak.
-    std::vector<std::size_t> at(static_cast<std::size_t>(size_) + 1, 0);
-    for (std::size_t i = 0; i < saved->size(); ++i)
-      ++at[static_cast<std::size_t>(startOwner(saved->y[i], saved->z[i])) + 1];
-    for (std::size_t r = 0; r < static_cast<std::size_t>(size_); ++r) {
-      counts[r] = static_cast<int>(at[r + 1] * kFields);
-      at[r + 1] += at[r];
-    }
-    all.resize(saved->size() * kFields);
-    for (std::size_t i = 0; i < saved->size(); ++i) {
-      double* f = &all[at[static_cast<std::size_t>(startOwner(saved->y[i], saved->z[i]))]++ * kFields];
-      f[0] = saved->x[i], f[1] = saved->y[i], f[2] = saved->z[i];
-      f[3] = saved->vx[i], f[4] = saved->vy[i], f[5] = saved->vz[i], f[6] = static_cast<double>(i);
-    }
-  }
-  mpi::broadcastArray(counts);
+  if (rank_ == 0 && !saved) throw std::logic_error("DistributedSlot: rank 0 needs the saved particles");
+  if (rank_ == 0) total_ = saved->size();
   std::vector<std::size_t> totals{total_};
   mpi::broadcastArray(totals);
   total_ = totals[0];
-  const std::vector<double> mine = mpi::scatterFromRoot(all, counts);
+  // Rank 0 sends each rank its particles, one rank's at a time (id = the saved index).
+  const std::vector<double> mine = mpi::scatterRecords(
+      rank_ == 0 ? saved->size() : 0, kFields, [&](std::size_t i) { return startOwner(saved->y[i], saved->z[i]); },
+      [&](std::size_t i, double* f) {
+        f[0] = saved->x[i], f[1] = saved->y[i], f[2] = saved->z[i];
+        f[3] = saved->vx[i], f[4] = saved->vy[i], f[5] = saved->vz[i], f[6] = static_cast<double>(i);
+      });
+  p_.x.reserve(mine.size() / kFields);
   for (std::size_t j = 0; j < mine.size(); j += kFields) append(&mine[j]);
 }
 

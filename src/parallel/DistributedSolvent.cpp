@@ -129,11 +129,15 @@ void DistributedSolvent::scatterSolvent(const SolventParticles* whole) {
   std::vector<std::uint64_t> total{whole ? whole->size() : 0};
   mpi::broadcastArray(total);
   total_ = total[0];
-  const SolventParticles none;
   const int ly = config_.box.ly;
-  const std::vector<double> in = sendRecords(whole ? *whole : none, nullptr, [&](std::size_t i) {
-    return slabs_.ownerOfRow(std::min(static_cast<int>(whole->y[i]), ly - 1));
-  });
+  // One rank's records at a time from rank 0 (its peak: the whole state and one slab packed).
+  const std::vector<double> in = mpi::scatterRecords(
+      whole ? whole->size() : 0, kFields,
+      [&](std::size_t i) { return slabs_.ownerOfRow(std::min(static_cast<int>(whole->y[i]), ly - 1)); },
+      [&](std::size_t i, double* f) {
+        f[0] = whole->x[i], f[1] = whole->y[i], f[2] = whole->vx[i], f[3] = whole->vy[i];
+        f[4] = static_cast<double>(i);
+      });
   const std::size_t n = in.size() / kFields;
   p_.resize(n);
   id_.resize(n);

@@ -287,6 +287,53 @@ std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::v
   return mine;
 }
 
+std::vector<double> scatterRecords(std::size_t n, std::size_t fields, const std::function<int(std::size_t)>& owner,
+                                   const std::function<void(std::size_t, double*)>& pack) {
+  const int me = rank(), ranks = size();
+  std::vector<double> mine;
+  if (me == 0) {
+    // A counting sort of the records by owner (stable: rank 0's order within each).
+    std::vector<std::uint32_t> to(n), order(n);
+    std::vector<std::size_t> at(static_cast<std::size_t>(ranks) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      to[i] = static_cast<std::uint32_t>(owner(i));
+      ++at[to[i] + 1];
+    }
+    for (std::size_t r = 0; r < static_cast<std::size_t>(ranks); ++r) at[r + 1] += at[r];
+    std::vector<std::size_t> fill(at.begin(), at.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[to[i]]++] = static_cast<std::uint32_t>(i);
+    std::vector<std::uint32_t>().swap(to);
+    auto packed = [&](std::size_t r) {
+      std::vector<double> out((at[r + 1] - at[r]) * fields);
+      for (std::size_t k = at[r]; k < at[r + 1]; ++k) pack(order[k], &out[(k - at[r]) * fields]);
+      return out;
+    };
+#ifdef CLOGSIM_HAVE_MPI
+    for (int r = 1; r < ranks; ++r) {
+      const std::vector<double> out = packed(static_cast<std::size_t>(r));
+      const long long count = static_cast<long long>(out.size());
+      MPI_Send(&count, 1, MPI_LONG_LONG, r, 900, MPI_COMM_WORLD);
+      constexpr std::size_t kPiece = std::size_t{1} << 26;  // doubles per message: counts are ints
+      for (std::size_t b = 0; b < out.size(); b += kPiece)
+        MPI_Send(out.data() + b, static_cast<int>(std::min(kPiece, out.size() - b)), MPI_DOUBLE, r, 901,
+                 MPI_COMM_WORLD);
+    }
+#endif
+    mine = packed(0);
+    return mine;
+  }
+#ifdef CLOGSIM_HAVE_MPI
+  long long count = 0;
+  MPI_Recv(&count, 1, MPI_LONG_LONG, 0, 900, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  mine.resize(static_cast<std::size_t>(count));
+  constexpr std::size_t kPiece = std::size_t{1} << 26;
+  for (std::size_t b = 0; b < mine.size(); b += kPiece)
+    MPI_Recv(mine.data() + b, static_cast<int>(std::min(kPiece, mine.size() - b)), MPI_DOUBLE, 0, 901, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+#endif
+  return mine;
+}
+
 std::pair<long long, long long> peakMemory() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

@@ -6,7 +6,9 @@
 // a build with MPI. A build without MPI (CLOGSIM_MPI=OFF, or no MPI found)
 // always sees one rank.
 #include <cstdint>
+#include <cstddef>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -106,6 +108,13 @@ int maxOverRanks(int value);
 /// Rank r's `counts[r]` values of rank 0's `all` (laid out in rank order);
 /// `counts` on every rank, `all` read on rank 0 only; collective.
 std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::vector<int>& counts);
+/// Rank 0's n records of `fields` doubles each (pack(i, out) writes record
+/// i) sent to their ranks owner(i), one rank's at a time: besides its own,
+/// rank 0 holds one rank's records and 8 bytes per record, never all of
+/// them packed. Every rank returns its records in rank 0's order.
+/// Collective; n, owner and pack are used on rank 0 only.
+std::vector<double> scatterRecords(std::size_t n, std::size_t fields, const std::function<int(std::size_t)>& owner,
+                                   const std::function<void(std::size_t, double*)>& pack);
 /// Peak resident memory so far (bytes): rank 0's, and the largest of the
 /// other ranks' (0 on one rank); collective.
 std::pair<long long, long long> peakMemory();
