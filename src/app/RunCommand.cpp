@@ -262,9 +262,9 @@ SlotRunResult runSlotOnRanks(const RunOptions& o, const Config& config, const st
               layers.c_str(),
               static_cast<double>(share->messagesSent()) / steps, static_cast<double>(share->bytesSent()) / steps,
               static_cast<double>(share->migrated()) / steps);
-  if (share->collectives() > 0)
-    std::printf(", %.1f sphere-force reductions of %.0f bytes in all", static_cast<double>(share->collectives()) / steps,
-                static_cast<double>(share->collectiveBytes()) / steps);
+  if (share->forceSums().calls > 0)
+    std::printf(", %.1f sphere-force reductions of %.0f bytes in all", static_cast<double>(share->forceSums().calls) / steps,
+                static_cast<double>(share->forceSums().bytes) / steps);
   std::printf("; peak memory rank 0 %.0f MB, the others at most %.0f MB\n", static_cast<double>(memory0) / 1e6,
               static_cast<double>(memoryOthers) / 1e6);
   printPhases(share->phaseSeconds(), steps);
@@ -381,11 +381,12 @@ void printExchanges(const DistributedSolvent& d, int threads) {
   const std::string grid = d.gridInterval() > 0 ? "; the whole grid's sums to rank 0 every " +
                                                       std::to_string(d.gridInterval()) + " steps (frames, Catalyst)"
                                                 : "";
+  const mpi::CountedSum& sums = x.colloidSums;
   const std::string reductions =
-      x.reductions > 0 ? ", " + printfNumber("%.1f", static_cast<double>(x.reductions) / steps) +
-                             " colloid-force reductions of " +
-                             printfNumber("%.0f", static_cast<double>(x.reducedBytes) / steps) + " bytes in all"
-                       : "";
+      sums.calls > 0 ? ", " + printfNumber("%.1f", static_cast<double>(sums.calls) / steps) +
+                           " colloid-force reductions of " + printfNumber("%.0f", static_cast<double>(sums.bytes) / steps) +
+                           " bytes in all (" + printfNumber("%.3f", 1e3 * sums.seconds / steps) + " ms)"
+                     : "";
   std::printf("MPI: %d ranks x %d threads, slabs of %d-%d rows along y; rank 0 per step: %.1f messages, %.0f bytes, "
               "%.1f particles migrated%s, %.3f ms exchanging; outputs' sums %.1f s%s\n",
               d.slabs().ranks(), threads, d.slabs().thinnest(), d.slabs().rowsOf(0), static_cast<double>(x.messages) / steps,

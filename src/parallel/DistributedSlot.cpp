@@ -74,11 +74,7 @@ DistributedSlot::DistributedSlot(const Config& config, double g, int)
   if (!config.colloids.enabled()) return;
   md_ = std::make_unique<SphereDynamics>(slot_, params_, config.colloids, g);
   if (size_ > 1)
-    md_->setSumReduction([this](std::int64_t* values, std::size_t n) {
-      mpi::sumOverRanks(values, n);
-      ++collectives_;
-      collectiveBytes_ += n * sizeof(std::int64_t);
-    });
+    md_->setSumReduction([this](std::int64_t* values, std::size_t n) { forceSums_(values, n); });
 }
 
 int DistributedSlot::startOwner(double y, double z) const {
@@ -446,6 +442,7 @@ int DistributedSlot::stopSignal() { return mpi::maxOverRanks(StopSignal::receive
 
 std::vector<std::pair<std::string, double>> DistributedSlot::phaseSeconds() const {
   return {{"spheres (MD on this rank's near solvent)", clock_.seconds(kSpheres)},
+          {"of which the sphere-force reductions, waiting included", forceSums_.seconds},
           {"stream + bin (one pass)", clock_.seconds(kStreamBin)},
           {"migrate", clock_.seconds(kMigrate)},
           {"wall halo", clock_.seconds(kHalo)},

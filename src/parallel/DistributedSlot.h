@@ -64,6 +64,7 @@
 #include "colloids/SphereDynamics.h"
 #include "colloids/Spheres.h"
 #include "core/PhaseClock.h"
+#include "parallel/MpiWorld.h"
 #include "parallel/SlabDecomposition.h"
 #include "sim/Config.h"
 #include "sim/SlotRun.h"
@@ -118,9 +119,8 @@ class DistributedSlot : public SlotStepper {
   std::uint64_t migrated() const { return migrated_; }
   std::uint64_t bytesSent() const { return bytes_; }
   std::uint64_t messagesSent() const { return messages_; }
-  /// The spheres' force reductions (MPI_Allreduce) and the bytes each rank put into them.
-  std::uint64_t collectives() const { return collectives_; }
-  std::uint64_t collectiveBytes() const { return collectiveBytes_; }
+  /// The spheres' force reductions (MPI_Allreduce): calls, bytes this rank put in, seconds.
+  const mpi::CountedSum& forceSums() const { return forceSums_; }
 
  private:
   DistributedSlot(const Config& config, double g, int);  // the members both starts share
@@ -191,7 +191,8 @@ class DistributedSlot : public SlotStepper {
   Spheres spheres_;
   std::vector<std::uint8_t> nearFlags_;
   std::vector<std::uint32_t> nearIndex_;
-  std::uint64_t migrated_ = 0, bytes_ = 0, messages_ = 0, collectives_ = 0, collectiveBytes_ = 0;
+  std::uint64_t migrated_ = 0, bytes_ = 0, messages_ = 0;
+  mpi::CountedSum forceSums_;
   enum Phase : std::size_t { kSpheres, kStreamBin, kMigrate, kHalo, kCells, kRotate, kSort, kPhases };
   PhaseClock clock_{kPhases};
 };

@@ -70,11 +70,7 @@ DistributedSolvent::DistributedSolvent(const Config& config, bool catalyst, Shar
   // Replicated: every rank holds every colloid; its force sums are added over the ranks.
   md_ = std::make_unique<ColloidDynamics>(channel_, config.solvent, config.colloids, g_);
   if (size_ > 1)
-    md_->setSumReduction([this](std::int64_t* values, std::size_t n) {
-      mpi::sumOverRanks(values, n);
-      ++counts_.reductions;
-      counts_.reducedBytes += n * sizeof(std::int64_t);
-    });
+    md_->setSumReduction([this](std::int64_t* values, std::size_t n) { counts_.colloidSums(values, n); });
 }
 
 DistributedSolvent::DistributedSolvent(const Config& config, FreshStart, bool catalyst)

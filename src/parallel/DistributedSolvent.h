@@ -57,6 +57,7 @@
 
 #include "colloids/ColloidDynamics.h"
 #include "core/PhaseClock.h"
+#include "parallel/MpiWorld.h"
 #include "parallel/SlabDecomposition.h"
 #include "sim/Config.h"
 #include "sim/SolventSums.h"
@@ -72,8 +73,7 @@ struct ExchangeCounts {
   std::uint64_t messages = 0;      ///< point-to-point messages sent (counts and data)
   std::uint64_t bytes = 0;         ///< bytes sent point to point
   std::uint64_t migrated = 0;      ///< particles sent to a neighbour
-  std::uint64_t reductions = 0;    ///< the colloids' force reductions (MPI_Allreduce)
-  std::uint64_t reducedBytes = 0;  ///< the bytes this rank put into them
+  mpi::CountedSum colloidSums;     ///< the colloids' force reductions (MPI_Allreduce)
   double seconds = 0.0;            ///< wall time in the exchanges (migration, halo, stop vote)
   double gatherSeconds = 0.0;      ///< wall time in the outputs' reductions and gathers
 };

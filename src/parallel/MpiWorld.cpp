@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -257,6 +258,14 @@ void sumOverRanks(std::int64_t* values, std::size_t n) {
   (void)values;
   (void)n;
 #endif
+}
+
+void CountedSum::operator()(std::int64_t* values, std::size_t n) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sumOverRanks(values, n);
+  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++calls;
+  bytes += n * sizeof(std::int64_t);
 }
 
 int maxOverRanks(int value) {

@@ -103,6 +103,14 @@ void sumToRoot(std::vector<std::int64_t>& values);
 /// Every rank's n `values` become the element-wise sums over every rank's
 /// (MPI_Allreduce in place); collective. Integer sums: exact in any order.
 void sumOverRanks(std::int64_t* values, std::size_t n);
+/// sumOverRanks, counted: the calls, the bytes this rank put in, and the
+/// wall time they took (waiting for the slowest rank included). The
+/// colloids' force sums go through one (ColloidDynamics, SphereDynamics).
+struct CountedSum {
+  std::uint64_t calls = 0, bytes = 0;
+  double seconds = 0.0;
+  void operator()(std::int64_t* values, std::size_t n);
+};
 /// The largest of every rank's `value`, on every rank.
 int maxOverRanks(int value);
 /// Rank r's `counts[r]` values of rank 0's `all` (laid out in rank order);
