@@ -25,21 +25,28 @@ class SphereGrid {
   }
   void add(std::size_t i, double x, double y, double z) { cells_[cellOf(x, y, z)].push_back(static_cast<std::uint32_t>(i)); }
   double nearest2(const Spheres& s, double x, double y, double z) const {
+    // The cell and its neighbours along each axis, each once (an axis of
+    // fewer than 3 cells has fewer); no allocation: this runs for every
+    // solvent particle at the start of a run.
     const double r[3] = {x, y, z}, L[3] = {slot_.lx(), slot_.ly(), slot_.lz()};
-    std::vector<int> around[3];
+    int around[3][3], count[3] = {0, 0, 0};
     for (int a = 0; a < 3; ++a) {
       const int c = std::clamp(static_cast<int>(r[a] / L[a] * n_[a]), 0, n_[a] - 1);
       for (int d = -1; d <= 1; ++d) {
         const int j = ((c + d) % n_[a] + n_[a]) % n_[a];  // walled axes: a wrapped cube is merely farther
-        if (std::find(around[a].begin(), around[a].end(), j) == around[a].end()) around[a].push_back(j);
+        bool seen = false;
+        for (int k = 0; k < count[a]; ++k) seen = seen || around[a][k] == j;
+        if (!seen) around[a][count[a]++] = j;
       }
     }
     double best = 1e300;
-    for (int k : around[2])
-      for (int j : around[1])
-        for (int i : around[0])
-          for (const std::uint32_t q : cells_[(static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i])
-            best = std::min(best, slot_.distance2(x, y, z, s.x[q], s.y[q], s.z[q]));
+    for (int kk = 0; kk < count[2]; ++kk)
+      for (int jj = 0; jj < count[1]; ++jj)
+        for (int ii = 0; ii < count[0]; ++ii) {
+          const std::size_t cell =
+              (static_cast<std::size_t>(around[2][kk]) * n_[1] + around[1][jj]) * n_[0] + around[0][ii];
+          for (const std::uint32_t q : cells_[cell]) best = std::min(best, slot_.distance2(x, y, z, s.x[q], s.y[q], s.z[q]));
+        }
     return best;
   }
 
