@@ -92,7 +92,6 @@
 // within r_cs + margin, so it is listed in that point's cell).
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <utility>
 #include <vector>
 
@@ -106,6 +105,7 @@
 #include "colloids/SolventSubcycling.h"
 #include "colloids/WallBinding.h"
 #include "colloids/WallPotential.h"
+#include "core/ExactSum.h"
 #include "core/PhaseClock.h"
 #include "geometry/Channel.h"
 #include "solvent/CellList.h"
@@ -115,9 +115,7 @@ namespace clogsim {
 
 class ColloidDynamics {
  public:
-  /// Adds n int64 values element-wise over every process that holds a share
-  /// of the near solvent (the result on every one of them).
-  using SumReduction = std::function<void(std::int64_t* values, std::size_t n)>;
+  using SumReduction = exact::SumReduction;
 
   /// `bodyForce`: the acceleration g along +y that the near solvent feels, a0/t0^2.
   ColloidDynamics(const Channel& channel, const SolventParams& solvent, const ColloidParams& colloids,

@@ -212,23 +212,21 @@ void SphereDynamics::computeSlowForces(const Spheres& s) {
 
 void SphereDynamics::slowForcesOn(const Spheres& s, std::size_t j, double rc2, std::int64_t* acc) {
   NearSolvent3& q = near_;
-  {
-    double fx = 0.0, fy = 0.0, fz = 0.0, rmin2 = 1e300, phi = 0.0;
-    reach_.forEach(s, q.x[j], q.y[j], q.z[j], [&](std::uint32_t i, double dx, double dy, double dz, double r2) {
-      rmin2 = std::min(rmin2, r2);
-      if (r2 >= rc2) return;
-      double e;
-      const double f = cs_.forceOverR(r2, e);
-      phi += e;
-      fx += f * dx;
-      fy += f * dy;
-      fz += f * dz;
-      addExact(acc + 6 * i, -(f * dx), -(f * dy), -(f * dz), i);
-    });
-    q.fx[j] = fx, q.fy[j] = fy, q.fz[j] = fz;
-    q.rmin2[j] = rmin2;
-    q.phi[j] = phi;
-  }
+  double fx = 0.0, fy = 0.0, fz = 0.0, rmin2 = 1e300, phi = 0.0;
+  reach_.forEach(s, q.x[j], q.y[j], q.z[j], [&](std::uint32_t i, double dx, double dy, double dz, double r2) {
+    rmin2 = std::min(rmin2, r2);
+    if (r2 >= rc2) return;
+    double e;
+    const double f = cs_.forceOverR(r2, e);
+    phi += e;
+    fx += f * dx;
+    fy += f * dy;
+    fz += f * dz;
+    addExact(acc + 6 * i, -(f * dx), -(f * dy), -(f * dz), i);
+  });
+  q.fx[j] = fx, q.fy[j] = fy, q.fz[j] = fz;
+  q.rmin2[j] = rmin2;
+  q.phi[j] = phi;
 }
 
 void SphereDynamics::addExact(std::int64_t* acc, double tx, double ty, double tz, std::uint32_t sphere) const {
@@ -368,16 +366,15 @@ void SphereDynamics::bookCloseImpulses(const Spheres& s) {
 }
 
 void SphereDynamics::applyImpulses(Spheres& s) {
-  // Every sphere receives its correction (summed over the processes), even
-  // where this process sub-cycled nothing: the others may have.
-  std::int64_t* dp = &sums_[6 * s.size()];
+  // Every sphere receives its correction (summed over the threads and the
+  // processes by reduceSums), even where this process sub-cycled nothing:
+  // the others may have.
+  const std::int64_t* dp = &sums_[6 * s.size()];
   for (std::size_t i = 0; i < s.size(); ++i, dp += 6) {
-    if (s.state[i] == ColloidState::Free) {
-      s.vx[i] += exact::value(dp) / s.mass[i];
-      s.vy[i] += exact::value(dp + 2) / s.mass[i];
-      s.vz[i] += exact::value(dp + 4) / s.mass[i];
-    }
-    std::fill(dp, dp + 6, 0);
+    if (s.state[i] != ColloidState::Free) continue;
+    s.vx[i] += exact::value(dp) / s.mass[i];
+    s.vy[i] += exact::value(dp + 2) / s.mass[i];
+    s.vz[i] += exact::value(dp + 4) / s.mass[i];
   }
 }
 

@@ -49,7 +49,6 @@
 // on one. The result is the same on any number of threads: deterministic.
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <utility>
 #include <vector>
 
@@ -60,6 +59,7 @@
 #include "colloids/SphereReach.h"
 #include "colloids/Spheres.h"
 #include "colloids/WallPotential.h"
+#include "core/ExactSum.h"
 #include "core/PhaseClock.h"
 #include "geometry/Slot.h"
 #include "solvent/SolventParams.h"
@@ -78,9 +78,7 @@ struct NearSolvent3 {
 class SphereDynamics {
  public:
   static constexpr int kMaxSubsteps = 64;
-  /// Adds n int64 values element-wise over every process that holds a share
-  /// of the near solvent (the result on every one of them); none in one process.
-  using SumReduction = std::function<void(std::int64_t* values, std::size_t n)>;
+  using SumReduction = exact::SumReduction;  ///< none in one process
 
   SphereDynamics(const Slot& slot, const SolventParams& solvent, const ColloidParams& colloids, double bodyForce);
 

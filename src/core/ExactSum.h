@@ -13,7 +13,9 @@
 // (FMA) gives the same bits as one that does not.
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 
 namespace clogsim::exact {
 
@@ -37,6 +39,11 @@ inline void add(std::int64_t* acc, double t) {
   acc[0] += hi;
   acc[1] += roundToInteger(rest * kLoUnit);
 }
+
+/// Adds n integers (the pairs of exact sums) element-wise over every process
+/// that holds a share of them, leaving the result on each (an MPI
+/// all-reduce; the colloid MD takes one when the near solvent is shared).
+using SumReduction = std::function<void(std::int64_t* values, std::size_t n)>;
 
 /// The sum held in acc[0], acc[1] as a double.
 inline double value(const std::int64_t* acc) {

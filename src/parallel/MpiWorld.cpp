@@ -184,25 +184,6 @@ std::string sendReceiveBytes(const void* out, std::size_t bytes, int to, int fro
   return std::string(static_cast<const char*>(out), bytes);
 }
 
-std::vector<double> allGather(const std::vector<double>& mine) {
-#ifdef CLOGSIM_HAVE_MPI
-  if (started && size() > 1) {
-    const int n = static_cast<int>(mine.size());
-    std::vector<int> counts(static_cast<std::size_t>(size())), offsets(counts.size());
-    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-    std::size_t total = 0;
-    for (std::size_t r = 0; r < counts.size(); ++r) {
-      offsets[r] = static_cast<int>(total);
-      total += static_cast<std::size_t>(counts[r]);
-    }
-    std::vector<double> all(total);
-    MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-    return all;
-  }
-#endif
-  return mine;
-}
-
 std::vector<double> allToAll(const std::vector<double>& out, const std::vector<int>& sendCounts) {
 #ifdef CLOGSIM_HAVE_MPI
   if (started && size() > 1) {
@@ -296,6 +277,10 @@ std::vector<double> scatterFromRoot(const std::vector<double>& all, const std::v
   return mine;
 }
 
+namespace {
+constexpr std::size_t kPiece = std::size_t{1} << 26;  // doubles per message of scatterRecords: counts are ints
+}  // namespace
+
 std::vector<double> scatterRecords(std::size_t n, std::size_t fields, const std::function<int(std::size_t)>& owner,
                                    const std::function<void(std::size_t, double*)>& pack) {
   const int me = rank(), ranks = size();
@@ -322,7 +307,6 @@ std::vector<double> scatterRecords(std::size_t n, std::size_t fields, const std:
       const std::vector<double> out = packed(static_cast<std::size_t>(r));
       const long long count = static_cast<long long>(out.size());
       MPI_Send(&count, 1, MPI_LONG_LONG, r, 900, MPI_COMM_WORLD);
-      constexpr std::size_t kPiece = std::size_t{1} << 26;  // doubles per message: counts are ints
       for (std::size_t b = 0; b < out.size(); b += kPiece)
         MPI_Send(out.data() + b, static_cast<int>(std::min(kPiece, out.size() - b)), MPI_DOUBLE, r, 901,
                  MPI_COMM_WORLD);
@@ -335,7 +319,6 @@ std::vector<double> scatterRecords(std::size_t n, std::size_t fields, const std:
   long long count = 0;
   MPI_Recv(&count, 1, MPI_LONG_LONG, 0, 900, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   mine.resize(static_cast<std::size_t>(count));
-  constexpr std::size_t kPiece = std::size_t{1} << 26;
   for (std::size_t b = 0; b < mine.size(); b += kPiece)
     MPI_Recv(mine.data() + b, static_cast<int>(std::min(kPiece, mine.size() - b)), MPI_DOUBLE, 0, 901, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);

@@ -88,9 +88,6 @@ std::vector<T> sendReceive(const std::vector<T>& out, int to, int from, int tag)
   std::memcpy(values.data(), in.data(), in.size());
   return values;
 }
-/// Every rank's `mine`, one after the other in rank order, on every rank
-/// (MPI_Allgatherv); `mine` itself without MPI.
-std::vector<double> allGather(const std::vector<double>& mine);
 /// Every rank sends `sendCounts[r]` of its `out` (laid out by destination
 /// rank, in rank order) to rank r (MPI_Alltoallv); returns what it receives,
 /// by sender rank. Without MPI, `out` itself.

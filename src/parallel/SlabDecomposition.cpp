@@ -6,15 +6,21 @@
 
 namespace clogsim {
 
-void checkSlabs(const Config& config, int ranks, int halo, bool bandMustFit) {
+namespace {
+
+void requireExactSums(const Config& config) {
   if (!config.solvent.exactSums)
     throw ConfigError("an MPI run needs solvent.exact_sums = true (its sums must not depend on the decomposition)");
-  if (ranks < 2) return;
+}
+
+// Why `ranks` slabs along y cannot run, or "" when they can.
+std::string slabProblem(const Config& config, int ranks, int halo, bool bandMustFit) {
+  if (ranks < 2) return "";
   const SlabDecomposition slabs(config.box.ly, ranks);
   const int need = std::max(2, halo);
   bool fits = slabs.thinnest() >= need;
   for (int r = 0; bandMustFit && r < ranks; ++r) fits = fits && slabs.rowsOf(r) + 2 * halo <= config.box.ly;
-  if (fits) return;
+  if (fits) return "";
   std::string why = "box.ly = " + std::to_string(config.box.ly) + " over " + std::to_string(ranks) +
                     " MPI ranks leaves slabs of " + std::to_string(slabs.thinnest()) + " rows; each needs at least " +
                     std::to_string(need) + " rows";
@@ -23,18 +29,7 @@ void checkSlabs(const Config& config, int ranks, int halo, bool bandMustFit) {
            " rows beyond it (the mirror wall fill's solvent.wall_mirror_rows on either side)";
   else if (halo > 2)
     why += " (the mirror wall fill's solvent.wall_mirror_rows)";
-  throw ConfigError(why + ": use fewer ranks or a longer box");
-}
-
-namespace {
-
-bool slabsFit(const Config& config, int ranks, int halo, bool bandMustFit) {
-  try {
-    checkSlabs(config, ranks, halo, bandMustFit);
-    return true;
-  } catch (const ConfigError&) {
-    return false;
-  }
+  return why + ": use fewer ranks or a longer box";
 }
 
 void checkLayers(int ranksZ, int layers) {
@@ -48,7 +43,13 @@ void checkLayers(int ranksZ, int layers) {
 
 }  // namespace
 
+void checkSlabs(const Config& config, int ranks, int halo, bool bandMustFit) {
+  requireExactSums(config);
+  if (const std::string why = slabProblem(config, ranks, halo, bandMustFit); !why.empty()) throw ConfigError(why);
+}
+
 RankLayout chooseLayout(const Config& config, int ranks, int halo, bool slot, int layers) {
+  requireExactSums(config);
   if (config.run.ranksY > 0) {  // forced
     const RankLayout l{config.run.ranksY, config.run.ranksZ};
     if (l.ranks() != ranks)
@@ -62,17 +63,15 @@ RankLayout chooseLayout(const Config& config, int ranks, int halo, bool slot, in
     checkLayers(l.z, layers);
     return l;
   }
-  if (!slot || slabsFit(config, ranks, halo, true)) {
-    checkSlabs(config, ranks, halo, slot);  // the message, when the slabs do not fit
-    return {ranks, 1};
-  }
-  for (int y = ranks - 1; y >= 1; --y) {
-    if (ranks % y != 0 || !slabsFit(config, y, halo, true)) continue;
+  const std::string alongY = slabProblem(config, ranks, halo, slot);
+  if (alongY.empty()) return {ranks, 1};
+  // The slot: the most ranks along y whose slabs fit, the rest along z.
+  for (int y = ranks - 1; slot && y >= 1; --y) {
     const int z = ranks / y;
-    if (SlabDecomposition(layers, z).thinnest() >= 2) return {y, z};
+    if (ranks % y == 0 && slabProblem(config, y, halo, true).empty() && SlabDecomposition(layers, z).thinnest() >= 2)
+      return {y, z};
   }
-  checkSlabs(config, ranks, halo, true);  // throws: say why the slabs along y do not fit
-  return {ranks, 1};
+  throw ConfigError(alongY);
 }
 
 }  // namespace clogsim

@@ -93,7 +93,6 @@ class SlotCellRule {
   /// the reference rows' summed (n, px, py, pz) when needsReference (else ignored).
   SlotRotation rotation(const SlotCellSums& t, const SlotCellSums& ref, int ix, int iy, int iz) const;
 
-
  private:
   Slot slot_;
   SolventParams params_;
