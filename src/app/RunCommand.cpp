@@ -34,6 +34,7 @@
 #include "study/PhysicalUnits.h"
 #include "vtkio/VtkColloidWriter.h"
 #include "vtkio/VtkDepositWriter.h"
+#include "vtkio/VtkSeries.h"
 #include "vtkio/VtkFieldWriter.h"
 #include "vtkio/VtkSlotWriter.h"
 #include "vtkio/VtkSphereWriter.h"
@@ -322,7 +323,9 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
     if (spheres) fs::create_directories(fs::path(dir) / "spheres");
     fs::create_directories(Checkpoint::folder(dir));
   }
-  auto relative = [](std::uint64_t step) { return "fields/" + PvdIndex::fileName("fields", step, "vti"); };
+  // Two or more ranks write the fields in pieces, named by a .pvti (vtkio/VtkSlotWriter.h).
+  const std::string fieldExt = mpi::size() > 1 ? "pvti" : "vti";
+  auto relative = [&](std::uint64_t step) { return "fields/" + PvdIndex::fileName("fields", step, fieldExt); };
   SlotFieldOutput out;
   out.path = [&](std::uint64_t step) { return (fs::path(dir) / relative(step)).string(); };
   out.write = [&](const SlotFields& f, std::uint64_t step, const std::string& path) {
@@ -330,6 +333,13 @@ int slotRun(const RunOptions& o, const std::string& dir, const Config& config, R
   };
   out.listed = [&](std::uint64_t step) {
     index.add(step, static_cast<double>(step) * config.solvent.dt, relative(step));
+  };
+  out.piece = [&](const SlotFields& f, std::uint64_t step, int rank) {
+    writeSlotFieldFile(f, config, step, (fs::path(dir) / "fields" / vtkseries::pieceName("fields", step, rank)).string());
+  };
+  out.pieces = [&](std::uint64_t step, const std::vector<SlotFieldRegion>& pieces) {
+    writeFileAtomic(out.path(step), slotPvti(config, pieces, step));
+    out.listed(step);
   };
   out.spheres = [&](const Spheres& s, const SphereDepositSummary& d, std::uint64_t step) {
     const std::string name = "spheres/" + PvdIndex::fileName("spheres", step, "vtu");

@@ -405,11 +405,154 @@ SlotFlow DistributedSlot::flow() {
   return slotFlowOf(all, params_.mass);
 }
 
-void DistributedSlot::combineFields(SlotFieldAverager& a) {
-  if (size_ == 1) return;
+SlotFieldRegion DistributedSlot::fieldPiece(int ry, int rz) const {
+  SlotFieldRegion r;
+  r.row0 = slabs_.begin(ry);
+  r.rows = slabs_.end(ry) - r.row0;
+  r.layer0 = layers_.begin(rz);
+  r.layers = std::min(layers_.end(rz), config_.box.lz) - r.layer0;  // the shifted grid has one more with walls
+  return r;
+}
+
+std::vector<SlotFieldRegion> DistributedSlot::fieldPieces() const {
+  std::vector<SlotFieldRegion> all;
+  for (int r = 0; r < size_; ++r) all.push_back(fieldPiece(r / layout_.z, r % layout_.z));
+  return all;
+}
+
+SlotFieldRegion DistributedSlot::fieldRegion(const SlotBox& box) const {
+  SlotFieldRegion r = SlotFieldRegion::whole(box);
+  if (size_ == 1) return r;
+  if (layout_.y > 1) r.row0 = rowBegin_ - 1, r.rows = rowEnd_ - rowBegin_ + 2;
+  if (layout_.z > 1) r.layer0 = layerBegin_ - 1, r.layers = layerEnd_ - layerBegin_ + 2;
+  if (r.rows > box.ly || (!box.wallsZ && r.layers > box.lz))
+    throw ConfigError("the slot is too short for field pieces of " + std::to_string(size_) +
+                      " ranks: each needs a row and a layer to spare");
+  return r;
+}
+
+void DistributedSlot::foldFieldMargins(SlotFieldAverager& a) {
+  const SlotFieldRegion reg = a.region();
+  const SlotFieldBlocks& blocks = a.blocks();
+  // Along y over every layer of the region, then along z over every row:
+  // a corner's sums reach the diagonal neighbour in two hops.
+  for (const bool alongY : {true, false}) {
+    if ((alongY ? layout_.y : layout_.z) < 2) continue;
+    auto slice = [&](int k) {  // row (along y) or layer k of the region, its whole extent in the other
+      SlotFieldRegion b = reg;
+      if (alongY) b.row0 = reg.row0 + k, b.rows = 1;
+      else b.layer0 = reg.layer0 + k, b.layers = 1;
+      return b;
+    };
+    const int n = alongY ? reg.rows : reg.layers;
+    const SlotFieldRegion lowerMargin = slice(0), upperMargin = slice(n - 1), first = slice(1), last = slice(n - 2);
+    std::vector<double> toLower, toUpper;
+    a.forEachSum([&](std::vector<double>& sums) {
+      const std::vector<double> lo = blocks.take(sums, lowerMargin), hi = blocks.take(sums, upperMargin);
+      toLower.insert(toLower.end(), lo.begin(), lo.end());
+      toUpper.insert(toUpper.end(), hi.begin(), hi.end());
+    });
+    std::vector<double> fromLower(toLower.size()), fromUpper(toUpper.size());
+    mpi::exchangeWithNeighbours(toLower.data(), toUpper.data(), fromLower.data(), fromUpper.data(),
+                                toLower.size() * sizeof(double), alongY ? yLower_ : zLower_,
+                                alongY ? yUpper_ : zUpper_);
+    // The lower neighbour's upper margin is my first row (layer), the upper one's lower margin my last.
+    const std::size_t per = toLower.size() / 5;
+    std::size_t at = 0;
+    const std::vector<double> zeros(per, 0.0);
+    a.forEachSum([&](std::vector<double>& sums) {
+      blocks.put(sums, lowerMargin, zeros);
+      blocks.put(sums, upperMargin, zeros);
+      for (const auto& [block, in] : {std::pair{first, &fromLower}, std::pair{last, &fromUpper}}) {
+        std::vector<double> v = blocks.take(sums, block);
+        for (std::size_t i = 0; i < per; ++i) v[i] += (*in)[at + i];
+        blocks.put(sums, block, v);
+      }
+      at += per;
+    });
+  }
+}
+
+void DistributedSlot::writeFields(SlotFieldAverager& a, const SlotFieldOutput& out, double mass) {
+  if (size_ == 1) {
+    SlotStepper::writeFields(a, out, mass);
+    return;
+  }
+  foldFieldMargins(a);
+  const SlotFieldRegion piece = fieldPiece(ry_, rz_);
+  std::string error;
+  try {
+    out.piece(a.average(mass, &piece), step_, rank_);
+  } catch (const IoError& e) {
+    error = e.what();
+  }
+  // Every rank fails together (no .pvti names a missing piece), with one message.
+  mpi::failTogether(error, "another rank could not write its piece of " + out.path(step_));
+  if (rank_ == 0) out.pieces(step_, fieldPieces());
+}
+
+NamedArrays DistributedSlot::savedFields(SlotFieldAverager& a) {
+  if (size_ == 1) return SlotStepper::savedFields(a);
+  foldFieldMargins(a);
+  NamedArrays acc;
+  const std::vector<SlotFieldRegion> pieces = fieldPieces();
+  const SlotBox box = slotBoxOf(config_);
+  const SlotFieldBlocks whole(box, SlotFieldRegion::whole(box));
+  int k = 0;
   a.forEachSum([&](std::vector<double>& sums) {
-    mpi::sumToRoot(sums);  // exact: every value a multiple of 2^-32
-    if (rank_ != 0) std::fill(sums.begin(), sums.end(), 0.0);
+    const std::vector<double> all = mpi::gatherToRoot(a.blocks().take(sums, pieces[static_cast<std::size_t>(rank_)]));
+    const char* name = SlotFieldAverager::kSumNames[k++];
+    if (rank_ != 0) return;
+    std::vector<double>& grid = acc[name];
+    grid.assign(static_cast<std::size_t>(box.lx) * box.ly * box.lz, 0.0);
+    auto from = all.begin();
+    for (const SlotFieldRegion& p : pieces) {
+      const auto n = static_cast<std::ptrdiff_t>(static_cast<std::size_t>(box.lx) * p.rows * p.layers);
+      whole.put(grid, p, std::vector<double>(from, from + n));
+      from += n;
+    }
+  });
+  if (rank_ == 0) acc["slot_fields.samples"] = {static_cast<double>(a.samples())};
+  return acc;
+}
+
+void DistributedSlot::restoreFields(SlotFieldAverager& a, const NamedArrays* saved) {
+  if (size_ == 1) {
+    SlotStepper::restoreFields(a, saved);
+    return;
+  }
+  const SlotBox box = slotBoxOf(config_);
+  const std::size_t cells = static_cast<std::size_t>(box.lx) * box.ly * box.lz;
+  std::string refused;
+  if (rank_ == 0) {
+    for (const char* name : SlotFieldAverager::kSumNames) {
+      const auto it = saved->find(name);
+      if (refused.empty() && (it == saved->end() || it->second.size() != cells))
+        refused = std::string("the checkpoint's ") + name + " does not fit the slot";
+    }
+    const auto it = saved->find("slot_fields.samples");
+    if (refused.empty() && (it == saved->end() || it->second.size() != 1))
+      refused = "the checkpoint has no slot_fields.samples";
+  }
+  mpi::broadcastBytes(refused);
+  if (!refused.empty()) throw std::runtime_error(refused);
+  std::vector<double> samples = rank_ == 0 ? saved->at("slot_fields.samples") : std::vector<double>{};
+  mpi::broadcastArray(samples);
+  a.setSamples(static_cast<std::int64_t>(samples.at(0)));
+  const std::vector<SlotFieldRegion> pieces = fieldPieces();
+  std::vector<int> counts;
+  for (const SlotFieldRegion& p : pieces) counts.push_back(box.lx * p.rows * p.layers);
+  const SlotFieldBlocks whole(box, SlotFieldRegion::whole(box));
+  int k = 0;
+  a.forEachSum([&](std::vector<double>& sums) {
+    std::vector<double> all;  // every rank's piece of the array, in rank order, on rank 0
+    if (rank_ == 0)
+      for (const SlotFieldRegion& p : pieces) {
+        const std::vector<double> v = whole.take(saved->at(SlotFieldAverager::kSumNames[k]), p);
+        all.insert(all.end(), v.begin(), v.end());
+      }
+    ++k;
+    a.blocks().put(sums, pieces[static_cast<std::size_t>(rank_)], mpi::scatterFromRoot(all, counts));
   });
 }
 

@@ -37,9 +37,13 @@
 // HDF5, as in 2-D: rank r writes the r-th block of ids, after one
 // all-to-all), which any number of ranks can continue. What still passes
 // through rank 0, O(whole slot): a restart (rank 0 reads the file and
-// scatters it), and the VTK fields (each rank samples its particles into
-// whole-grid sums, reduced onto rank 0 when a file or a checkpoint is
-// written). The time series reduces four integers.
+// scatters it). The VTK fields are pieces: each rank sums its particles
+// into its piece of the fixed grid plus a margin (its particles sit in the
+// fixed cell of their shifted cell or the one below), folds the margins
+// into their owners (along y, then z) and writes its piece; rank 0 writes
+// the .pvti that names them (the fields' sums of a checkpoint are gathered
+// onto rank 0, as the whole grid's arrays). The time series reduces four
+// integers.
 //
 // Spheres are replicated, and their forces reduced: every rank holds every
 // sphere and runs the MD (SphereDynamics) on its own near solvent. The
@@ -97,8 +101,22 @@ class DistributedSlot : public SlotStepper {
   std::uint64_t stepsDone() const override { return step_; }
   std::size_t particleCount() const override { return total_; }
   SlotFlow flow() override;
+  /// Two or more ranks: this rank's piece of the fixed grid (fieldPiece)
+  /// and one row and one layer around it along each split axis, where its
+  /// particles may sit at a sample (the fixed row of a particle is its
+  /// shifted row or the one below).
+  SlotFieldRegion fieldRegion(const SlotBox& box) const override;
   void sampleFields(SlotFieldAverager& a) const override { a.sample(slot_, p_, true); }
-  void combineFields(SlotFieldAverager& a) override;
+  /// Two or more ranks: the margins folded into their owners, then every
+  /// rank's piece (SlotFieldOutput::piece) and rank 0's file of them.
+  void writeFields(SlotFieldAverager& a, const SlotFieldOutput& out, double mass) override;
+  /// The margins folded, the pieces gathered into the whole grid's arrays on rank 0.
+  NamedArrays savedFields(SlotFieldAverager& a) override;
+  /// Rank 0's whole-grid sums checked there, and each rank's piece of them sent to it.
+  void restoreFields(SlotFieldAverager& a, const NamedArrays* saved) override;
+  /// The block of the fixed grid that rank (ry, rz)'s field piece covers:
+  /// the fixed rows and layers whose shifted ones it owns.
+  SlotFieldRegion fieldPiece(int ry, int rz) const;
   std::string writeCheckpoint(const SlotFieldOutput& out, const NamedArrays& acc) override {
     return out.collectiveCheckpoint(step_, idBlock(), spheres_, acc);
   }
@@ -157,6 +175,10 @@ class DistributedSlot : public SlotStepper {
   void cellRotations();
   void rotateAndZero();
   void sortLocal();
+  /// Adds the margin rows and layers of `a` to the ranks that own them, and
+  /// zeroes them here: exact sums, so the result does not depend on the order.
+  void foldFieldMargins(SlotFieldAverager& a);
+  std::vector<SlotFieldRegion> fieldPieces() const;
   SlotCellSums cellTotal(std::size_t c) const {
     SlotCellSums t = sums_[0][c];
     for (int k = 1; k < kChunks; ++k) t += sums_[k][c];

@@ -21,17 +21,66 @@
 
 namespace clogsim {
 
-SlotFieldAverager::SlotFieldAverager(const SlotBox& box) : box_(box) { reset(); }
+SlotFieldBlocks::SlotFieldBlocks(const SlotBox& box, const SlotFieldRegion& region) : box_(box), region_(region) {
+  if (region.rows < 1 || region.rows > box.ly || region.layers < 1 || region.layers > box.lz + 2)
+    throw std::logic_error("a field region that does not fit the slot");
+}
+
+std::size_t SlotFieldBlocks::cellOf(int ix, int iy, int iz) const {
+  int row = iy - region_.row0, layer = iz - region_.layer0;
+  row += row < 0 ? box_.ly : 0;
+  row -= row >= box_.ly ? box_.ly : 0;
+  if (!box_.wallsZ) {  // periodic along z: a margin layer wraps
+    layer += layer < 0 ? box_.lz : 0;
+    layer -= layer >= box_.lz ? box_.lz : 0;
+  }
+  if (row < 0 || row >= region_.rows || layer < 0 || layer >= region_.layers)
+    throw std::logic_error("a cell outside this process's field region");
+  return (static_cast<std::size_t>(layer) * region_.rows + row) * box_.lx + ix;
+}
+
+std::vector<double> SlotFieldBlocks::take(const std::vector<double>& a, const SlotFieldRegion& part) const {
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(box_.lx) * part.rows * part.layers);
+  for (int l = 0; l < part.layers; ++l)
+    for (int r = 0; r < part.rows; ++r) {
+      const auto c = static_cast<std::ptrdiff_t>(cellOf(0, part.row0 + r, part.layer0 + l));
+      out.insert(out.end(), a.begin() + c, a.begin() + c + box_.lx);
+    }
+  return out;
+}
+
+void SlotFieldBlocks::put(std::vector<double>& a, const SlotFieldRegion& part, const std::vector<double>& values) const {
+  if (values.size() != static_cast<std::size_t>(box_.lx) * part.rows * part.layers)
+    throw std::logic_error("field sums of another block's size");
+  auto from = values.begin();
+  for (int l = 0; l < part.layers; ++l)
+    for (int r = 0; r < part.rows; ++r, from += box_.lx)
+      std::copy(from, from + box_.lx, a.begin() + static_cast<std::ptrdiff_t>(cellOf(0, part.row0 + r, part.layer0 + l)));
+}
+
+SlotFieldAverager::SlotFieldAverager(const SlotBox& box, const SlotFieldRegion& region)
+    : box_(box), blocks_(box, region) {
+  reset();
+}
 
 void SlotFieldAverager::reset() {
-  const std::size_t n = static_cast<std::size_t>(box_.lx) * box_.ly * box_.lz;
-  for (auto* a : {&n_, &px_, &py_, &pz_, &v2_}) a->assign(n, 0.0);
+  for (auto* a : {&n_, &px_, &py_, &pz_, &v2_}) a->assign(blocks_.cells(), 0.0);
   samples_ = 0;
 }
 
 void SlotFieldAverager::sample(const Slot& slot, const SolventParticles3& p, bool exact) {
+  const int lx = box_.lx, ly = box_.ly, lz = box_.lz;
+  const SlotFieldRegion& reg = blocks_.region();
+  const bool whole = reg.rows == ly && reg.layers == lz && reg.row0 == 0 && reg.layer0 == 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::size_t c = slot.fixedCellOf(p.x[i], p.y[i], p.z[i]);
+    std::size_t c;
+    if (whole) {
+      c = slot.fixedCellOf(p.x[i], p.y[i], p.z[i]);
+    } else {  // the same cell as fixedCellOf, in the region
+      const int ix = std::clamp(static_cast<int>(p.x[i]), 0, lx - 1), iy = std::clamp(static_cast<int>(p.y[i]), 0, ly - 1);
+      c = blocks_.cellOf(ix, iy, std::clamp(static_cast<int>(p.z[i]), 0, lz - 1));
+    }
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
     n_[c] += 1.0;
     px_[c] += exact ? exactValue(p.vx[i]) : p.vx[i];
@@ -42,45 +91,49 @@ void SlotFieldAverager::sample(const Slot& slot, const SolventParticles3& p, boo
   ++samples_;
 }
 
-SlotFields SlotFieldAverager::average(double mass) const {
+SlotFields SlotFieldAverager::average(double mass, const SlotFieldRegion* part) const {
+  const SlotFieldRegion& b = part ? *part : blocks_.region();
   SlotFields f;
   f.nx = box_.lx;
-  f.ny = box_.ly;
-  f.nz = box_.lz;
+  f.ny = b.rows;
+  f.nz = b.layers;
+  f.row0 = b.row0;
+  f.layer0 = b.layer0;
   f.samples = samples_;
-  const std::size_t n = n_.size();
-  for (auto* a : {&f.vx, &f.vy, &f.vz, &f.speed, &f.density, &f.temperature}) a->assign(n, 0.0);
-  for (std::size_t c = 0; c < n; ++c) {
-    if (n_[c] == 0.0) continue;
-    const double inv = 1.0 / n_[c];
-    f.vx[c] = px_[c] * inv;
-    f.vy[c] = py_[c] * inv;
-    f.vz[c] = pz_[c] * inv;
+  const SlotFieldBlocks& k = blocks_;
+  const std::vector<double> n = k.take(n_, b), px = k.take(px_, b), py = k.take(py_, b), pz = k.take(pz_, b),
+                            v2 = k.take(v2_, b);
+  for (auto* a : {&f.vx, &f.vy, &f.vz, &f.speed, &f.density, &f.temperature}) a->assign(n.size(), 0.0);
+  for (std::size_t c = 0; c < n.size(); ++c) {
+    if (n[c] == 0.0) continue;
+    const double inv = 1.0 / n[c];
+    f.vx[c] = px[c] * inv;
+    f.vy[c] = py[c] * inv;
+    f.vz[c] = pz[c] * inv;
     f.speed[c] = std::sqrt(f.vx[c] * f.vx[c] + f.vy[c] * f.vy[c] + f.vz[c] * f.vz[c]);
-    f.density[c] = samples_ > 0 ? n_[c] / static_cast<double>(samples_) : 0.0;
+    f.density[c] = samples_ > 0 ? n[c] / static_cast<double>(samples_) : 0.0;
     // kT from the spread about the cell's mean velocity over all samples.
-    f.temperature[c] = mass * (v2_[c] * inv - f.speed[c] * f.speed[c]) / 3.0;
+    f.temperature[c] = mass * (v2[c] * inv - f.speed[c] * f.speed[c]) / 3.0;
   }
   return f;
 }
 
 void SlotFieldAverager::save(NamedArrays& out) const {
-  out["slot_fields.n"] = n_;
-  out["slot_fields.px"] = px_;
-  out["slot_fields.py"] = py_;
-  out["slot_fields.pz"] = pz_;
-  out["slot_fields.v2"] = v2_;
+  const std::vector<double>* arrays[] = {&n_, &px_, &py_, &pz_, &v2_};
+  const SlotFieldRegion whole = SlotFieldRegion::whole(box_);
+  for (int k = 0; k < 5; ++k) out[kSumNames[k]] = blocks_.take(*arrays[k], whole);
   out["slot_fields.samples"] = {static_cast<double>(samples_)};
 }
 
 void SlotFieldAverager::restore(const NamedArrays& in) {
   std::vector<double>* arrays[] = {&n_, &px_, &py_, &pz_, &v2_};
-  const char* names[] = {"slot_fields.n", "slot_fields.px", "slot_fields.py", "slot_fields.pz", "slot_fields.v2"};
+  const SlotFieldRegion whole = SlotFieldRegion::whole(box_);
+  const std::size_t cells = static_cast<std::size_t>(box_.lx) * box_.ly * box_.lz;
   for (int k = 0; k < 5; ++k) {
-    const auto it = in.find(names[k]);
-    if (it == in.end() || it->second.size() != n_.size())
-      throw std::runtime_error(std::string("the checkpoint's ") + names[k] + " does not fit the slot");
-    *arrays[k] = it->second;
+    const auto it = in.find(kSumNames[k]);
+    if (it == in.end() || it->second.size() != cells)
+      throw std::runtime_error(std::string("the checkpoint's ") + kSumNames[k] + " does not fit the slot");
+    blocks_.put(*arrays[k], whole, it->second);
   }
   const auto it = in.find("slot_fields.samples");
   if (it == in.end() || it->second.size() != 1) throw std::runtime_error("the checkpoint has no slot_fields.samples");
@@ -280,6 +333,23 @@ class SlotSeries {
 
 }  // namespace
 
+void SlotStepper::writeFields(SlotFieldAverager& a, const SlotFieldOutput& out, double mass) {
+  if (!writes()) return;
+  const std::uint64_t step = stepsDone();
+  out.write(a.average(mass), step, out.path(step));
+  out.listed(step);
+}
+
+NamedArrays SlotStepper::savedFields(SlotFieldAverager& a) {
+  NamedArrays acc;
+  if (writes()) a.save(acc);
+  return acc;
+}
+
+void SlotStepper::restoreFields(SlotFieldAverager& a, const NamedArrays* saved) {
+  if (saved) a.restore(*saved);
+}
+
 namespace {
 
 // One process's slot: its SlotSystem.
@@ -332,13 +402,13 @@ SlotRunResult runSlotLoop(const Config& c, const std::string& dir, const SlotFie
   const bool writer = sys.writes();
   SlotRunResult r;
   r.cleanMeanVelocity = Slot(slotBoxOf(c)).cleanMeanVelocity(g, nu);
-  SlotFieldAverager averager(slotBoxOf(c));
+  SlotFieldAverager averager(slotBoxOf(c), sys.fieldRegion(slotBoxOf(c)));
   // The summary's mean velocity: the rows after run.warmup (default: the second half of the run).
   const auto averageFrom = static_cast<std::uint64_t>(c.run.warmup > 0 ? c.run.warmup : c.run.steps / 2);
   const std::string seriesPath = (fs::path(dir) / "timeseries.csv").string();
-  if (writer && resume) {
+  if (continued) {
     try {
-      averager.restore(resume->accumulators);
+      sys.restoreFields(averager, writer && resume ? &resume->accumulators : nullptr);
     } catch (const std::runtime_error& e) {
       throw IoError(std::string("restart: ") + e.what());
     }
@@ -346,10 +416,7 @@ SlotRunResult runSlotLoop(const Config& c, const std::string& dir, const SlotFie
   std::unique_ptr<SlotSeries> series;
   if (writer) series = std::make_unique<SlotSeries>(c, dir, continued, sys.stepsDone(), sys);
   auto checkpoint = [&] {
-    sys.combineFields(averager);
-    NamedArrays acc;
-    if (writer) averager.save(acc);
-    r.lastCheckpoint = sys.writeCheckpoint(out, acc);
+    r.lastCheckpoint = sys.writeCheckpoint(out, sys.savedFields(averager));
   };
   const auto total = static_cast<std::uint64_t>(c.run.steps);
   const std::uint64_t first = sys.stepsDone();
@@ -367,12 +434,8 @@ SlotRunResult runSlotLoop(const Config& c, const std::string& dir, const SlotFie
       if (writer) series->write(sys, step, r.cleanMeanVelocity, flow);
     }
     if (every(step, c.output.vtkInterval)) {
-      sys.combineFields(averager);
-      if (writer) {
-        out.write(averager.average(sp.mass), step, out.path(step));
-        out.listed(step);
-        if (sys.hasSpheres()) out.spheres(sys.spheres(), series->analyse(sys), step);
-      }
+      sys.writeFields(averager, out, sp.mass);
+      if (writer && sys.hasSpheres()) out.spheres(sys.spheres(), series->analyse(sys), step);
       averager.reset();
     }
     r.steps = static_cast<std::int64_t>(step - first);

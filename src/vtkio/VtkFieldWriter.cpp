@@ -28,33 +28,16 @@ const char* const kUnits =
     "samples since the previous file";
 
 // The arrays of every file, in order: name, components.
-const std::pair<const char*, int> kArrays[] = {
+const std::vector<std::pair<std::string, int>> kArrays = {
     {"velocity", 3}, {"speed", 1}, {"density", 1}, {"temperature", 1}, {"vorticity", 1}};
 
-std::string pieceName(std::uint64_t step, int rank) {
-  std::string name = PvdIndex::fileName("fields", step, "vti");
-  return name.insert(name.size() - 4, "_p" + std::to_string(rank));
-}
+std::string pieceName(std::uint64_t step, int rank) { return vtkseries::pieceName("fields", step, rank); }
 
 // The .pvti of an lx x ly grid in slabs of rows, one piece per rank.
 std::string pvti(const Config& c, const SlabDecomposition& slabs, std::uint64_t step) {
-  std::ostringstream os;
-  const int lx = c.box.lx, ly = c.box.ly;
-  os << "<?xml version=\"1.0\"?>\n"
-     << "<VTKFile type=\"PImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-     << "  <PImageData WholeExtent=\"0 " << lx << " 0 " << ly
-     << " 0 0\" GhostLevel=\"0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
-     << "    <PCellData Scalars=\"speed\" Vectors=\"velocity\">\n";
-  for (const auto& [name, comps] : kArrays)
-    os << "      <PDataArray type=\"Float32\" Name=\"" << name << "\" NumberOfComponents=\"" << comps << "\"/>\n";
-  os << "    </PCellData>\n";
-  for (int r = 0; r < slabs.ranks(); ++r) {
-    os << "    <Piece Extent=\"0 " << lx << " " << slabs.begin(r) << " " << slabs.end(r) << " 0 0\" Source=\""
-       << pieceName(step, r)
-       << "\"/>\n";
-  }
-  os << "  </PImageData>\n</VTKFile>\n";
-  return os.str();
+  std::vector<vtkseries::Extent> pieces;
+  for (int r = 0; r < slabs.ranks(); ++r) pieces.push_back({0, c.box.lx, slabs.begin(r), slabs.end(r), 0, 0});
+  return vtkseries::pvtiText({0, c.box.lx, 0, c.box.ly, 0, 0}, kArrays, pieces, "fields", step);
 }
 
 }  // namespace

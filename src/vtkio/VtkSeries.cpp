@@ -20,6 +20,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include "core/Files.h"
 #include "vtkio/VtkMessages.h"
@@ -100,6 +101,34 @@ void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path) 
     std::remove(tmp.c_str());
     throw IoError("cannot rename '" + tmp + "': " + std::strerror(err));
   }
+}
+
+std::string pieceName(const std::string& stem, std::uint64_t step, int rank) {
+  std::string name = PvdIndex::fileName(stem, step, "vti");
+  return name.insert(name.size() - 4, "_p" + std::to_string(rank));
+}
+
+std::string pvtiText(const Extent& whole, const std::vector<std::pair<std::string, int>>& cellArrays,
+                     const std::vector<Extent>& pieces, const std::string& stem, std::uint64_t step) {
+  auto extent = [](const Extent& e) {
+    std::string t;
+    for (const int v : e) t += (t.empty() ? "" : " ") + std::to_string(v);
+    return t;
+  };
+  std::ostringstream os;
+  os << "<?xml version=\"1.0\"?>\n"
+     << "<VTKFile type=\"PImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+     << "  <PImageData WholeExtent=\"" << extent(whole)
+     << "\" GhostLevel=\"0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+     << "    <PCellData Scalars=\"" << cellArrays.at(1).first << "\" Vectors=\"" << cellArrays.at(0).first << "\">\n";
+  for (const auto& [name, comps] : cellArrays)
+    os << "      <PDataArray type=\"Float32\" Name=\"" << name << "\" NumberOfComponents=\"" << comps << "\"/>\n";
+  os << "    </PCellData>\n";
+  for (std::size_t r = 0; r < pieces.size(); ++r)
+    os << "    <Piece Extent=\"" << extent(pieces[r]) << "\" Source=\"" << pieceName(stem, step, static_cast<int>(r))
+       << "\"/>\n";
+  os << "  </PImageData>\n</VTKFile>\n";
+  return os.str();
 }
 
 }  // namespace vtkseries

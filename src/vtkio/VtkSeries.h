@@ -11,6 +11,7 @@
 //     revision), Config (the resolved TOML) and Units;
 //   * the writer settings: VTK's binary appended format (raw, not base64),
 //     zlib level 1, 64-bit headers, written to a temporary name and renamed.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -39,6 +40,17 @@ void addProvenanceFieldData(vtkFieldData* fd, const State& s, const std::string&
 /// Writes `data` with `w` (an XML writer of the matching type) to `path`
 /// through a temporary name and a rename. Throws IoError.
 void writeAtomic(vtkXMLWriter* w, vtkDataObject* data, const std::string& path);
+
+/// An MPI run's image series in pieces: rank r's piece of
+/// <stem>_<step>.pvti is <stem>_<step>_p<r>.vti, beside it.
+std::string pieceName(const std::string& stem, std::uint64_t step, int rank);
+/// Extents of image data in points: x0 x1 y0 y1 z0 z1.
+using Extent = std::array<int, 6>;
+/// The text of that .pvti: the whole extent (origin 0, spacing 1), its
+/// float32 cell arrays (name, components; the first two are the active
+/// scalars and vectors), and one piece per rank, in rank order.
+std::string pvtiText(const Extent& whole, const std::vector<std::pair<std::string, int>>& cellArrays,
+                     const std::vector<Extent>& pieces, const std::string& stem, std::uint64_t step);
 
 }  // namespace vtkseries
 

@@ -16,7 +16,7 @@
 namespace clogsim {
 void writeSlotFieldFile(const SlotFields& f, const Config& config, std::uint64_t step, const std::string& path) {
   vtkNew<vtkImageData> img;
-  img->SetDimensions(f.nx + 1, f.ny + 1, f.nz + 1);
+  img->SetExtent(0, f.nx, f.row0, f.row0 + f.ny, f.layer0, f.layer0 + f.nz);  // a piece: its place in the slot
   img->SetOrigin(0.0, 0.0, 0.0);
   img->SetSpacing(1.0, 1.0, 1.0);
   vtkseries::addCellArray(img, "velocity", {&f.vx, &f.vy, &f.vz});
@@ -37,6 +37,15 @@ void writeSlotFieldFile(const SlotFields& f, const Config& config, std::uint64_t
                             "the previous file");
   vtkNew<vtkXMLImageDataWriter> w;
   vtkseries::writeAtomic(w, img, path);
+}
+
+std::string slotPvti(const Config& config, const std::vector<SlotFieldRegion>& pieces, std::uint64_t step) {
+  std::vector<vtkseries::Extent> extents;
+  for (const SlotFieldRegion& p : pieces)
+    extents.push_back({0, config.box.lx, p.row0, p.row0 + p.rows, p.layer0, p.layer0 + p.layers});
+  return vtkseries::pvtiText({0, config.box.lx, 0, config.box.ly, 0, config.box.lz},
+                             {{"velocity", 3}, {"speed", 1}, {"density", 1}, {"temperature", 1}}, extents, "fields",
+                             step);
 }
 
 }  // namespace clogsim

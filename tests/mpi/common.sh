@@ -1,8 +1,17 @@
 # Shared by the MPI test scripts (sourced, after they set clogsim, mpi: the
-# mpirun command with its flags, and exact: the one-process flags that
-# reproduce an MPI run bit for bit).
+# mpirun command with its flags, exact: the one-process flags that
+# reproduce an MPI run bit for bit, pvpython and compare_runs).
 fail() { echo "FAIL: $*" >&2; exit 1; }
 digest() { "$clogsim" inspect "$1" | sed -n 's/^state digest: //p'; }
+same_fields() {  # the VTK series of two run folders, as ParaView reads them (needs pvpython, compare_runs)
+  "$pvpython" "$compare_runs" "$1" "$2" > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other data in $2 than in $1"; }
+  echo "$1 and $2: $(tail -1 compare.out)"
+}
+same_folder() {  # every file of two run folders, summary.txt (timings) aside; the fields as ParaView reads them
+  local skip=(-x summary.txt -x fields -x fields.pvd)
+  diff -rq "${skip[@]}" "$1" "$2" >/dev/null || { diff -rq "${skip[@]}" "$1" "$2" >&2; fail "$1 and $2 differ"; }
+  [ ! -e "$1/fields.pvd" ] || same_fields "$1" "$2"
+}
 
 # sigterm_continues ARGS...: `clogsim run ARGS` (a long run.steps) on 2 ranks,
 # stopped by SIGTERM to mpirun, prints the stop message, exits non-zero and

@@ -30,16 +30,6 @@ mpi=("$mpirun" --allow-run-as-root --oversubscribe)
 exec < /dev/null  # mpirun forwards its standard input to rank 0: none here
 base=(-q --set colloids.count=0 --set box.lx=16 --set box.ly=36 --set solvent.body_force=0.002
       --set run.steps=300 --set run.warmup=100 --set output.vtk_interval=100 --set output.checkpoint_interval=150)
-same_fields() {  # the VTK series of two run folders, as ParaView reads them
-  "$pvpython" "$compare_runs" "$1" "$2" > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other data in $2 than in $1"; }
-  tail -1 compare.out
-}
-same_folder() {  # every file of two run folders, summary.txt (timings) aside; the fields as ParaView reads them
-  local skip=(-x summary.txt -x fields -x fields.pvd)
-  diff -rq "${skip[@]}" "$1" "$2" >/dev/null || { diff -rq "${skip[@]}" "$1" "$2" >&2; fail "$1 and $2 differ"; }
-  [ ! -e "$1/fields.pvd" ] || same_fields "$1" "$2"
-}
-
 # on_ranks PREFIX REF FILES ARGS...: runs ARGS on 1-4 ranks into PREFIX<n>/run; each
 # ends in state REF, has the FILES (space-separated) of serial PREFIXs/run, and the
 # folders of 2-4 ranks hold the bytes of the 1-rank one.

@@ -3,14 +3,15 @@
 #   1. the same state, bit for bit, on 1, 2, 3 and 4 ranks (and 2 ranks x 2
 #      threads; walls in x and z, mirror fill, thermostat, body force), equal
 #      to one process with exact sums and no sort; the run folders of 2-4 ranks
-#      hold the bytes of the 1-rank one (summary.txt aside), VTK fields
-#      included; ParaView reads the one process's and the 2 ranks' fields as
-#      the same grids with the same values; a periodic box, a run started on
+#      hold the bytes of the 1-rank one (summary.txt aside) but for the VTK
+#      fields, which 2 or more ranks write in pieces: ParaView reads them as
+#      the same grids with the same values as the one process's; a periodic box, a run started on
 #      the clean duct flow with the rest fill likewise;
 #      the slot with spheres on sticky walls (replicated, forces reduced)
 #      likewise, its spheres' series too;
 #   1b. ranks along z too (run.decomposition 1x2, 2x2, 1x3; walls, periodic,
-#      spheres): the same state and time series; a slot too short for slabs
+#      spheres): the same state and time series, the same fields as
+#      ParaView reads them; a slot too short for slabs
 #      along y alone is split along z by the auto layout;
 #   2. a 2-rank run continued on 3 ranks equals the straight run, with and
 #      without spheres; so does a 2 x 2 run continued on 3 ranks along y;
@@ -54,15 +55,18 @@ on_ranks() {
     [ "$d" = "$ref" ] || fail "$name: $n ranks end in state $d, one process in $ref"
     cmp -s ${name}s/timeseries.csv $name$n/timeseries.csv || fail "$name: the time series of $n ranks differs"
     if [ -z "$first" ]; then first=$n; continue; fi
-    diff -rq -x summary.txt $name$first $name$n >/dev/null || { diff -rq -x summary.txt $name$first $name$n >&2; \
-      fail "$name: the folders of $first and $n ranks differ"; }
+    same_folder $name$first $name$n
   done
 }
 
 echo "== 1. decomposition independence"
 on_ranks w "1 2 3 4" "${base[@]}"
-"$pvpython" "$compare_runs" ws w2 > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other fields"; }
-tail -1 compare.out
+same_fields ws w2
+# One rank writes plain .vti files; more write a piece per rank and a .pvti.
+grep -q 'fields_000000000100.vti"' w1/fields.pvd || fail "1 rank: fields.pvd lists no .vti"
+grep -q 'fields_000000000100.pvti"' w3/fields.pvd || fail "3 ranks: fields.pvd lists no .pvti"
+[ "$(ls w3/fields/fields_000000000100_p*.vti | wc -l)" = 3 ] || fail "3 ranks: not 3 pieces"
+[ ! -e w3/fields/fields_000000000100.vti ] || fail "3 ranks also wrote the whole grid's file"
 mkdir -p t && timeout 120 "${mpi[@]}" -np 2 -x OMP_NUM_THREADS=2 -x OMP_WAIT_POLICY=passive "$clogsim" run \
   "${base[@]}" --set run.threads=2 -o t/run
 [ "$(digest t/run/$end)" = "$(digest w1/$end)" ] || fail "2 ranks x 2 threads end in another state"
@@ -78,8 +82,7 @@ on_ranks f "2 4" "${base[@]}" --set box.ly=32 --set flow.initial_profile='"poise
 spheres=(-q -c "$here/../../pipelines/slot3d/slot.toml" --set box.ly=40 --set colloids.count=10 --set run.steps=200
          --set output.vtk_interval=50 --set output.checkpoint_interval=100)
 on_ranks c "1 2 3" "${spheres[@]}"
-"$pvpython" "$compare_runs" cs c2 > compare.out 2>&1 || { cat compare.out >&2; fail "ParaView reads other spheres or fields"; }
-tail -1 compare.out
+same_fields cs c2
 awk -F, '$1 == 200 && $9 > 0 { found = 1 } END { exit !found }' c2/timeseries.csv || fail "no sphere deposited in the sphere run"
 
 # on_layouts NAME "LAYOUTS" ARGS...: ARGS on each layout of run.decomposition
@@ -105,6 +108,12 @@ on_layouts w "1x2 2x2 1x3" "${base[@]}"
 on_layouts p "1x2 2x2" "${base[@]}" --set box.x_boundary='"periodic"' --set box.z_boundary='"periodic"' \
   --set solvent.body_force=0
 on_layouts c "2x2 1x2" "${spheres[@]}"
+# The field pieces' margins folded along z (past the walls, or round the
+# periodic z) and into the diagonal neighbour of a 2 x 2 layout.
+same_fields ws w2x2
+same_fields ws w1x3
+same_fields ps p1x2
+same_fields ps p2x2
 # A slot too short for slabs along y alone: auto splits it along z.
 short=("${base[@]:1}" --set box.ly=12)  # without -q: the MPI line names the layout
 "$clogsim" run "${short[@]}" "${exact[@]}" -o shorts > /dev/null
@@ -126,8 +135,12 @@ continued() {
   [ "$d" = "$(digest $ref/$end)" ] || fail "$name ends in $d, the straight run in $(digest $ref/$end)"
 }
 continued half w1 "${base[@]}"
-cmp -s w1/fields/fields_000000000200.vti half/fields/fields_000000000200.vti ||
-  fail "the continued run's last field file differs (its sums crossed the restart)"
+# The last field file's sums crossed the restart: its .pvti and pieces hold
+# the bytes of the straight run on 3 ranks.
+for f in fields_000000000200.pvti fields_000000000200_p{0,1,2}.vti; do
+  cmp -s w3/fields/$f half/fields/$f || fail "the continued run's $f differs from the straight run's"
+done
+same_fields w1 half
 continued chalf c1 "${spheres[@]}"
 # From 2 x 2 ranks to 3 along y.
 timeout 120 "${mpi[@]}" -np 4 "$clogsim" run "${spheres[@]}" --set run.decomposition='"2x2"' --set run.steps=130 -o lhalf
@@ -146,13 +159,13 @@ sigkill_restarts "${long[@]}"
 echo "== 3b. an error on one rank"
 error_on_one_rank "${base[@]}"
 
-echo "== 3c. a full disk under the ranks' checkpoint, and under rank 0's field file"
+echo "== 3c. a full disk under the ranks' checkpoint, and under a rank's field piece"
 # A 1 MB tmpfs (root only; skipped with a note where it cannot be mounted):
 # the second checkpoint (550 kB each at M = 10) does not fit. The job ends
 # with the full-disk message and exit 3, and the first checkpoint stays whole.
 if full_disk 1M 2 'h5[^ ]*' yes "${base[@]}" --set solvent.density=10 --set output.vtk_interval=0 \
      --set output.checkpoint_interval=50; then
-  full_disk 64k 2 '[0-9].vti' no "${base[@]}" --set output.vtk_interval=10 --set output.field_sample_interval=10 \
+  full_disk 64k 2 '_p[0-9].vti' no "${base[@]}" --set output.vtk_interval=10 --set output.field_sample_interval=10 \
     --set output.checkpoint_interval=0
 else
   echo "full disk: not checked (tmpfs cannot be mounted here)"
