@@ -5,6 +5,7 @@
 // ranks are tests/mpi/decomposition.sh.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 
@@ -83,6 +84,26 @@ TEST_CASE("Exact cell sums give the same bits in any order of the particles; flo
     else
       CHECK(differ > 0);  // the floating sums do see the order: the test can tell them apart
   }
+}
+
+TEST_CASE("The floating form of the fast fixed-point rounding is the fixed-point value, bit for bit", "[unit][collision]") {
+  // fastRounded (the cell sums' vectorised rounding) against fastFixed / 2^32:
+  // random thermal and large velocities, and the exact ties of the rounding
+  // (half a unit of 2^-32), which round to even.
+  Rng rng(7, RngStream::Collision, 0, 0);
+  std::vector<double> v;
+  for (int i = 0; i < 200000; ++i) v.push_back((rng.uniform() - 0.5) * (i % 2 ? 8.0 : 1.0e5));
+  for (const double k : {0.0, 1.0, 2.0, 3.0, -1.0, -2.0, 12345.0, -98765.0, 4294967295.0})
+    v.push_back((k + 0.5) / SrdCollision::kFixedUnit);
+  v.insert(v.end(), {0.0, -0.0, 1.0, -1.0, 511.99999999, -511.99999999});
+  std::size_t differ = 0;
+  for (const double x : v) {
+    const double fixed = static_cast<double>(SrdCollision::fastFixed(x)) / SrdCollision::kFixedUnit;
+    differ += std::bit_cast<std::uint64_t>(fixed + 0.0) != std::bit_cast<std::uint64_t>(SrdCollision::fastRounded(x) + 0.0);
+  }
+  CHECK(differ == 0);
+  CHECK(SrdCollision::fastRounded(0.5 / SrdCollision::kFixedUnit) == 0.0);  // a tie to even: down
+  CHECK(SrdCollision::fastRounded(1.5 / SrdCollision::kFixedUnit) == 2.0 / SrdCollision::kFixedUnit);  // up
 }
 
 // The fixed point rounds each v and v^2 to 2^-32 (2.3e-10); the thermostat's

@@ -209,14 +209,25 @@ void DistributedSolvent::streamAndBin(const GridShift& shift) {
         continue;
       }
       collision_.assignCells(p_, b0, e0, shift);
+      // Loops the compiler vectorises: which particles the sums leave out
+      // (another rank's cell, or the MD's), then, in the rare block that
+      // has any, which of them leave. Most blocks keep every particle: then
+      // the sums need no skip test.
       const std::uint32_t* cell = &p_.cell[b0];
+      std::uint8_t any = 0;
       for (std::size_t j = 0; j < len; ++j) {
-        const bool mine = cell[j] >= c0 && cell[j] < c1;
-        const bool set = md && isNear[j];
-        skip[j] = static_cast<std::uint8_t>(set || !mine);
-        if (!set && !mine) leaving.push_back(static_cast<std::uint32_t>(b0 + j));
+        skip[j] = static_cast<std::uint8_t>(cell[j] < c0 || cell[j] >= c1);
+        any |= skip[j];
       }
-      collision_.sumRange(k, p_, b0, e0, skip);
+      if (any)
+        for (std::size_t j = 0; j < len; ++j)
+          if (skip[j] && !(md && isNear[j])) leaving.push_back(static_cast<std::uint32_t>(b0 + j));
+      if (md)
+        for (std::size_t j = 0; j < len; ++j) {
+          skip[j] |= isNear[j];
+          any |= isNear[j];
+        }
+      collision_.sumRange(k, p_, b0, e0, any ? skip : nullptr);
     }
   }
 }

@@ -34,6 +34,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "core/Random.h"
@@ -52,12 +53,19 @@ class SrdCollision {
     std::int64_t w[4];
   };
   static constexpr double kFixedUnit = 4294967296.0;  ///< 2^32: fixed-point units per a0/t0
+  static constexpr double kRoundingShift = 6755399441055744.0;  ///< 1.5 2^52
   /// v in fixed point, rounded to nearest (ties to even) by one addition
   /// that a vector unit does: for |v| 2^32 < 2^51 the low bits of
   /// v 2^32 + 1.5 2^52 are the integer. Valid for |v| < 2^19 a0/t0.
   static std::int64_t fastFixed(double v) {
-    const double d = v * kFixedUnit + 6755399441055744.0;
+    const double d = v * kFixedUnit + kRoundingShift;
     return std::bit_cast<std::int64_t>(d) - 0x4338000000000000LL;
+  }
+  /// fromFixed(fastFixed(v)) in floating point alone, bit for bit: the
+  /// same addition, the integer taken back off, scaled by 2^-32 (each step
+  /// exact), so that a vector unit does it without integer conversions.
+  static double fastRounded(double v) {
+    return ((v * kFixedUnit + kRoundingShift) - kRoundingShift) * (1.0 / kFixedUnit);
   }
   /// v in fixed point for any |v| below 2^31 (ties away from zero).
   static std::int64_t toFixed(double v) {
@@ -123,15 +131,15 @@ class SrdCollision {
       Slot* exact = slots_[k].data();
       const std::ptrdiff_t base = base_;
       constexpr std::size_t kSub = 256;
-      alignas(64) std::int64_t fx[kSub], fy[kSub], f2[kSub];
+      alignas(64) double fx[kSub], fy[kSub], f2[kSub];
       alignas(64) std::uint8_t slow[kSub];
       for (std::size_t s0 = b; s0 < e; s0 += kSub) {
         const std::size_t len = std::min(kSub, e - s0);
         for (std::size_t j = 0; j < len; ++j) {
           const double vx = vxs[s0 + j], vy = vys[s0 + j], v2 = vx * vx + vy * vy;
-          fx[j] = fastFixed(vx);
-          fy[j] = fastFixed(vy);
-          f2[j] = fastFixed(v2);
+          fx[j] = fastRounded(vx);
+          fy[j] = fastRounded(vy);
+          f2[j] = fastRounded(v2);
           slow[j] = !(v2 < kFastV2);
         }
         for (std::size_t j = 0; j < len; ++j) {
@@ -141,11 +149,7 @@ class SrdCollision {
             addExact(exact[cell[i] - base], vxs[i], vys[i]);
             continue;
           }
-          Slot& a = exact[cell[i] - base];
-          a.w[kN] += 1.0;
-          a.w[kPx] += fromFixed(fx[j]);
-          a.w[kPy] += fromFixed(fy[j]);
-          a.w[kV2] += fromFixed(f2[j]);
+          addToSlot(exact[cell[i] - base], fx[j], fy[j], f2[j]);
         }
       }
       return;
@@ -251,13 +255,26 @@ class SrdCollision {
   bool exact_ = false;
   /// A fixed-point value as the double it is exactly (|f| < 2^53).
   static double fromFixed(std::int64_t f) { return static_cast<double>(f) * (1.0 / kFixedUnit); }
+  /// Adds one particle (count 1, momentum / m, v^2) to a cell's exact sums:
+  /// the same four additions as one by one, but as one load, one four-wide
+  /// add and one store of the whole slot, which the next particle of the
+  /// cell reads back whole (GCC's code for the four scalar adds here stored
+  /// the slot four-wide and read it back in parts, which stalls: 8 % of the
+  /// exact stream phase on one core. The floating sums keep their scalar
+  /// adds, which measured faster). GCC / Clang vector extension: any target.
+  static void addToSlot(Slot& a, double px, double py, double v2) {
+    using Four = double __attribute__((vector_size(4 * sizeof(double))));
+    static_assert(sizeof(Four) == sizeof(Slot) && kN == 0 && kPx == 1 && kPy == 2 && kV2 == 3);
+    Four sum;
+    std::memcpy(&sum, a.w, sizeof sum);
+    sum += Four{1.0, px, py, v2};
+    std::memcpy(a.w, &sum, sizeof sum);
+  }
   static void addExact(Slot& a, double vx, double vy) {
     const double v2 = vx * vx + vy * vy;
     const bool fast = v2 < kFastV2;
-    a.w[kN] += 1.0;
-    a.w[kPx] += fromFixed(fast ? fastFixed(vx) : toFixed(vx));
-    a.w[kPy] += fromFixed(fast ? fastFixed(vy) : toFixed(vy));
-    a.w[kV2] += fromFixed(fast ? fastFixed(v2) : toFixed(v2));
+    addToSlot(a, fromFixed(fast ? fastFixed(vx) : toFixed(vx)), fromFixed(fast ? fastFixed(vy) : toFixed(vy)),
+              fromFixed(fast ? fastFixed(v2) : toFixed(v2)));
   }
   // Mirror wall fill: reference fluid of the wall cells of each row, index
   // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
