@@ -139,13 +139,18 @@ class ColloidDynamics {
   /// isNear() for particles [0, n) of the arrays into near[i] (0 or 1): a
   /// vectorised pass does the common case (no colloid listed in the cell and
   /// slower than the lists' skin), the rest take isNear() itself.
-  void markNear(const double* x, const double* y, const double* vx, const double* vy, std::size_t n,
-                std::uint8_t* near) const {
-    const std::uint8_t* listed = reach_.listedFlags();
+  void markNear(const double* __restrict x, const double* __restrict y, const double* __restrict vx,
+                const double* __restrict vy, std::size_t n, std::uint8_t* __restrict near) const {
+    // Locals only and pointers that do not alias: the byte stores to `near`
+    // could otherwise alias any member, and GCC left the loop scalar (to
+    // 2026-12-25).
+    const std::uint32_t* __restrict listed = reach_.listedFlags();
     const double dt = dtc_, fast2 = fastTravel2_;
-    for (std::size_t i = 0; i < n; ++i) {  // vectorised
+    const int lx = reach_.columns(), ly = reach_.rows();
+    for (std::size_t i = 0; i < n; ++i) {  // vectorised: the cell as selects, and a gather
       const double v2 = vx[i] * vx[i] + vy[i] * vy[i];
-      near[i] = static_cast<std::uint8_t>((listed[reach_.cellOf(x[i], y[i])] != 0) | (v2 * dt * dt > fast2));
+      const std::size_t cell = CellList::fixedCellIn(x[i], y[i], lx, ly);
+      near[i] = static_cast<std::uint8_t>((listed[cell] != 0) | (v2 * dt * dt > fast2));
     }
     for (std::size_t i = 0; i < n; ++i)
       if (near[i]) near[i] = static_cast<std::uint8_t>(isNearSlow(x[i], y[i], std::sqrt(vx[i] * vx[i] + vy[i] * vy[i])));

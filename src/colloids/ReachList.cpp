@@ -37,7 +37,7 @@ void ReachList::build(const Colloids& c, double radius) {
   entries_.resize(start_[ncell]);
   fill_.assign(start_.begin(), start_.end() - 1);
   listed_.resize(ncell);
-  for (std::size_t k = 0; k < ncell; ++k) listed_[k] = static_cast<std::uint8_t>(start_[k + 1] != start_[k]);
+  for (std::size_t k = 0; k < ncell; ++k) listed_[k] = start_[k + 1] != start_[k] ? 1u : 0u;
   for (std::size_t i = 0; i < n; ++i)
     forCells(i, [&](std::size_t k) { entries_[fill_[k]++] = static_cast<std::uint32_t>(i); });
 }

@@ -75,22 +75,36 @@ class Channel {
   /// null (move all); `scratch` holds n flags.
   void streamBlock(double* x, double* y, double* vx, double* vy, const std::uint8_t* skip, std::size_t n,
                    double dt, double g, std::uint8_t* scratch) const {
+    if (skip)
+      streamSelects<true>(x, y, vx, vy, skip, n, dt, g, scratch);
+    else
+      streamSelects<false>(x, y, vx, vy, nullptr, n, dt, g, scratch);
+    for (std::size_t i = 0; i < n; ++i)
+      if (scratch[i] && (skip == nullptr || skip[i] == 0)) stream(x[i], y[i], vx[i], vy[i], dt, g);
+  }
+
+  /// streamBlock's first pass. Locals only, and pointers that do not alias:
+  /// the byte stores to `scratch` could otherwise alias walls_ and the
+  /// arrays one another, and GCC left the loop scalar (to 2026-12-25).
+  template <bool kSkip>
+  void streamSelects(double* __restrict x, double* __restrict y, const double* __restrict vx, double* __restrict vy,
+                     const std::uint8_t* __restrict skip, std::size_t n, double dt, double g,
+                     std::uint8_t* __restrict scratch) const {
     const double lx = lx_, ly = ly_;
+    const bool walls = walls_;
     for (std::size_t i = 0; i < n; ++i) {  // vectorised: selects, no branches
       const double xn = x[i] + vx[i] * dt;
       const double yn = y[i] + vy[i] * dt + 0.5 * g * dt * dt;  // as stream() writes it
       // Box::wrap for one period, as selects.
       const double xw = xn >= lx ? xn - lx : (xn < 0.0 ? xn + lx : xn);
       const double yw = yn >= ly ? yn - ly : (yn < 0.0 ? yn + ly : yn);
-      const bool xok = walls_ ? (xn >= 0.0 && xn <= lx) : (xw >= 0.0 && xw < lx);
-      const bool ok = (skip == nullptr || skip[i] == 0) && xok && yw >= 0.0 && yw < ly;
+      const bool xok = walls ? (xn >= 0.0 && xn <= lx) : (xw >= 0.0 && xw < lx);
+      const bool ok = (!kSkip || skip[i] == 0) && xok && yw >= 0.0 && yw < ly;
       scratch[i] = static_cast<std::uint8_t>(!ok);
-      x[i] = ok ? (walls_ ? xn : xw) : x[i];
+      x[i] = ok ? (walls ? xn : xw) : x[i];
       y[i] = ok ? yw : y[i];
       vy[i] = ok ? vy[i] + g * dt : vy[i];
     }
-    for (std::size_t i = 0; i < n; ++i)
-      if (scratch[i] && (skip == nullptr || skip[i] == 0)) stream(x[i], y[i], vx[i], vy[i], dt, g);
   }
 
   // ---- the collision grid ----------------------------------------------------

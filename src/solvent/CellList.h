@@ -62,11 +62,14 @@ class CellList {
   int fixedColumns() const { return lx_; }
   int fixedRows() const { return ly_; }
   /// The fixed cell of a point inside the box (clamped onto the grid at its edges).
-  std::size_t fixedCellOf(double x, double y) const {
+  std::size_t fixedCellOf(double x, double y) const { return fixedCellIn(x, y, lx_, ly_); }
+  /// fixedCellOf() on a grid of lx x ly unit cells, from arguments alone (a
+  /// loop that stores bytes calls it with locals, which it can vectorise).
+  static std::size_t fixedCellIn(double x, double y, int lx, int ly) {
     int ix = static_cast<int>(x), iy = static_cast<int>(y);
-    ix = ix < 0 ? 0 : (ix >= lx_ ? lx_ - 1 : ix);
-    iy = iy < 0 ? 0 : (iy >= ly_ ? ly_ - 1 : iy);
-    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(lx_) + static_cast<std::size_t>(ix);
+    ix = ix < 0 ? 0 : (ix >= lx ? lx - 1 : ix);
+    iy = iy < 0 ? 0 : (iy >= ly ? ly - 1 : iy);
+    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(lx) + static_cast<std::size_t>(ix);
   }
 
   // ---- the sorted order --------------------------------------------------------
