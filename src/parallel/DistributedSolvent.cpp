@@ -213,11 +213,13 @@ void DistributedSolvent::streamAndBin(const GridShift& shift) {
       // (another rank's cell, or the MD's), then, in the rare block that
       // has any, which of them leave. Most blocks keep every particle: then
       // the sums need no skip test.
-      const std::uint32_t* cell = &p_.cell[b0];
+      const std::uint32_t* __restrict cell = &p_.cell[b0];
+      std::uint8_t* __restrict out = skip;
+      const std::uint32_t first = c0, past = c1;
       std::uint8_t any = 0;
       for (std::size_t j = 0; j < len; ++j) {
-        skip[j] = static_cast<std::uint8_t>(cell[j] < c0 || cell[j] >= c1);
-        any |= skip[j];
+        out[j] = static_cast<std::uint8_t>((cell[j] < first) | (cell[j] >= past));
+        any |= out[j];
       }
       if (any)
         for (std::size_t j = 0; j < len; ++j)
