@@ -151,24 +151,28 @@ void SrdCollision::computeRotations(std::uint64_t seed, std::uint64_t step, int 
     } else {
       std::fill(scale, scale + len, 1.0);
     }
-    for (int j = 0; j < len; ++j) {
-      if (thermostat && (vn[j] > 0.0 || n[j] > kWords)) {
-        // Scalar path: a fractional shape d/2 (n - n/nTotal) in a wall-cut
-        // cell, or more particles than words.
-        const double shape = n[j] * (1.0 - 1.0 / (n[j] + vn[j]));
-        scale[j] = 1.0;
-        if (shape > 0.0 && e[j] > 0.0) {
-          Rng rng(seed, RngStream::Collision, step, static_cast<std::uint32_t>(c0 + j), 2);
-          const double g = vn[j] > 0.0 ? rng.gamma(shape) : rng.gammaInteger(static_cast<int>(n[j]) - 1);
-          scale[j] = std::sqrt(kT * g / e[j]);
+    if (thermostat)
+      for (int j = 0; j < len; ++j) {
+        if (vn[j] > 0.0 || n[j] > kWords) {
+          // Scalar path: a fractional shape d/2 (n - n/nTotal) in a wall-cut
+          // cell, or more particles than words.
+          const double shape = n[j] * (1.0 - 1.0 / (n[j] + vn[j]));
+          scale[j] = 1.0;
+          if (shape > 0.0 && e[j] > 0.0) {
+            Rng rng(seed, RngStream::Collision, step, static_cast<std::uint32_t>(c0 + j), 2);
+            const double g = vn[j] > 0.0 ? rng.gamma(shape) : rng.gammaInteger(static_cast<int>(n[j]) - 1);
+            scale[j] = std::sqrt(kT * g / e[j]);
+          }
         }
       }
+    Slot* rot = &slots_[0][s0];  // their sums were read above
+    const double cosA = cosA_, sinA = sinA_;
+    for (int j = 0; j < len; ++j) {  // vectorised: no branches, no calls
       const double sign = (words[0][j] & 1u) ? 1.0 : -1.0;
-      Slot& r = slots_[0][s0 + j];  // its sums were read above
-      r.w[kUx] = ux[j];
-      r.w[kUy] = uy[j];
-      r.w[kCos] = scale[j] * cosA_;
-      r.w[kSin] = sign * scale[j] * sinA_;
+      rot[j].w[kUx] = ux[j];
+      rot[j].w[kUy] = uy[j];
+      rot[j].w[kCos] = scale[j] * cosA;
+      rot[j].w[kSin] = sign * scale[j] * sinA;
     }
   }
 }
