@@ -34,8 +34,8 @@
 #include "study/PhysicalUnits.h"
 #include "vtkio/VtkColloidWriter.h"
 #include "vtkio/VtkDepositWriter.h"
-#include "vtkio/VtkSeries.h"
 #include "vtkio/VtkFieldWriter.h"
+#include "vtkio/VtkSeries.h"
 #include "vtkio/VtkSlotWriter.h"
 #include "vtkio/VtkSphereWriter.h"
 #ifdef CLOGSIM_HAVE_RENDER  // CLOGSIM_RENDER=OFF builds the simulator alone

@@ -1,6 +1,7 @@
 #include "parallel/DistributedSlot.h"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "colloids/SphereInsertion.h"
@@ -457,7 +458,7 @@ void DistributedSlot::foldFieldMargins(SlotFieldAverager& a) {
                                 toLower.size() * sizeof(double), alongY ? yLower_ : zLower_,
                                 alongY ? yUpper_ : zUpper_);
     // The lower neighbour's upper margin is my first row (layer), the upper one's lower margin my last.
-    const std::size_t per = toLower.size() / 5;
+    const std::size_t per = toLower.size() / std::size(SlotFieldAverager::kSumNames);
     std::size_t at = 0;
     const std::vector<double> zeros(per, 0.0);
     a.forEachSum([&](std::vector<double>& sums) {
@@ -522,18 +523,7 @@ void DistributedSlot::restoreFields(SlotFieldAverager& a, const NamedArrays* sav
     return;
   }
   const SlotBox box = slotBoxOf(config_);
-  const std::size_t cells = static_cast<std::size_t>(box.lx) * box.ly * box.lz;
-  std::string refused;
-  if (rank_ == 0) {
-    for (const char* name : SlotFieldAverager::kSumNames) {
-      const auto it = saved->find(name);
-      if (refused.empty() && (it == saved->end() || it->second.size() != cells))
-        refused = std::string("the checkpoint's ") + name + " does not fit the slot";
-    }
-    const auto it = saved->find("slot_fields.samples");
-    if (refused.empty() && (it == saved->end() || it->second.size() != 1))
-      refused = "the checkpoint has no slot_fields.samples";
-  }
+  std::string refused = rank_ == 0 ? SlotFieldAverager::savedProblem(*saved, box) : "";
   mpi::broadcastBytes(refused);
   if (!refused.empty()) throw std::runtime_error(refused);
   std::vector<double> samples = rank_ == 0 ? saved->at("slot_fields.samples") : std::vector<double>{};

@@ -70,17 +70,13 @@ void SlotFieldAverager::reset() {
 }
 
 void SlotFieldAverager::sample(const Slot& slot, const SolventParticles3& p, bool exact) {
-  const int lx = box_.lx, ly = box_.ly, lz = box_.lz;
+  const auto lx = static_cast<std::size_t>(box_.lx), ly = static_cast<std::size_t>(box_.ly);
   const SlotFieldRegion& reg = blocks_.region();
-  const bool whole = reg.rows == ly && reg.layers == lz && reg.row0 == 0 && reg.layer0 == 0;
+  const bool whole = reg.rows == box_.ly && reg.layers == box_.lz && reg.row0 == 0 && reg.layer0 == 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    std::size_t c;
-    if (whole) {
-      c = slot.fixedCellOf(p.x[i], p.y[i], p.z[i]);
-    } else {  // the same cell as fixedCellOf, in the region
-      const int ix = std::clamp(static_cast<int>(p.x[i]), 0, lx - 1), iy = std::clamp(static_cast<int>(p.y[i]), 0, ly - 1);
-      c = blocks_.cellOf(ix, iy, std::clamp(static_cast<int>(p.z[i]), 0, lz - 1));
-    }
+    std::size_t c = slot.fixedCellOf(p.x[i], p.y[i], p.z[i]);
+    if (!whole)  // that cell's place in the region
+      c = blocks_.cellOf(static_cast<int>(c % lx), static_cast<int>(c / lx % ly), static_cast<int>(c / (lx * ly)));
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
     n_[c] += 1.0;
     px_[c] += exact ? exactValue(p.vx[i]) : p.vx[i];
@@ -125,18 +121,22 @@ void SlotFieldAverager::save(NamedArrays& out) const {
   out["slot_fields.samples"] = {static_cast<double>(samples_)};
 }
 
+std::string SlotFieldAverager::savedProblem(const NamedArrays& in, const SlotBox& box) {
+  const std::size_t cells = static_cast<std::size_t>(box.lx) * box.ly * box.lz;
+  for (const char* name : kSumNames)
+    if (const auto it = in.find(name); it == in.end() || it->second.size() != cells)
+      return std::string("the checkpoint's ") + name + " does not fit the slot";
+  if (const auto it = in.find("slot_fields.samples"); it == in.end() || it->second.size() != 1)
+    return "the checkpoint has no slot_fields.samples";
+  return "";
+}
+
 void SlotFieldAverager::restore(const NamedArrays& in) {
+  if (const std::string problem = savedProblem(in, box_); !problem.empty()) throw std::runtime_error(problem);
   std::vector<double>* arrays[] = {&n_, &px_, &py_, &pz_, &v2_};
   const SlotFieldRegion whole = SlotFieldRegion::whole(box_);
-  const std::size_t cells = static_cast<std::size_t>(box_.lx) * box_.ly * box_.lz;
-  for (int k = 0; k < 5; ++k) {
-    const auto it = in.find(kSumNames[k]);
-    if (it == in.end() || it->second.size() != cells)
-      throw std::runtime_error(std::string("the checkpoint's ") + kSumNames[k] + " does not fit the slot");
-    blocks_.put(*arrays[k], whole, it->second);
-  }
+  for (int k = 0; k < 5; ++k) blocks_.put(*arrays[k], whole, in.at(kSumNames[k]));
   const auto it = in.find("slot_fields.samples");
-  if (it == in.end() || it->second.size() != 1) throw std::runtime_error("the checkpoint has no slot_fields.samples");
   samples_ = static_cast<std::int64_t>(it->second[0]);
 }
 

@@ -107,6 +107,8 @@ class SlotFieldAverager {
   /// restore() throws std::runtime_error if they do not fit.
   void save(NamedArrays& out) const;
   void restore(const NamedArrays& in);
+  /// What keeps `in` from being a checkpoint's sums of the whole `box` (empty: nothing).
+  static std::string savedProblem(const NamedArrays& in, const SlotBox& box);
 
  private:
   SlotBox box_;

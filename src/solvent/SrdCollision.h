@@ -273,8 +273,8 @@ class SrdCollision {
   static void addExact(Slot& a, double vx, double vy) {
     const double v2 = vx * vx + vy * vy;
     const bool fast = v2 < kFastV2;
-    addToSlot(a, fromFixed(fast ? fastFixed(vx) : toFixed(vx)), fromFixed(fast ? fastFixed(vy) : toFixed(vy)),
-              fromFixed(fast ? fastFixed(v2) : toFixed(v2)));
+    auto rounded = [fast](double v) { return fast ? fastRounded(v) : fromFixed(toFixed(v)); };
+    addToSlot(a, rounded(vx), rounded(vy), rounded(v2));
   }
   // Mirror wall fill: reference fluid of the wall cells of each row, index
   // 2 * row + wall (wall 0: x = 0, wall 1: x = Lx).
