@@ -319,6 +319,70 @@ TEST_CASE("deposit bookkeeping: bonds, clusters, deposits, coverage and blockage
   CHECK(DepositAnalysis(Channel(c.box), c.colloids).analyse(none).openWidth == 12.0);
 }
 
+TEST_CASE("near test: the vectorised pass marks exactly the particles within reach of a colloid",
+          "[colloids][md]") {
+  // The pass rules cells out by a distance bound; a particle just inside its
+  // reach r_cs + margin + |v| dt + |g| dt^2 / 2 of a colloid must still be
+  // marked, one just outside must not: particles on the ring of their reach,
+  // and particles on the cell edge nearest to a colloid (where the bound is
+  // tight), with the speed that puts them just inside or outside.
+  Config c = colloidConfig(30, 60, XBoundary::Walls, 12);
+  c.flow.bodyForce = 0.002;
+  State s = makeInitialState(c);
+  const Channel channel(c.box);
+  ColloidDynamics md(channel, c.solvent, c.colloids, bodyForce(c));
+  md.beginInterval(s.colloids);
+  const Colloids& col = s.colloids;
+  const double dt = c.solvent.dt, g = std::fabs(bodyForce(c));
+  SolventParticles p = s.solvent;
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < col.size(); ++i)
+    for (int a = 0; a < 24; ++a)
+      for (const double v : {0.0, 0.7, 2.5, 6.0})
+        for (const double side : {1.0 - 1e-9, 1.0 + 1e-9}) {
+          const double reach = md.solventRepulsion().reach() + md.margin() + v * dt + 0.5 * g * dt * dt;
+          const double th = 0.2618 * a + 0.1 * static_cast<double>(i), d = reach * side;
+          const double x = col.x[i] + d * std::cos(th);
+          if (x <= 0.0 || x >= channel.lx()) continue;
+          const double y = Box::wrap(col.y[i] + d * std::sin(th), channel.ly());
+          p.x.push_back(x);
+          p.y.push_back(y);
+          p.vx.push_back(v * std::cos(3.0 * th));
+          p.vy.push_back(v * std::sin(3.0 * th));
+          inside += side < 1.0;
+        }
+  const double base = md.solventRepulsion().reach() + md.margin() + 0.5 * g * dt * dt;
+  for (std::size_t i = 0; i < col.size(); ++i)
+    for (int m = 1; m <= 4; ++m)
+      for (const double side : {1.0 - 1e-9, 1.0 + 1e-9})
+        for (int axis = 0; axis < 2; ++axis) {
+          // The lower edge of the row (or left edge of the column) m cells beyond the centre's.
+          const double d = (axis == 0 ? std::floor(col.y[i]) - col.y[i] : std::floor(col.x[i]) - col.x[i]) + m;
+          const double v = (d * side - base) / dt;
+          const double x = axis == 0 ? col.x[i] : col.x[i] + d;
+          if (v < 0.0 || v * dt > 0.9 || x <= 0.0 || x >= channel.lx()) continue;
+          p.x.push_back(x);
+          p.y.push_back(axis == 0 ? Box::wrap(col.y[i] + d, channel.ly()) : col.y[i]);
+          p.vx.push_back(0.6 * v);
+          p.vy.push_back(0.8 * v);
+          inside += side < 1.0;
+        }
+  std::vector<std::uint8_t> flags(p.x.size());
+  md.markNear(p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), p.x.size(), flags.data());
+  std::size_t marked = 0, wrong = 0;
+  for (std::size_t j = 0; j < p.x.size(); ++j) {
+    const double speed = std::hypot(p.vx[j], p.vy[j]);
+    const double reach = md.solventRepulsion().reach() + md.margin() + speed * dt + 0.5 * g * dt * dt;
+    bool within = false;  // the definition, over every colloid
+    for (std::size_t i = 0; i < col.size(); ++i) within = within || channel.distance2(p.x[j], p.y[j], col.x[i], col.y[i]) < reach * reach;
+    wrong += (flags[j] != 0) != within;
+    marked += flags[j];
+  }
+  CHECK(inside > 500);
+  CHECK(marked > inside);
+  CHECK(wrong == 0);
+}
+
 TEST_CASE("colloids: same seed on 1 and 2 threads gives a bitwise identical state after 100 steps",
           "[colloids][threads]") {
   Config c = colloidConfig(30, 40, XBoundary::Walls, 8);

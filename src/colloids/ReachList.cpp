@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace clogsim {
 
@@ -27,19 +28,27 @@ void ReachList::build(const Colloids& c, double radius) {
         const double ddy = std::max({0.0, iy - c.y[i], c.y[i] - (iy + 1)});
         if (ddx * ddx + ddy * ddy > R * R) continue;
         const int cy = ((iy % ly) + ly) % ly;
-        f(static_cast<std::size_t>(cy) * static_cast<std::size_t>(lx) + static_cast<std::size_t>(cx));
+        f(static_cast<std::size_t>(cy) * static_cast<std::size_t>(lx) + static_cast<std::size_t>(cx),
+          ddx * ddx + ddy * ddy);
       }
     }
   };
-  // Counting pass, then fill.
-  for (std::size_t i = 0; i < n; ++i) forCells(i, [&](std::size_t k) { ++start_[k + 1]; });
+  // Counting pass (and the nearest squared distance), then fill. The bounds
+  // shrink by 1e-6 before each rounding to float (relative error 6e-8), so
+  // they stay lower bounds.
+  constexpr double kDown = 1.0 - 1e-6;
+  nearest_.assign(ncell, std::numeric_limits<float>::infinity());
+  for (std::size_t i = 0; i < n; ++i)
+    forCells(i, [&](std::size_t k, double d2) {
+      ++start_[k + 1];
+      nearest_[k] = std::min(nearest_[k], static_cast<float>(d2 * kDown));
+    });
+  for (float& d : nearest_) d = std::sqrt(d) * static_cast<float>(kDown);  // vectorised; sqrt(inf) = inf
   for (std::size_t k = 0; k < ncell; ++k) start_[k + 1] += start_[k];
   entries_.resize(start_[ncell]);
   fill_.assign(start_.begin(), start_.end() - 1);
-  listed_.resize(ncell);
-  for (std::size_t k = 0; k < ncell; ++k) listed_[k] = start_[k + 1] != start_[k] ? 1u : 0u;
   for (std::size_t i = 0; i < n; ++i)
-    forCells(i, [&](std::size_t k) { entries_[fill_[k]++] = static_cast<std::uint32_t>(i); });
+    forCells(i, [&](std::size_t k, double) { entries_[fill_[k]++] = static_cast<std::uint32_t>(i); });
 }
 
 }  // namespace clogsim

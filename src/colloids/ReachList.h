@@ -19,9 +19,11 @@ class ReachList {
   /// Lists every colloid of `c` in the cells its disc of `radius` overlaps.
   void build(const Colloids& c, double radius);
   std::size_t cellOf(double x, double y) const { return cells_.fixedCellOf(x, y); }
-  /// Per fixed cell, a nonzero flag where some colloid is listed (valid
-  /// after build()); 32 bits, which a vector unit gathers.
-  const std::uint32_t* listedFlags() const { return listed_.data(); }
+  /// Per fixed cell, a lower bound of the distance from any point of the
+  /// cell to the centre of a colloid listed there (rounded down to float;
+  /// +inf where none is listed; valid after build()). 32 bits, which a
+  /// vector unit gathers.
+  const float* nearestDistance() const { return nearest_.data(); }
   /// The fixed grid of cellOf(): Lx columns and Ly rows.
   int columns() const { return cells_.fixedColumns(); }
   int rows() const { return cells_.fixedRows(); }
@@ -47,7 +49,7 @@ class ReachList {
  private:
   const CellList& cells_;
   std::vector<std::uint32_t> start_, entries_, fill_;
-  std::vector<std::uint32_t> listed_;
+  std::vector<float> nearest_;
 };
 
 }  // namespace clogsim
