@@ -40,8 +40,10 @@ struct Box {
   /// Minimum-image separation along a periodic axis of length L:
   /// d - L round(d / L). The common cases |d / L| < 1.5 are branches that
   /// give exactly the same value without a call to round() (it is not
-  /// inlined, and this sits in the innermost colloid loops).
+  /// inlined, and this sits in the innermost colloid loops); the commonest,
+  /// |d| < 0.49 L, needs no division either (there d / L rounds below 0.5).
   static double minimumImage(double d, double L) {
+    if (std::fabs(d) < 0.49 * L) return d;
     const double q = d / L;
     if (q > -0.5 && q < 0.5) return d;
     if (q >= 0.5 && q < 1.5) return d - L;
