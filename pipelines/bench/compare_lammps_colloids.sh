@@ -4,6 +4,8 @@
 # discs of diameter 3 (4 %), walls in x, 10 MD steps per collision, 2 cores.
 # LAMMPS couples by bounce-back (fix srd noslip), clogsim by the
 # Padding-Louis potential: a reference point, not the same algorithm.
+# clogsim is timed on the 2 cores both ways: 1 process x 2 threads (bench
+# colloids) and, when built with MPI, 2 ranks x 1 thread (clogsim run).
 #
 # See pipelines/bench/README.md. Run with --help for the options.
 set -euo pipefail
@@ -82,6 +84,31 @@ clogsim_once() {
       }' "$out" || fail_run "clogsim (2 threads)" "$out" "could not read its speed lines"
 }
 
+# clogsim_ranks_once -> "<MD steps/s> <solvent + colloids>": the same system
+# run on 2 MPI ranks x 1 thread (each rank the MD of its own near solvent, the
+# colloids' force sums added over the ranks), timed by the run's summary.txt
+# over 4 N collisions (its timing includes the first steps' page faults and
+# MPI's start, which a bench leaves out as warm-up: a longer run makes them small).
+# Prints "n/a" when the binary has no MPI (the run then says nothing of ranks).
+clogsim_ranks_once() {
+  local out="$work/clogsim.colloids.2ranks.txt" dir="$work/colloids.2ranks"
+  local cmd=("$mpirun" "${mpi_flags[@]}" -np 2 "$clogsim" run --set colloids.count=0 --set colloids.area_fraction=0.04
+             --set colloids.md_steps="$nmd" --set run.steps=$((4 * nsrd)) --set run.threads=1 --set output.vtk_interval=0
+             --set output.interval=1000 --set output.sample_interval=1000 --set output.checkpoint_interval=0
+             --overwrite -o "$dir")
+  if ! (cd "$work" && "${cmd[@]}") >"$out" 2>&1 </dev/null; then
+    echo "command: ${cmd[*]}" >&2
+    fail_run "clogsim (2 MPI ranks)" "$out"
+  fi
+  if ! grep -q '^MPI: 2 ranks' "$out"; then
+    echo "n/a 0"
+    return
+  fi
+  # summary.txt: "steps: N  wall time: T s"; the particles from bench's line are the same system's
+  awk -v nmd="$nmd" '/^steps:/ { if ($5 > 0) { printf "%.1f\n", $2 * nmd / $5; ok = 1 } } END { exit !ok }' \
+    "$dir/summary.txt" || fail_run "clogsim (2 MPI ranks)" "$out" "no timing in its summary.txt"
+}
+
 best_of() {
   local kind="$1" i result best=""
   for ((i = 1; i <= repeat; i++)); do
@@ -94,15 +121,24 @@ best_of() {
 }
 
 echo "clogsim vs LAMMPS fix srd with colloids: $nsrd collisions x $nmd MD steps per run, 2 cores, best of $repeat"
-echo "  clogsim: $clogsim bench colloids --threads 2 (Padding-Louis coupling, sticky walls)"
+echo "  clogsim: $clogsim bench colloids --threads 2 (Padding-Louis coupling, sticky walls),"
+echo "           and the same system in 'clogsim run' on 2 MPI ranks x 1 thread"
 echo "  LAMMPS:  $mpirun ${mpi_flags[*]:-} -np 2 $(command -v "$lmp") -in in.colloid -var WALLS 1 -var NMD $nmd -var NSRD $nsrd"
 echo "           (bounce-back coupling; input from $ref_dir)"
 lmp2="$(best_of lammps_once)"
 cs2="$(best_of clogsim_once)"
+csr="$(best_of clogsim_ranks_once)"
 read -r lmps lmpn <<<"$lmp2"
 read -r csps csn <<<"$cs2"
+read -r csrps _ <<<"$csr"
 echo
 printf '%-40s %12s %14s %18s\n' "" "MD steps/s" "particles" "1e7 MD steps (h)"
 printf '%-40s %12s %14s %18s\n' "LAMMPS fix srd, 2 MPI ranks" "$lmps" "$lmpn" "$(awk -v s="$lmps" 'BEGIN { printf "%.2f", 1e7 / s / 3600 }')"
 printf '%-40s %12s %14s %18s\n' "clogsim bench colloids, 2 threads" "$csps" "$csn" "$(awk -v s="$csps" 'BEGIN { printf "%.2f", 1e7 / s / 3600 }')"
+if [[ "$csrps" == n/a ]]; then
+  printf '%-40s %12s\n' "clogsim run, 2 MPI ranks x 1 thread" "n/a (this clogsim was built without MPI)"
+else
+  printf '%-40s %12s %14s %18s\n' "clogsim run, 2 MPI ranks x 1 thread" "$csrps" "$csn" "$(awk -v s="$csrps" 'BEGIN { printf "%.2f", 1e7 / s / 3600 }')"
+fi
 printf '%-40s %12s\n' "ratio clogsim/LAMMPS" "$(ratio "$csps" "$lmps")"
+[[ "$csrps" == n/a ]] || printf '%-40s %12s\n' "ratio clogsim 2 ranks/LAMMPS" "$(ratio "$csrps" "$lmps")"
