@@ -13,6 +13,7 @@
 
 #include "TestSupport.h"
 
+#include "colloids/SphereDynamics.h"
 #include "colloids/SphereInsertion.h"
 #include "sim/SlotSystem.h"
 
@@ -146,6 +147,62 @@ TEST_CASE("3-D spheres take the solvent's temperature: <M V^2> = 3 kT within 8 %
   const double kT = sum / n / 3.0;
   WARN("spheres 3-D: kinetic temperature " << kT << " kT (mass " << s.mass[0] << ")");
   CHECK(kT == Approx(1.0).epsilon(0.08));
+}
+
+TEST_CASE("3-D near test: exactly the particles within reach of a sphere, the tight cell faces too",
+          "[spheres3d]") {
+  // As the 2-D test: particles on the sphere of their reach and on the cell
+  // face nearest to a sphere, just inside and just outside.
+  SolventParams solvent = solvent3(5.0, Thermostat::None);
+  ColloidParams colloids = spheres(6);
+  const SlotSystem sys({14, 18, 12, true, true}, solvent, colloids, 0.002, 5);
+  const Slot& slot = sys.solvent().slot();
+  SphereDynamics md(slot, solvent, colloids, 0.002);
+  const Spheres& s = sys.spheres();
+  md.beginInterval(s);
+  SolventParticles3 p = sys.solvent().particles();
+  const double dt = solvent.dt, base = md.solventRepulsion().reach() + md.margin() + 0.5 * 0.002 * dt * dt;
+  std::size_t inside = 0;
+  auto add = [&](double x, double y, double z, double v, double side, double th) {
+    if (x <= 0.0 || x >= slot.lx() || z <= 0.0 || z >= slot.lz()) return;
+    p.x.push_back(x), p.y.push_back(Box::wrap(y, slot.ly())), p.z.push_back(z);
+    p.vx.push_back(0.6 * v * std::cos(th)), p.vy.push_back(0.6 * v * std::sin(th)), p.vz.push_back(0.8 * v);
+    inside += side < 1.0;
+  };
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (const double side : {1.0 - 1e-9, 1.0 + 1e-9}) {
+      for (int a = 0; a < 40; ++a)
+        for (const double v : {0.0, 0.7, 2.5, 6.0}) {
+          const double d = (base + v * dt) * side, th = 0.157 * a, ph = 0.37 * a + 0.2 * static_cast<double>(i);
+          add(s.x[i] + d * std::sin(th) * std::cos(ph), s.y[i] + d * std::sin(th) * std::sin(ph),
+              s.z[i] + d * std::cos(th), v, side, ph);
+        }
+      for (int m = 1; m <= 4; ++m)
+        for (int axis = 0; axis < 3; ++axis) {  // the near face of the cell m beyond the centre's along an axis
+          const double c[3] = {s.x[i], s.y[i], s.z[i]};
+          const double d = std::floor(c[axis]) - c[axis] + m, v = (d * side - base) / dt;
+          if (v < 0.0 || v * dt > 0.9) continue;
+          double r[3] = {c[0], c[1], c[2]};
+          r[axis] += d;
+          add(r[0], r[1], r[2], v, side, 0.3 * m);
+        }
+    }
+  p.cell.resize(p.x.size());
+  std::vector<std::uint8_t> flags;
+  std::vector<std::uint32_t> near;
+  md.collectNear(p, flags, near);
+  std::size_t wrong = 0, marked = 0;
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    const double speed = std::sqrt(p.vx[j] * p.vx[j] + p.vy[j] * p.vy[j] + p.vz[j] * p.vz[j]), r = base + speed * dt;
+    bool within = false;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      within = within || slot.distance2(p.x[j], p.y[j], p.z[j], s.x[i], s.y[i], s.z[i]) < r * r;
+    wrong += (flags[j] != 0) != within;
+    marked += flags[j];
+  }
+  CHECK(inside > 400);
+  CHECK(marked > inside);
+  CHECK(wrong == 0);
 }
 
 TEST_CASE("3-D spheres: the same run on 1 and 2 threads, bit for bit", "[spheres3d]") {

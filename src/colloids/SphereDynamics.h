@@ -86,6 +86,8 @@ class SphereDynamics {
   const SolventRepulsion& solventRepulsion() const { return cs_; }
   const WallPotential& wall() const { return wall_; }
   double dtMd() const { return h_; }
+  /// How far a sphere may move in this interval (beginInterval sets it), a0.
+  double margin() const { return margin_; }
 
   /// Start of a collision interval: the margin and the reach lists.
   void beginInterval(const Spheres& s);

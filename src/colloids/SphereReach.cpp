@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace clogsim {
 namespace {
@@ -32,7 +33,7 @@ void SphereReach::forCells(const Spheres& s, std::size_t i, double R, F&& f) con
         const int wx = wrapped(ix, lx, slot_.wallsX());
         const double gx = gap(ix, cx);
         if (wx < 0 || gx * gx + gy * gy + gz * gz > R * R) continue;
-        f((static_cast<std::size_t>(wz) * ly + wy) * lx + wx);
+        f((static_cast<std::size_t>(wz) * ly + wy) * lx + wx, gx * gx + gy * gy + gz * gz);
       }
     }
   }
@@ -43,20 +44,22 @@ void SphereReach::build(const Spheres& s, double radius) {
   std::fill(start_.begin(), start_.end(), 0u);
   // A ball wider than a periodic box meets a cell more than once: each sphere is listed once per cell.
   seen_.assign(ncell, 0u);
+  constexpr double kDown = 1.0 - 1e-6;  // the bounds stay lower bounds through the roundings to float
+  nearest_.assign(ncell, std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < n; ++i)
-    forCells(s, i, radius, [&](std::size_t k) {
+    forCells(s, i, radius, [&](std::size_t k, double d2) {
+      nearest_[k] = std::min(nearest_[k], static_cast<float>(d2 * kDown));  // every image
       if (seen_[k] == i + 1) return;
       seen_[k] = static_cast<std::uint32_t>(i + 1);
       ++start_[k + 1];
     });
+  for (float& d : nearest_) d = std::sqrt(d) * static_cast<float>(kDown);
   for (std::size_t k = 0; k < ncell; ++k) start_[k + 1] += start_[k];
   entries_.resize(start_[ncell]);
   fill_.assign(start_.begin(), start_.end() - 1);
-  listed_.resize(ncell);
-  for (std::size_t k = 0; k < ncell; ++k) listed_[k] = static_cast<std::uint8_t>(start_[k + 1] != start_[k]);
   seen_.assign(ncell, 0u);
   for (std::size_t i = 0; i < n; ++i)
-    forCells(s, i, radius, [&](std::size_t k) {
+    forCells(s, i, radius, [&](std::size_t k, double) {
       if (seen_[k] == i + 1) return;
       seen_[k] = static_cast<std::uint32_t>(i + 1);
       entries_[fill_[k]++] = static_cast<std::uint32_t>(i);

@@ -19,8 +19,10 @@ class SphereReach {
   /// Lists every sphere of `s` in the cells its ball of `radius` overlaps.
   void build(const Spheres& s, double radius);
   std::size_t cellOf(double x, double y, double z) const { return slot_.fixedCellOf(x, y, z); }
-  /// Per fixed cell, nonzero where some sphere is listed.
-  const std::uint8_t* listedFlags() const { return listed_.data(); }
+  /// Per fixed cell, a lower bound of the distance from any point of the
+  /// cell to the centre of a sphere listed there (rounded down to float;
+  /// +inf where none is listed), as ReachList::nearestDistance.
+  const float* nearestDistance() const { return nearest_.data(); }
   /// f(i, dx, dy, dz, r2) for every sphere i listed in the cell of (x, y, z),
   /// (dx, dy, dz) the separation from sphere i to the point.
   template <class F>
@@ -39,7 +41,7 @@ class SphereReach {
   void forCells(const Spheres& s, std::size_t i, double R, F&& f) const;
   Slot slot_;
   std::vector<std::uint32_t> start_, entries_, fill_, seen_;
-  std::vector<std::uint8_t> listed_;
+  std::vector<float> nearest_;
 };
 
 }  // namespace clogsim
