@@ -79,6 +79,25 @@ TEST_CASE("3-D rotation axes are unit vectors uniform on the sphere", "[unit][sr
   CHECK(uniformityPValues(axes(200000, polar)).first < 1e-6);
 }
 
+TEST_CASE("turnCosSin: cos and sin of 2 pi t within 2 ulp of the long-double values, on every quarter", "[unit][srd3d]") {
+  double worst = 0.0;
+  auto check = [&](double t) {
+    double c, s;
+    turnCosSin(t, c, s);
+    const long double a = 2.0L * 3.141592653589793238462643383279502884L * static_cast<long double>(t);
+    worst = std::max({worst, static_cast<double>(std::fabs(c - std::cos(a))),
+                      static_cast<double>(std::fabs(s - std::sin(a)))});
+  };
+  for (int k = 0; k <= 200000; ++k) check(k / 200000.0);
+  for (int q = 0; q <= 8; ++q)  // around the quarter and eighth turns, where the reduction switches
+    for (int d = -50; d <= 50; ++d) check(std::max(0.0, std::min(1.0, q / 8.0 + d * 1e-17 * (1 << 20))));
+  CHECK(worst < 2.3e-16);  // 2 ulp of 1
+  double c, s;
+  turnCosSin(0.25, c, s);
+  CHECK(std::fabs(c) < 1e-16);
+  CHECK(s == 1.0);
+}
+
 TEST_CASE("Rodrigues' rotation turns the part normal to the axis by alpha and keeps the rest", "[unit][srd3d]") {
   const Vec3 n = uniformAxis(0.31, 0.77);
   const Vec3 w{0.4, -1.3, 2.2};

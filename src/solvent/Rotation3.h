@@ -29,12 +29,36 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
+/// cos(2 pi t) and sin(2 pi t) for t in [0, 1], within about an ulp of the
+/// exact values, inlined (a call of libm's sincos per cell was most of the
+/// 3-D rotation phase): 4t splits exactly into the nearest quarter turn n and
+/// a remainder, y = (pi/2)(4t - n) lies in [-pi/4, pi/4], and the Taylor
+/// series of sin y and cos y to y^17 and y^18 leave out less than 1e-18.
+inline void turnCosSin(double t, double& c, double& s) {
+  const double q = 4.0 * t, n = std::floor(q + 0.5);
+  const double y = (0.5 * std::numbers::pi) * (q - n), y2 = y * y;
+  const double sy =
+      y * (1.0 + y2 * (-1.0 / 6 + y2 * (1.0 / 120 + y2 * (-1.0 / 5040 + y2 * (1.0 / 362880 + y2 * (-1.0 / 39916800 +
+           y2 * (1.0 / 6227020800.0 + y2 * (-1.0 / 1307674368000.0 + y2 * (1.0 / 355687428096000.0)))))))));
+  const double cy =
+      1.0 + y2 * (-0.5 + y2 * (1.0 / 24 + y2 * (-1.0 / 720 + y2 * (1.0 / 40320 + y2 * (-1.0 / 3628800 +
+            y2 * (1.0 / 479001600.0 + y2 * (-1.0 / 87178291200.0 + y2 * (1.0 / 20922789888000.0 +
+            y2 * (-1.0 / 6402373705728000.0)))))))));
+  switch (static_cast<int>(n) & 3) {  // the angle is n quarter turns plus y
+    case 0: c = cy, s = sy; break;
+    case 1: c = -sy, s = cy; break;
+    case 2: c = -cy, s = -sy; break;
+    default: c = sy, s = -cy; break;
+  }
+}
+
 /// Unit vector uniform on the sphere from u1, u2 uniform in [0, 1).
 inline Vec3 uniformAxis(double u1, double u2) {
   const double z = 2.0 * u1 - 1.0;
   const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-  const double phi = 2.0 * std::numbers::pi * u2;
-  return {r * std::cos(phi), r * std::sin(phi), z};
+  double c, s;
+  turnCosSin(u2, c, s);
+  return {r * c, r * s, z};
 }
 
 /// R(n, a) w for a unit axis n, with c = cos a and s = sin a.
