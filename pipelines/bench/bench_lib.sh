@@ -69,4 +69,11 @@ lammps_loop_rate() {
     }' <<<"$line" || fail_run "LAMMPS ($np process(es))" "$out" "unexpected timing line: $line"
 }
 
+# run_md_rate SUMMARY NMD -> MD steps/s of a 2-D clogsim run from its
+# summary.txt line "steps: N  wall time: T s" (N collision steps of NMD MD
+# steps each); non-zero status when the line is missing.
+run_md_rate() {
+  awk -v nmd="$2" '/^steps:/ { if ($5 > 0) { printf "%.0f\n", $2 * nmd / $5; ok = 1 } } END { exit !ok }' "$1"
+}
+
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "n/a" }'; }

@@ -84,7 +84,7 @@ clogsim_once() {
       }' "$out" || fail_run "clogsim (2 threads)" "$out" "could not read its speed lines"
 }
 
-# clogsim_ranks_once -> "<MD steps/s> <solvent + colloids>": the same system
+# clogsim_ranks_once -> "<MD steps/s>" (or "n/a"): the same system
 # run on 2 MPI ranks x 1 thread (each rank the MD of its own near solvent, the
 # colloids' force sums added over the ranks), timed by the run's summary.txt
 # over 4 N collisions (its timing includes the first steps' page faults and
@@ -101,12 +101,10 @@ clogsim_ranks_once() {
     fail_run "clogsim (2 MPI ranks)" "$out"
   fi
   if ! grep -q '^MPI: 2 ranks' "$out"; then
-    echo "n/a 0"
+    echo "n/a"
     return
   fi
-  # summary.txt: "steps: N  wall time: T s"; the particles from bench's line are the same system's
-  awk -v nmd="$nmd" '/^steps:/ { if ($5 > 0) { printf "%.1f\n", $2 * nmd / $5; ok = 1 } } END { exit !ok }' \
-    "$dir/summary.txt" || fail_run "clogsim (2 MPI ranks)" "$out" "no timing in its summary.txt"
+  run_md_rate "$dir/summary.txt" "$nmd" || fail_run "clogsim (2 MPI ranks)" "$out" "no timing in its summary.txt"
 }
 
 best_of() {

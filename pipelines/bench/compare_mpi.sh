@@ -146,9 +146,7 @@ colloid_once() {  # LAYOUT -> "<MD steps/s>"
     2x1) cmd=("$mpirun" "${mpi_flags[@]}" -np 2 "${cmd[@]}" --set run.threads=1) ;;
   esac
   (cd "$work" && "${cmd[@]}") >"$out" 2>&1 </dev/null || { echo "command: ${cmd[*]}" >&2; fail_run "clogsim colloids $layout" "$out"; }
-  # summary.txt: "steps: N  wall time: T s" (T to 6 digits)
-  awk '/^steps:/ { if ($5 > 0) { printf "%.0f\n", $2 * 10 / $5; ok = 1 } } END { exit !ok }' "$work/colloids.$1/summary.txt" ||
-    fail_run "clogsim colloids $layout" "$out" "no timing in its summary.txt"
+  run_md_rate "$work/colloids.$1/summary.txt" 10 || fail_run "clogsim colloids $layout" "$out" "no timing in its summary.txt"
 }
 m1="$(best colloid_once 1x2)"; m2="$(best colloid_once 2x1)"
 printf '  %-62s %8s MD steps/s\n' "clogsim colloids (area fraction 0.04), 1 rank x 2 threads" "$m1" \

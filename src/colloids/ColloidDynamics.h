@@ -100,6 +100,7 @@
 #include "colloids/DoubleYukawa.h"
 #include "colloids/NearSolvent.h"
 #include "colloids/PairForces.h"
+#include "colloids/ReachBound.h"
 #include "colloids/ReachList.h"
 #include "colloids/SolventRepulsion.h"
 #include "colloids/SolventSubcycling.h"
@@ -139,11 +140,9 @@ class ColloidDynamics {
   /// isNear() for particles [0, n) of the arrays into near[i] (0 or 1): a
   /// vectorised pass rules out the common case, the rest take isNearSlow().
   /// A particle is a candidate if it is faster than the lists' skin, or if
-  /// its cell lies closer to a listed colloid than its reach: with D the
-  /// cell's distance bound (ReachList::nearestDistance) and
-  /// t = D - r_cs - margin - |g| dt^2/2 (less a hair for rounding), when
-  /// t < |v| dt, i.e. t < 0 or t^2 < v^2 dt^2. Every particle isNearSlow()
-  /// would take passes, so the near set is exactly isNear()'s.
+  /// its cell's distance bound says it may reach a listed colloid
+  /// (ReachBound.h). Every particle isNearSlow() would take passes, so the
+  /// near set is exactly isNear()'s.
   void markNear(const double* __restrict x, const double* __restrict y, const double* __restrict vx,
                 const double* __restrict vy, std::size_t n, std::uint8_t* __restrict near) const {
     // Locals only and pointers that do not alias: the byte stores to `near`
@@ -151,13 +150,12 @@ class ColloidDynamics {
     // 2026-12-25).
     const float* __restrict nearest = reach_.nearestDistance();
     const double dt = dtc_, dt2 = dtc_ * dtc_, fast2 = fastTravel2_;
-    const double off = cs_.reach() + margin_ + 0.5 * std::fabs(g_) * dt2 + 1e-9;
+    const double off = reachbound::offset(cs_.reach(), margin_, g_, dt);
     const int lx = reach_.columns(), ly = reach_.rows();
     for (std::size_t i = 0; i < n; ++i) {  // vectorised: the cell as selects, and a gather
       const double v2 = vx[i] * vx[i] + vy[i] * vy[i];
       const std::size_t cell = CellList::fixedCellIn(x[i], y[i], lx, ly);
-      const double t = static_cast<double>(nearest[cell]) - off;
-      near[i] = static_cast<std::uint8_t>((t < 0.0) | (t * t < v2 * dt2) | (v2 * dt * dt > fast2));
+      near[i] = static_cast<std::uint8_t>(reachbound::mayReach(nearest[cell], off, v2 * dt2) | (v2 * dt * dt > fast2));
     }
     for (std::size_t i = 0; i < n; ++i)
       if (near[i]) near[i] = static_cast<std::uint8_t>(isNearSlow(x[i], y[i], std::sqrt(vx[i] * vx[i] + vy[i] * vy[i])));

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "colloids/ReachBound.h"
 
 namespace clogsim {
 
@@ -33,17 +34,14 @@ void ReachList::build(const Colloids& c, double radius) {
       }
     }
   };
-  // Counting pass (and the nearest squared distance), then fill. The bounds
-  // shrink by 1e-6 before each rounding to float (relative error 6e-8), so
-  // they stay lower bounds.
-  constexpr double kDown = 1.0 - 1e-6;
-  nearest_.assign(ncell, std::numeric_limits<float>::infinity());
+  // Counting pass (and the distance bounds), then fill.
+  reachbound::clear(nearest_, ncell);
   for (std::size_t i = 0; i < n; ++i)
     forCells(i, [&](std::size_t k, double d2) {
       ++start_[k + 1];
-      nearest_[k] = std::min(nearest_[k], static_cast<float>(d2 * kDown));
+      reachbound::include(nearest_[k], d2);
     });
-  for (float& d : nearest_) d = std::sqrt(d) * static_cast<float>(kDown);  // vectorised; sqrt(inf) = inf
+  reachbound::finish(nearest_);
   for (std::size_t k = 0; k < ncell; ++k) start_[k + 1] += start_[k];
   entries_.resize(start_[ncell]);
   fill_.assign(start_.begin(), start_.end() - 1);

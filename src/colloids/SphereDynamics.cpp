@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "colloids/NearSolvent.h"
+#include "colloids/ReachBound.h"
 #include "core/ExactSum.h"
 #include "core/ParallelErrors.h"
 
@@ -79,17 +80,17 @@ void SphereDynamics::collectNear(const SolventParticles3& p, std::vector<std::ui
   index.clear();
   if (!listed_ || listed_->size() == 0) return;
   // As the 2-D ColloidDynamics::markNear: a particle is a candidate if its
-  // cell lies closer to a listed sphere than its reach, or it is faster than
-  // the lists' skin; the exact test decides.
+  // cell's distance bound says it may reach a listed sphere (ReachBound.h),
+  // or it is faster than the lists' skin; the exact test decides.
   const float* nearest = reach_.nearestDistance();
   const double dt2 = dtc_ * dtc_, fast2 = fastTravel2_;
-  const double off = cs_.reach() + margin_ + 0.5 * std::fabs(g_) * dt2 + 1e-9;
+  const double off = reachbound::offset(cs_.reach(), margin_, g_, dtc_);
   const auto sn = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
-    const double t = static_cast<double>(nearest[reach_.cellOf(p.x[i], p.y[i], p.z[i])]) - off;
-    if (!(t < 0.0 || t * t < v2 * dt2) && v2 * dt2 <= fast2) continue;
+    if (!reachbound::mayReach(nearest[reach_.cellOf(p.x[i], p.y[i], p.z[i])], off, v2 * dt2) && v2 * dt2 <= fast2)
+      continue;
     flags[i] = static_cast<std::uint8_t>(isNearSlow(p.x[i], p.y[i], p.z[i], std::sqrt(v2)));
   }
   for (std::size_t i = 0; i < n; ++i)

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "colloids/ReachBound.h"
 
 namespace clogsim {
 namespace {
@@ -44,16 +45,15 @@ void SphereReach::build(const Spheres& s, double radius) {
   std::fill(start_.begin(), start_.end(), 0u);
   // A ball wider than a periodic box meets a cell more than once: each sphere is listed once per cell.
   seen_.assign(ncell, 0u);
-  constexpr double kDown = 1.0 - 1e-6;  // the bounds stay lower bounds through the roundings to float
-  nearest_.assign(ncell, std::numeric_limits<float>::infinity());
+  reachbound::clear(nearest_, ncell);
   for (std::size_t i = 0; i < n; ++i)
     forCells(s, i, radius, [&](std::size_t k, double d2) {
-      nearest_[k] = std::min(nearest_[k], static_cast<float>(d2 * kDown));  // every image
+      reachbound::include(nearest_[k], d2);  // every image
       if (seen_[k] == i + 1) return;
       seen_[k] = static_cast<std::uint32_t>(i + 1);
       ++start_[k + 1];
     });
-  for (float& d : nearest_) d = std::sqrt(d) * static_cast<float>(kDown);
+  reachbound::finish(nearest_);
   for (std::size_t k = 0; k < ncell; ++k) start_[k + 1] += start_[k];
   entries_.resize(start_[ncell]);
   fill_.assign(start_.begin(), start_.end() - 1);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
@@ -135,7 +136,7 @@ void SlotFieldAverager::restore(const NamedArrays& in) {
   if (const std::string problem = savedProblem(in, box_); !problem.empty()) throw std::runtime_error(problem);
   std::vector<double>* arrays[] = {&n_, &px_, &py_, &pz_, &v2_};
   const SlotFieldRegion whole = SlotFieldRegion::whole(box_);
-  for (int k = 0; k < 5; ++k) blocks_.put(*arrays[k], whole, in.at(kSumNames[k]));
+  for (std::size_t k = 0; k < std::size(arrays); ++k) blocks_.put(*arrays[k], whole, in.at(kSumNames[k]));
   const auto it = in.find("slot_fields.samples");
   samples_ = static_cast<std::int64_t>(it->second[0]);
 }
